@@ -1,0 +1,43 @@
+import { defineConfig } from '@playwright/test';
+
+// Playwright cannot download its own browsers here: drive Debian's Chromium with SwiftShader,
+// whose output is the same pixels run after run, so screenshot baselines compare strictly.
+const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+// Each worktree/helper may pick its own port so parallel runs do not share a server.
+const port = Number(process.env.E2E_PORT ?? 4400);
+export const chromiumArgs = [
+  '--use-angle=swiftshader',
+  '--enable-unsafe-swiftshader',
+  '--no-sandbox',
+  '--disable-background-networking',
+  '--disable-component-update',
+  '--disable-sync',
+  '--disable-quic',
+  '--no-first-run',
+];
+
+export default defineConfig({
+  testDir: 'tests/e2e',
+  testMatch: '**/*.e2e.ts',
+  timeout: 60_000,
+  workers: 2,
+  fullyParallel: true,
+  forbidOnly: !!process.env.CI,
+  retries: 0,
+  reporter: [['list']],
+  snapshotPathTemplate: 'tests/e2e/__screenshots__/{testFileName}/{arg}{ext}',
+  expect: { toHaveScreenshot: { maxDiffPixels: 0, threshold: 0 } },
+  use: {
+    baseURL: `http://127.0.0.1:${port}/lehrbuch/`,
+    viewport: { width: 1200, height: 900 },
+    deviceScaleFactor: 1,
+    colorScheme: 'light',
+    locale: 'de-DE',
+    launchOptions: { executablePath, args: chromiumArgs },
+  },
+  webServer: {
+    command: `node scripts/serve.mjs --port=${port} --base=/lehrbuch/`,
+    url: `http://127.0.0.1:${port}/lehrbuch/`,
+    reuseExistingServer: false,
+  },
+});

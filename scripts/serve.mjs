@@ -1,0 +1,46 @@
+// Minimal static server for the built site, used by the e2e tests and `npm run serve`.
+// Serves dist/ under a sub-path (default /lehrbuch/) the way an offline host would,
+// and sends a strict Content-Security-Policy so the tests prove the pages need nothing else.
+import { createServer } from 'node:http';
+import { readFile, stat } from 'node:fs/promises';
+import { extname, join, normalize, resolve } from 'node:path';
+
+const args = Object.fromEntries(
+  process.argv.slice(2).map((a) => a.replace(/^--/, '').split('=')).map(([k, v]) => [k, v ?? 'true']),
+);
+const port = Number(args.port ?? 4400);
+const base = (args.base ?? '/lehrbuch/').replace(/\/?$/, '/');
+const dir = resolve(args.dir ?? 'dist');
+
+const types = {
+  '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css',
+  '.json': 'application/json', '.png': 'image/png', '.jpg': 'image/jpeg', '.svg': 'image/svg+xml',
+  '.woff2': 'font/woff2', '.woff': 'font/woff', '.ttf': 'font/ttf', '.vert': 'text/plain; charset=utf-8',
+  '.frag': 'text/plain; charset=utf-8', '.ico': 'image/x-icon', '.txt': 'text/plain; charset=utf-8',
+};
+const csp = "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; object-src 'none'; base-uri 'self'";
+
+createServer(async (req, res) => {
+  const url = new URL(req.url ?? '/', 'http://localhost');
+  if (!url.pathname.startsWith(base)) {
+    res.writeHead(302, { location: base }).end();
+    return;
+  }
+  let path = normalize(decodeURIComponent(url.pathname.slice(base.length)));
+  if (path.startsWith('..')) { res.writeHead(400).end(); return; }
+  let file = join(dir, path);
+  try {
+    if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
+    const body = await readFile(file);
+    res.writeHead(200, {
+      'content-type': types[extname(file)] ?? 'application/octet-stream',
+      'content-security-policy': csp,
+      'cache-control': 'no-store',
+    });
+    res.end(body);
+  } catch {
+    res.writeHead(404, { 'content-type': 'text/plain' }).end(`not found: ${url.pathname}`);
+  }
+}).listen(port, '127.0.0.1', () => {
+  console.log(`serving ${dir} at http://127.0.0.1:${port}${base}`);
+});

@@ -1,0 +1,7 @@
+// The one script of every reading page: the site's UI, then every figure on the page mounts its demo.
+import { mountFigures } from './gl';
+import { demoLoaders } from './chapters/registry';
+import { initSiteUi } from './site/ui';
+
+initSiteUi();
+mountFigures(document, demoLoaders);

@@ -1,0 +1,2 @@
+// Placeholder until the site issue lands.
+export function initSiteUi(): void {}

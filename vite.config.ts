@@ -1,0 +1,32 @@
+import { readdirSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { defineConfig } from 'vitest/config';
+import { sitePages } from './src/site/build/plugin';
+
+const root = import.meta.dirname;
+
+/** Every HTML page of the site is an entry: the top-level pages and kapitel/*.html. */
+function pageEntries(): Record<string, string> {
+  const entries: Record<string, string> = {};
+  for (const file of readdirSync(root)) {
+    if (file.endsWith('.html')) entries[file.replace(/\.html$/, '')] = resolve(root, file);
+  }
+  for (const file of readdirSync(resolve(root, 'kapitel'))) {
+    if (file.endsWith('.html')) entries[`kapitel/${file.replace(/\.html$/, '')}`] = resolve(root, 'kapitel', file);
+  }
+  return entries;
+}
+
+export default defineConfig({
+  // Relative base: dist/ works when copied under any sub-path of any static server.
+  base: './',
+  plugins: [sitePages()],
+  build: {
+    target: 'es2022',
+    rollupOptions: { input: pageEntries() },
+  },
+  test: {
+    include: ['tests/unit/**/*.test.ts'],
+    environment: 'node',
+  },
+});
