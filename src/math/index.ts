@@ -5,3 +5,25 @@ export { Vec4 } from './vec4';
 export { Mat3 } from './mat3';
 export { Mat4 } from './mat4';
 export { Quaternion } from './quaternion';
+export {
+  azimuthElevation,
+  crossProductMatrix,
+  eulerYZY,
+  midpoint,
+  orthogonalDecomposition,
+  pointOnLine,
+  projectionMatrix,
+  rotationAboutPoint,
+  tracePoint,
+  triangleNormal,
+  type CoordinatePlane,
+} from './geometry';
+export { SHADING_DEFAULTS, diffuseIntensity, halfway, reflect, specularIntensity } from './lighting';
+export {
+  centralProjection,
+  perspectiveDivide,
+  stereoFrustumBounds,
+  viewportTransform,
+  type Eye,
+  type Viewport,
+} from './projection';

@@ -147,6 +147,11 @@ export class Mat3 {
     return new Mat3(this.m.map((v, i) => v + m.m[i]!));
   }
 
+  /** this - m, entry by entry (3.2). */
+  subtract(m: Mat3): Mat3 {
+    return new Mat3(this.m.map((v, i) => v - m.m[i]!));
+  }
+
   /** s * this, entry by entry (3.2). */
   multiplyScalar(s: number): Mat3 {
     return new Mat3(this.m.map((v) => s * v));

@@ -267,6 +267,26 @@ export class Mat4 {
     );
   }
 
+  /** this + m, entry by entry (3.2). */
+  add(m: Mat4): Mat4 {
+    return new Mat4(this.m.map((v, i) => v + m.m[i]!));
+  }
+
+  /** this - m, entry by entry (3.2). */
+  subtract(m: Mat4): Mat4 {
+    return new Mat4(this.m.map((v, i) => v - m.m[i]!));
+  }
+
+  /** s * this, entry by entry (3.2). */
+  multiplyScalar(s: number): Mat4 {
+    return new Mat4(this.m.map((v) => s * v));
+  }
+
+  /** Column j as a homogeneous vector: the image of the basis vector e_j (4.3). */
+  column(col: number): Vec4 {
+    return new Vec4(this.get(0, col), this.get(1, col), this.get(2, col), this.get(3, col));
+  }
+
   /** The upper-left 3x3 block, the linear part A0 of an affine map (4.15). */
   toMat3(): Mat3 {
     const m = this.m;
