@@ -76,13 +76,15 @@ export class Vec3 {
     return Math.hypot(v.x - this.x, v.y - this.y, v.z - this.z);
   }
 
-  /** Angle between this and v in degrees, 0..180: cos(phi) = a.b / (|a| |b|) (2.2). */
+  /**
+   * Angle between this and v in degrees, 0..180: phi = arccos(a.b / (|a| |b|)) (2.9). Computed as
+   * atan2(|a x b|, a.b), the same angle, because arccos loses precision near 0 and 180 degrees.
+   */
   angle(v: Vec3): number {
-    const denominator = this.length() * v.length();
-    if (denominator === 0) throw new RangeError('Vec3.angle: the angle with a zero vector is undefined');
-    // Rounding can push the quotient just outside [-1, 1].
-    const cos = Math.min(1, Math.max(-1, this.dot(v) / denominator));
-    return toDegrees(Math.acos(cos));
+    if (this.length() === 0 || v.length() === 0) {
+      throw new RangeError('Vec3.angle: the angle with a zero vector is undefined');
+    }
+    return toDegrees(Math.atan2(this.cross(v).length(), this.dot(v)));
   }
 
   /** Orthogonal projection onto the direction b: ((this.b) / (b.b)) b (2.2.3, 2.11). */
