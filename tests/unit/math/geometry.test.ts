@@ -1,0 +1,122 @@
+// geometry.ts: properties and degenerate cases (worked examples are in examples/).
+import fc from 'fast-check';
+import { describe, expect, it } from 'vitest';
+import {
+  Mat3,
+  Mat4,
+  Vec3,
+  azimuthElevation,
+  crossProductMatrix,
+  eulerYZY,
+  midpoint,
+  orthogonalDecomposition,
+  pointOnLine,
+  projectionMatrix,
+  rotationAboutPoint,
+  tracePoint,
+  triangleNormal,
+} from '../../../src/math';
+import { angleDeg, nonZeroVec3, vec3 } from './arbitraries';
+
+describe('geometry helpers', () => {
+  it('midpoint and pointOnLine: t = 0 gives A, t = 1 gives B, t = 0.5 the midpoint', () => {
+    fc.assert(
+      fc.property(vec3, vec3, (a, b) => {
+        expect(pointOnLine(a, b, 0)).toBeCloseToVec(a);
+        expect(pointOnLine(a, b, 1)).toBeCloseToVec(b, 1e-12);
+        expect(midpoint(a, b)).toBeCloseToVec(pointOnLine(a, b, 0.5), 1e-12);
+      }),
+    );
+  });
+
+  it('tracePoint lies in the requested plane and on the line, for all three planes', () => {
+    const a = new Vec3(2, 5, 10);
+    const d = new Vec3(4, -4, -6);
+    expect(tracePoint(a, d, 'x2x3').point).toBeCloseToVec([0, 7, 13]);
+    expect(tracePoint(a, d, 'x1x3').point).toBeCloseToVec([7, 0, 2.5]);
+    expect(tracePoint(a, d, 'x1x2').point.z).toBe(0);
+  });
+
+  it('orthogonalDecomposition: parallel + perpendicular = a, perpendicular is orthogonal to b (2.11)', () => {
+    fc.assert(
+      fc.property(vec3, nonZeroVec3, (a, b) => {
+        const { parallel, perpendicular } = orthogonalDecomposition(a, b);
+        expect(parallel.add(perpendicular)).toBeCloseToVec(a, 1e-12);
+        expect(Math.abs(perpendicular.dot(b)) / Math.max(1, a.length() * b.length())).toBeLessThan(1e-12);
+        expect(parallel.cross(b).length() / Math.max(1, parallel.length() * b.length())).toBeLessThan(1e-12);
+      }),
+    );
+  });
+
+  it('crossProductMatrix: A x = a x x for all x (4.6), A antisymmetric', () => {
+    fc.assert(
+      fc.property(vec3, vec3, (a, x) => {
+        expect(crossProductMatrix(a).transform(x)).toBeCloseToVec(a.cross(x), 1e-12);
+        expect(crossProductMatrix(a).transpose()).toBeCloseToMat(crossProductMatrix(a.negate()));
+      }),
+    );
+  });
+
+  it('projectionMatrix: B x = projection of x onto b, B^2 = B = B^T, for any length of b', () => {
+    fc.assert(
+      fc.property(nonZeroVec3, vec3, (b, x) => {
+        const m = projectionMatrix(b);
+        expect(m.transform(x)).toBeCloseToVec(x.projectOnto(b), 1e-9);
+        expect(m.postMultiply(m)).toBeCloseToMat(m, 1e-12);
+        expect(m.transpose()).toBeCloseToMat(m);
+        expect(m.trace()).toBeCloseTo(1, 12);
+      }),
+    );
+  });
+
+  it('eulerYZY is a rotation (R^T R = I, det 1) and reduces to R2(alpha + gamma) when beta = 0', () => {
+    fc.assert(
+      fc.property(angleDeg, angleDeg, angleDeg, (a, b, g) => {
+        const r = eulerYZY(a, b, g);
+        expect(r.transpose().postMultiply(r)).toBeCloseToMat(Mat3.identity(), 1e-12);
+        expect(r.determinant()).toBeCloseTo(1, 12);
+        expect(eulerYZY(a, 0, g)).toBeCloseToMat(Mat3.rotateY(a + g), 1e-12);
+      }),
+    );
+  });
+
+  it('rotationAboutPoint keeps every point of the axis fixed and equals T R T^-1', () => {
+    fc.assert(
+      fc.property(angleDeg, nonZeroVec3, vec3, fc.double({ min: -5, max: 5, noNaN: true }), (angle, axis, p, s) => {
+        const m = rotationAboutPoint(angle, axis, p);
+        expect(m.transform(p.add(axis.scale(s)))).toBeCloseToVec(p.add(axis.scale(s)), 1e-9);
+        const t = Mat4.translate(p);
+        expect(m).toBeCloseToMat(t.postMultiply(Mat4.rotate(angle, axis)).postMultiply(t.inverse()), 1e-12);
+      }),
+    );
+  });
+
+  it('azimuthElevation: straight ahead, to the right, straight up; inverse of the lookAt2 direction', () => {
+    expect(azimuthElevation(new Vec3(0, 0, 5))).toEqual({ azimuth: 0, elevation: 0 });
+    expect(azimuthElevation(new Vec3(3, 0, 0)).azimuth).toBeCloseTo(90, 12);
+    expect(azimuthElevation(new Vec3(0, 0, -1)).azimuth).toBeCloseTo(180, 12);
+    expect(azimuthElevation(new Vec3(0, 2, 0))).toEqual({ azimuth: 0, elevation: 90 });
+    const az = fc.double({ min: -179, max: 179, noNaN: true });
+    const el = fc.double({ min: -89, max: 89, noNaN: true });
+    fc.assert(
+      fc.property(az, el, (phi, theta) => {
+        // The camera of lookAt2 sits at M * origin with M = V^-1 (5.4.1).
+        const eye = Mat4.lookAt2(3, phi, theta).inverse().transform(Vec3.ZERO);
+        const back = azimuthElevation(eye);
+        expect(back.azimuth).toBeCloseTo(phi, 8);
+        expect(back.elevation).toBeCloseTo(theta, 8);
+      }),
+    );
+  });
+
+  describe('degenerate input', () => {
+    it('line parallel to the plane, zero b, collinear triangle, zero direction', () => {
+      expect(() => tracePoint(new Vec3(1, 1, 1), new Vec3(1, 2, 0), 'x1x2')).toThrow(/parallel to the x1x2 plane/);
+      expect(() => orthogonalDecomposition(Vec3.E1, Vec3.ZERO)).toThrow(/zero vector/);
+      expect(() => triangleNormal(Vec3.ZERO, Vec3.E1, Vec3.E1.scale(2))).toThrow(/one line/);
+      expect(() => projectionMatrix(Vec3.ZERO)).toThrow(/zero vector/);
+      expect(() => azimuthElevation(Vec3.ZERO)).toThrow(/zero vector/);
+      expect(() => rotationAboutPoint(30, Vec3.ZERO, Vec3.E1)).toThrow(/zero vector/);
+    });
+  });
+});
