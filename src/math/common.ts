@@ -37,11 +37,15 @@ export function formatNumber(v: number): string {
  * depend on the scale of the matrix.
  */
 export function isSingular(m: ArrayLike<number>, n: number, det: number): boolean {
-  let bound = 1;
+  // Compared squared, so no square roots: det^2 <= (1e-12)^2 * prod |column|^2.
+  let boundSquared = 1;
   for (let col = 0; col < n; col++) {
     let sum = 0;
-    for (let row = 0; row < n; row++) sum += m[col * n + row]! ** 2;
-    bound *= Math.sqrt(sum);
+    for (let row = 0; row < n; row++) {
+      const v = m[col * n + row]!;
+      sum += v * v;
+    }
+    boundSquared *= sum;
   }
-  return bound === 0 || Math.abs(det) <= 1e-12 * bound;
+  return boundSquared === 0 || det * det <= 1e-24 * boundSquared;
 }

@@ -40,6 +40,16 @@ export class Mat4 {
     return new Mat4(m);
   }
 
+  /** Internal: 16 entries row by row, computed from checked input, so neither counted nor checked again. */
+  private static rows(
+    a00: number, a01: number, a02: number, a03: number,
+    a10: number, a11: number, a12: number, a13: number,
+    a20: number, a21: number, a22: number, a23: number,
+    a30: number, a31: number, a32: number, a33: number,
+  ): Mat4 {
+    return new Mat4([a00, a10, a20, a30, a01, a11, a21, a31, a02, a12, a22, a32, a03, a13, a23, a33]);
+  }
+
   /** Builds a matrix from 16 numbers in column-major order (the layout of toArray() and gl-matrix). */
   static fromColumnMajor(values: ArrayLike<number>): Mat4 {
     if (values.length !== 16) throw new RangeError(`Mat4.fromColumnMajor: need 16 numbers, got ${values.length}`);
@@ -52,7 +62,7 @@ export class Mat4 {
   static affine(linear: Mat3, translation: Vec3 = Vec3.ZERO): Mat4 {
     const a = (r: number, c: number) => linear.get(r, c);
     const v = translation;
-    return Mat4.fromRows(
+    return Mat4.rows(
       a(0, 0), a(0, 1), a(0, 2), v.x,
       a(1, 0), a(1, 1), a(1, 2), v.y,
       a(2, 0), a(2, 1), a(2, 2), v.z,
@@ -66,7 +76,7 @@ export class Mat4 {
   static translate(t: Vec3): Mat4;
   static translate(txOrT: number | Vec3, ty = 0, tz = 0): Mat4 {
     const t = typeof txOrT === 'number' ? new Vec3(txOrT, ty, tz) : txOrT;
-    return Mat4.fromRows(
+    return Mat4.rows(
       1, 0, 0, t.x,
       0, 1, 0, t.y,
       0, 0, 1, t.z,
@@ -79,14 +89,13 @@ export class Mat4 {
   /** Rotation by angleDeg about `axis` through the origin, Rodrigues (4.11). The axis need not be unit length. */
   static rotate(angleDeg: number, axis: Vec3): Mat4;
   static rotate(angleDeg: number, xOrAxis: number | Vec3, y = 0, z = 0): Mat4 {
-    const x = typeof xOrAxis === 'number' ? xOrAxis : xOrAxis.x;
-    if (typeof xOrAxis !== 'number') {
-      y = xOrAxis.y;
-      z = xOrAxis.z;
-    }
-    requireFinite('Mat4.rotate', angleDeg, x, y, z);
-    const len = Math.hypot(x, y, z);
+    const axis = typeof xOrAxis === 'number' ? new Vec3(xOrAxis, y, z) : xOrAxis;
+    if (!Number.isFinite(angleDeg)) throw new RangeError(`Mat4.rotate: the angle must be finite, got ${angleDeg}`);
+    const len = axis.length();
     if (len === 0) throw new RangeError('Mat4.rotate: the rotation axis is the zero vector');
+    const x = axis.x;
+    y = axis.y;
+    z = axis.z;
     const a1 = x / len;
     const a2 = y / len;
     const a3 = z / len;
@@ -95,7 +104,7 @@ export class Mat4 {
     const s = Math.sin(phi);
     const t = 1 - c;
     // (4.11) extended to 4x4 (4.8, item 4): R = (1-c) a a^T + c I + s A.
-    return Mat4.fromRows(
+    return Mat4.rows(
       a1 * a1 * t + c,      a1 * a2 * t - a3 * s, a1 * a3 * t + a2 * s, 0,
       a2 * a1 * t + a3 * s, a2 * a2 * t + c,      a2 * a3 * t - a1 * s, 0,
       a3 * a1 * t - a2 * s, a3 * a2 * t + a1 * s, a3 * a3 * t + c,      0,
@@ -107,7 +116,7 @@ export class Mat4 {
   static rotateX(angleDeg: number): Mat4 {
     const c = Math.cos(toRadians(angleDeg));
     const s = Math.sin(toRadians(angleDeg));
-    return Mat4.fromRows(
+    return Mat4.rows(
       1, 0, 0,  0,
       0, c, -s, 0,
       0, s, c,  0,
@@ -119,7 +128,7 @@ export class Mat4 {
   static rotateY(angleDeg: number): Mat4 {
     const c = Math.cos(toRadians(angleDeg));
     const s = Math.sin(toRadians(angleDeg));
-    return Mat4.fromRows(
+    return Mat4.rows(
       c,  0, s, 0,
       0,  1, 0, 0,
       -s, 0, c, 0,
@@ -131,7 +140,7 @@ export class Mat4 {
   static rotateZ(angleDeg: number): Mat4 {
     const c = Math.cos(toRadians(angleDeg));
     const s = Math.sin(toRadians(angleDeg));
-    return Mat4.fromRows(
+    return Mat4.rows(
       c, -s, 0, 0,
       s, c,  0, 0,
       0, 0,  1, 0,
@@ -141,7 +150,7 @@ export class Mat4 {
 
   /** Scaling S(q1, q2, q3) along the axes (4.8, item 2). */
   static scale(sx: number, sy: number, sz: number): Mat4 {
-    return Mat4.fromRows(
+    return Mat4.rows(
       sx, 0,  0,  0,
       0,  sy, 0,  0,
       0,  0,  sz, 0,
@@ -166,7 +175,7 @@ export class Mat4 {
     const e1 = side.normalize(); //        e1' = AB x up
     const e2 = e3.cross(e1); //            e2' = e3' x e1'
     // V = M^-1 = R^T * T(-A): the rows of R^T are the new basis vectors.
-    return Mat4.fromRows(
+    return Mat4.rows(
       e1.x, e1.y, e1.z, -e1.dot(eye),
       e2.x, e2.y, e2.z, -e2.dot(eye),
       e3.x, e3.y, e3.z, -e3.dot(eye),
@@ -192,7 +201,7 @@ export class Mat4 {
     if (l === r) throw new RangeError('Mat4.ortho: left and right must differ');
     if (b === t) throw new RangeError('Mat4.ortho: bottom and top must differ');
     if (n === f) throw new RangeError('Mat4.ortho: near and far must differ');
-    return Mat4.fromRows(
+    return Mat4.rows(
       2 / (r - l), 0,           0,            -(r + l) / (r - l),
       0,           2 / (t - b), 0,            -(t + b) / (t - b),
       0,           0,           -2 / (f - n), -(f + n) / (f - n),
@@ -208,7 +217,7 @@ export class Mat4 {
     if (n === f) throw new RangeError('Mat4.perspective: near and far must differ');
     if (l === r) throw new RangeError('Mat4.perspective: left and right must differ');
     if (b === t) throw new RangeError('Mat4.perspective: bottom and top must differ');
-    return Mat4.fromRows(
+    return Mat4.rows(
       (2 * n) / (r - l), 0,                 (r + l) / (r - l),  0,
       0,                 (2 * n) / (t - b), (t + b) / (t - b),  0,
       0,                 0,                 -(f + n) / (f - n), (-2 * f * n) / (f - n),
@@ -247,12 +256,13 @@ export class Mat4 {
   transform(v: Vec3): Vec3;
   transform(v: Vec3 | Vec4): Vec3 | Vec4 {
     const m = this.m;
-    const w = v instanceof Vec4 ? v.w : 1;
+    const isVec4 = v instanceof Vec4;
+    const w = isVec4 ? v.w : 1;
     const x = m[0]! * v.x + m[4]! * v.y + m[8]! * v.z + m[12]! * w;
     const y = m[1]! * v.x + m[5]! * v.y + m[9]! * v.z + m[13]! * w;
     const z = m[2]! * v.x + m[6]! * v.y + m[10]! * v.z + m[14]! * w;
     const w2 = m[3]! * v.x + m[7]! * v.y + m[11]! * v.z + m[15]! * w;
-    if (v instanceof Vec4) return new Vec4(x, y, z, w2);
+    if (isVec4) return new Vec4(x, y, z, w2);
     if (w2 === 0) throw new RangeError('Mat4.transform: the point maps to w = 0 (a point at infinity)');
     return w2 === 1 ? new Vec3(x, y, z) : new Vec3(x / w2, y / w2, z / w2);
   }
@@ -307,11 +317,12 @@ export class Mat4 {
 
   /** The inverse M^-1 (3.4); a singular matrix throws. */
   inverse(): Mat4 {
-    const out = zeros16();
-    // gl-matrix returns null only for an exact zero determinant; isSingular also catches rounding.
-    if (mat4.invert(out, this.m) === null || isSingular(this.m, 4, this.determinant())) {
+    // gl-matrix refuses only an exact zero determinant; isSingular also catches rounding residue.
+    if (isSingular(this.m, 4, mat4.determinant(this.m))) {
       throw new RangeError('Mat4.inverse: the matrix is singular (determinant 0) and has no inverse');
     }
+    const out = zeros16();
+    mat4.invert(out, this.m);
     return new Mat4(out);
   }
 

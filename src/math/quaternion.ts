@@ -18,7 +18,9 @@ export class Quaternion {
     readonly q2: number,
     readonly q3: number,
   ) {
-    requireFinite('Quaternion', q0, q1, q2, q3);
+    if (!(Number.isFinite(q0) && Number.isFinite(q1) && Number.isFinite(q2) && Number.isFinite(q3))) {
+      throw new RangeError(`Quaternion: components must be finite numbers, got (${q0}, ${q1}, ${q2}, ${q3})`);
+    }
   }
 
   /** The real quaternion 1 = (1, 0, 0, 0): the quaternion of the identity rotation (7.4, example 2). */
@@ -59,7 +61,10 @@ export class Quaternion {
       if (cos < 0) return a;
       return a.scale(1 - t).add(b.scale(t)).normalize();
     }
-    return a.scale(Math.sin((1 - t) * phi) / sin).add(b.scale(Math.sin(t * phi) / sin));
+    const ka = Math.sin((1 - t) * phi) / sin;
+    const kb = Math.sin(t * phi) / sin;
+    // ka a + kb b, built in one step rather than with scale() and add().
+    return new Quaternion(ka * a.q0 + kb * b.q0, ka * a.q1 + kb * b.q1, ka * a.q2 + kb * b.q2, ka * a.q3 + kb * b.q3);
   }
 
   /** The vector part (q1, q2, q3). */
@@ -100,7 +105,7 @@ export class Quaternion {
 
   /** The norm |q| in R^4. */
   norm(): number {
-    return Math.hypot(this.q0, this.q1, this.q2, this.q3);
+    return Math.sqrt(this.dot(this));
   }
 
   /** The inverse conj(q) / |q|^2 (7.8); the zero quaternion throws. */

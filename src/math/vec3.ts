@@ -31,7 +31,8 @@ export class Vec3 {
 
   /** Euclidean norm |v| = sqrt(v.v) (2.2). */
   length(): number {
-    return Math.hypot(this.x, this.y, this.z);
+    // Math.sqrt of the sum, not Math.hypot: the same value here and several times faster in V8.
+    return Math.sqrt(this.x * this.x + this.y * this.y + this.z * this.z);
   }
 
   /** this + v */
@@ -73,7 +74,7 @@ export class Vec3 {
 
   /** Distance |v - this| between the points this and v (2.1, example 2). */
   distance(v: Vec3): number {
-    return Math.hypot(v.x - this.x, v.y - this.y, v.z - this.z);
+    return v.subtract(this).length();
   }
 
   /**

@@ -34,7 +34,7 @@ export class Vec4 {
 
   /** Euclidean norm in R^4. */
   length(): number {
-    return Math.hypot(this.x, this.y, this.z, this.w);
+    return Math.sqrt(this.dot(this));
   }
 
   /** this + v */
@@ -71,7 +71,7 @@ export class Vec4 {
 
   /** Distance |v - this| in R^4. */
   distance(v: Vec4): number {
-    return Math.hypot(v.x - this.x, v.y - this.y, v.z - this.z, v.w - this.w);
+    return v.subtract(this).length();
   }
 
   /** The first three components, without division by w. */
