@@ -1,6 +1,15 @@
-// Placeholder until the GL runtime issue lands.
-export type Dispose = () => void;
-export interface DemoModule {
-  mount(figure: HTMLElement): Dispose;
-}
-export function mountFigures(_root: ParentNode, _loaders: Record<string, () => Promise<DemoModule>>): void {}
+// The GL runtime: everything a demo module imports. Contract and example: README.md.
+import { installDebugHook } from './debug';
+
+export { Demo, type DemoModule, type DemoOptions, type Dispose, NO_WEBGL_MESSAGE } from './demo';
+export { mountFigures } from './mount';
+export type { Frame, GLEventListener } from './host';
+export { resetState } from './host';
+export { ATTRIB, MyShaders, ShaderError, initShaders } from './shaders';
+export { VertexArray } from './vertex-array';
+export { Transform } from './transform';
+export { Choice, MatrixReadout, Slider, TextReadout, Toggle, type MatrixLike } from './controls';
+export { formatNumber, parseNumber } from './format';
+export { testMode } from './testmode';
+
+installDebugHook();

@@ -1,0 +1,343 @@
+// The controls of a demo: labelled slider with number field, toggle, select, radio group,
+// button, matrix readout and text readout. Each control owns its value; setting `value`
+// updates the DOM and asks the demo to redraw. Demo (demo.ts) creates them; authors use
+// `demo.slider(...)` etc., not these classes directly.
+import { decimalsOf, formatNumber, parseNumber } from './format';
+
+let nextId = 0;
+/** A page-unique id for label/for pairs. */
+export function uid(prefix: string): string {
+  return `${prefix}-${++nextId}`;
+}
+
+function el<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
+  const e = document.createElement(tag);
+  if (className) e.className = className;
+  if (text !== undefined) e.textContent = text;
+  return e;
+}
+
+/** A control whose value can be reset to its initial one. */
+export interface Resettable {
+  reset(): void;
+}
+
+export interface SliderOptions {
+  label: string;
+  min: number;
+  max: number;
+  /** Step of the slider and of the keys; default 1. */
+  step?: number;
+  value: number;
+  /** Shown after the number, e.g. '°'. */
+  unit?: string;
+  /** Decimals shown in the number field; default: those of step. */
+  decimals?: number;
+  /** Keys (KeyboardEvent.key) that decrease / increase the value by one step while the demo has focus. */
+  keys?: [string, string];
+  onChange?(value: number): void;
+}
+
+/** Slider with a number field beside it. Typed values are clamped to [min, max]; text that is no number is rejected. */
+export class Slider implements Resettable {
+  readonly element: HTMLElement;
+  readonly min: number;
+  readonly max: number;
+  readonly step: number;
+  private current: number;
+  private readonly initial: number;
+  private readonly decimals: number;
+  private readonly range: HTMLInputElement;
+  private readonly number: HTMLInputElement;
+
+  constructor(private readonly options: SliderOptions, private readonly changed: () => void) {
+    const { label, min, max, step = 1, value, unit } = options;
+    if (!(min < max) || !(step > 0)) throw new RangeError(`Slider '${label}': need min < max and step > 0`);
+    this.min = min;
+    this.max = max;
+    this.step = step;
+    this.decimals = options.decimals ?? decimalsOf(step);
+    this.current = this.initial = this.clamp(value);
+    const id = uid('slider');
+    this.element = el('div', 'demo-control demo-slider');
+    const lab = el('label', 'demo-label', label);
+    lab.htmlFor = id;
+    this.range = el('input');
+    Object.assign(this.range, { type: 'range', id, min: String(min), max: String(max), step: String(step) });
+    this.number = el('input', 'demo-number');
+    Object.assign(this.number, { type: 'text', inputMode: 'decimal', autocomplete: 'off', spellcheck: false });
+    this.number.setAttribute('aria-label', `${label} (Zahl)`);
+    this.number.size = Math.max(formatNumber(min, this.decimals).length, formatNumber(max, this.decimals).length) + 1;
+    this.element.append(lab, this.range, this.number);
+    if (unit) this.element.append(el('span', 'demo-unit', unit));
+    this.show();
+
+    this.range.addEventListener('input', () => this.set(Number(this.range.value)));
+    this.number.addEventListener('change', () => this.commitTyped());
+    this.number.addEventListener('keydown', (e) => {
+      if (e.key === 'Enter') this.commitTyped();
+      if (e.key === 'Escape') this.show();
+    });
+    this.number.addEventListener('input', () => this.number.removeAttribute('aria-invalid'));
+  }
+
+  get value(): number {
+    return this.current;
+  }
+
+  set value(v: number) {
+    this.set(v);
+  }
+
+  /** One step up (+1) or down (-1), rounded to the step's decimals so 0.05 steps stay exact. */
+  nudge(direction: 1 | -1): void {
+    const d = decimalsOf(this.step);
+    this.set(Number((this.current + direction * this.step).toFixed(d)));
+  }
+
+  reset(): void {
+    this.set(this.initial);
+  }
+
+  private set(v: number): void {
+    if (!Number.isFinite(v)) return;
+    const next = this.clamp(v);
+    const changed = next !== this.current;
+    this.current = next;
+    this.show();
+    if (changed) {
+      this.options.onChange?.(next);
+      this.changed();
+    }
+  }
+
+  private commitTyped(): void {
+    const typed = parseNumber(this.number.value);
+    if (typed === null) {
+      // Not a number: keep the old value and show it again.
+      this.number.setAttribute('aria-invalid', 'true');
+      this.number.title = 'Keine Zahl – der bisherige Wert bleibt.';
+      this.show(false);
+      return;
+    }
+    this.number.removeAttribute('aria-invalid');
+    this.number.title = '';
+    this.set(typed);
+    this.show();
+  }
+
+  private show(clearInvalid = true): void {
+    this.range.value = String(this.current);
+    this.number.value = formatNumber(this.current, this.decimals);
+    if (clearInvalid && this.number.getAttribute('aria-invalid') === 'true' && document.activeElement !== this.number) {
+      this.number.removeAttribute('aria-invalid');
+    }
+  }
+
+  private clamp(v: number): number {
+    return Math.min(this.max, Math.max(this.min, v));
+  }
+}
+
+export interface ToggleOptions {
+  label: string;
+  value: boolean;
+  onChange?(value: boolean): void;
+}
+
+/** A checkbox. */
+export class Toggle implements Resettable {
+  readonly element: HTMLElement;
+  private readonly input: HTMLInputElement;
+  private readonly initial: boolean;
+
+  constructor(private readonly options: ToggleOptions, private readonly changed: () => void) {
+    this.initial = options.value;
+    this.element = el('label', 'demo-control demo-toggle');
+    this.input = el('input');
+    this.input.type = 'checkbox';
+    this.input.checked = options.value;
+    this.element.append(this.input, document.createTextNode(` ${options.label}`));
+    this.input.addEventListener('change', () => this.notify());
+  }
+
+  get value(): boolean {
+    return this.input.checked;
+  }
+
+  set value(v: boolean) {
+    if (v === this.input.checked) return;
+    this.input.checked = v;
+    this.notify();
+  }
+
+  reset(): void {
+    this.value = this.initial;
+  }
+
+  private notify(): void {
+    this.options.onChange?.(this.input.checked);
+    this.changed();
+  }
+}
+
+export interface ChoiceOptions<T extends string> {
+  label: string;
+  /** Value -> German label, in display order. */
+  options: Record<T, string>;
+  value: NoInfer<T>;
+  onChange?(value: T): void;
+}
+
+/** One of several values, as a <select> (style 'select') or a radio group (style 'radio'). */
+export class Choice<T extends string> implements Resettable {
+  readonly element: HTMLElement;
+  private current: T;
+  private readonly initial: T;
+  private readonly inputs: (HTMLInputElement | HTMLOptionElement)[] = [];
+  private readonly select: HTMLSelectElement | null = null;
+
+  constructor(private readonly options: ChoiceOptions<T>, style: 'select' | 'radio', private readonly changed: () => void) {
+    const values = Object.keys(options.options) as T[];
+    if (!values.includes(options.value)) throw new RangeError(`Choice '${options.label}': value '${options.value}' is not an option`);
+    this.current = this.initial = options.value;
+    if (style === 'select') {
+      const id = uid('select');
+      this.element = el('div', 'demo-control demo-select');
+      const lab = el('label', 'demo-label', options.label);
+      lab.htmlFor = id;
+      const select = (this.select = el('select'));
+      select.id = id;
+      for (const v of values) {
+        const o = el('option', undefined, options.options[v]);
+        o.value = v;
+        select.append(o);
+      }
+      select.value = this.current;
+      select.addEventListener('change', () => this.set(select.value as T));
+      this.element.append(lab, select);
+    } else {
+      const name = uid('radio');
+      const fieldset = el('fieldset', 'demo-control demo-radio');
+      fieldset.append(el('legend', 'demo-label', options.label));
+      for (const v of values) {
+        const lab = el('label');
+        const input = el('input');
+        Object.assign(input, { type: 'radio', name, value: v, checked: v === this.current });
+        input.addEventListener('change', () => input.checked && this.set(v));
+        lab.append(input, document.createTextNode(` ${options.options[v]}`));
+        fieldset.append(lab);
+        this.inputs.push(input);
+      }
+      this.element = fieldset;
+    }
+  }
+
+  get value(): T {
+    return this.current;
+  }
+
+  set value(v: T) {
+    this.set(v);
+  }
+
+  reset(): void {
+    this.set(this.initial);
+  }
+
+  private set(v: T): void {
+    if (!(v in this.options.options)) throw new RangeError(`Choice '${this.options.label}': '${v}' is not an option`);
+    if (this.select) this.select.value = v;
+    for (const i of this.inputs) (i as HTMLInputElement).checked = i.value === v;
+    if (v === this.current) return;
+    this.current = v;
+    this.options.onChange?.(v);
+    this.changed();
+  }
+}
+
+/** Anything with 0-based `get(row, col)`: Mat3, Mat4. */
+export interface MatrixLike {
+  get(row: number, col: number): number;
+}
+
+export interface MatrixOptions {
+  /** Name shown beside the matrix, e.g. 'M' or 'V'. */
+  label: string;
+  /** Read after every frame. */
+  value(): MatrixLike;
+  /** 4 (default) or 3. */
+  size?: 3 | 4;
+  /** Decimals; default 2. */
+  decimals?: number;
+}
+
+/** A live matrix shown as a table; cells are written only when their text changes. */
+export class MatrixReadout {
+  readonly element: HTMLElement;
+  private readonly cells: HTMLTableCellElement[] = [];
+  private readonly size: number;
+
+  constructor(private readonly options: MatrixOptions) {
+    this.size = options.size ?? 4;
+    this.element = el('div', 'demo-readout demo-matrix');
+    const name = el('span', 'demo-matrix-name', options.label);
+    const table = el('table');
+    table.setAttribute('aria-label', `Matrix ${options.label}`);
+    const body = el('tbody');
+    for (let r = 0; r < this.size; r++) {
+      const row = el('tr');
+      for (let c = 0; c < this.size; c++) {
+        const cell = el('td');
+        row.append(cell);
+        this.cells.push(cell);
+      }
+      body.append(row);
+    }
+    table.append(body);
+    this.element.append(name, el('span', 'demo-matrix-eq', '='), table);
+    this.element.dataset.matrix = options.label;
+  }
+
+  update(): void {
+    const m = this.options.value();
+    const d = this.options.decimals ?? 2;
+    for (let r = 0; r < this.size; r++) {
+      for (let c = 0; c < this.size; c++) {
+        const cell = this.cells[r * this.size + c]!;
+        const text = formatNumber(m.get(r, c), d);
+        if (cell.textContent !== text) cell.textContent = text;
+      }
+    }
+  }
+}
+
+export interface ReadoutOptions {
+  label: string;
+  /** Read after every frame. */
+  value(): string;
+}
+
+/** A live line of text: "label: value". */
+export class TextReadout {
+  readonly element: HTMLElement;
+  private readonly out: HTMLOutputElement;
+
+  constructor(private readonly options: ReadoutOptions) {
+    this.element = el('div', 'demo-readout demo-text');
+    this.out = el('output');
+    this.element.append(el('span', 'demo-label', `${options.label}: `), this.out);
+  }
+
+  update(): void {
+    const text = this.options.value();
+    if (this.out.value !== text) this.out.value = text;
+  }
+}
+
+const KEY_SYMBOLS: Record<string, string> = { ArrowLeft: '←', ArrowRight: '→', ArrowUp: '↑', ArrowDown: '↓', ' ': 'Leertaste' };
+
+/** How a key is shown in the key hint. */
+export function keySymbol(key: string): string {
+  return KEY_SYMBOLS[key] ?? key;
+}

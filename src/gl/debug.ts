@@ -1,0 +1,80 @@
+// The test hook `window.__gl`, installed in test mode only (`?test`). See README.md.
+import { host } from './host';
+import { testMode } from './testmode';
+
+export interface GlDebug {
+  /** Draw calls (drawArrays, drawElements, ...) since the page loaded. */
+  readonly drawCalls: number;
+  /** Demo frames handed to canvases since the page loaded. */
+  readonly frames: number;
+  /** WebGL contexts this page created (1 when any demo drew). */
+  readonly contexts: number;
+  /** True while the shared context is lost. */
+  readonly lost: boolean;
+  /** Live GL objects by kind. */
+  resources(): Record<string, number>;
+  /** Advance every playing animation by n frames of 1/60 s; resolves after they drew. */
+  step(n: number): Promise<void>;
+  /** Resolves after the next render pass. */
+  nextPass(): Promise<void>;
+  /** Loses the shared context (WEBGL_lose_context); resolves once the host saw the loss. */
+  loseContext(): Promise<void>;
+  /** Restores it; resolves after the first pass that redrew the demos. */
+  restoreContext(): Promise<void>;
+  /** Timing: first frame after becoming visible, per demo, and CPU ms per frame. */
+  stats(): { demos: { demo: string; frames: number; firstFrameMs: number | null }[]; frameMs: number[] };
+}
+
+declare global {
+  interface Window {
+    __gl?: GlDebug;
+  }
+}
+
+function until(condition: () => boolean, what: string): Promise<void> {
+  return new Promise((resolve, reject) => {
+    const t0 = performance.now();
+    const poll = () => {
+      if (condition()) resolve();
+      else if (performance.now() - t0 > 5000) reject(new Error(`timeout waiting for ${what}`));
+      else setTimeout(poll, 5);
+    };
+    poll();
+  });
+}
+
+export function installDebugHook(): void {
+  if (!testMode || window.__gl) return;
+  let loseExt: WEBGL_lose_context | null = null;
+  const ext = () => (loseExt ??= host.context()?.getExtension('WEBGL_lose_context') ?? null);
+  window.__gl = {
+    get drawCalls() { return host.drawCalls; },
+    get frames() { return host.framesDrawn; },
+    get contexts() { return host.contextsCreated; },
+    get lost() { return host.lost; },
+    resources: () => ({ ...host.counts }),
+    step: (n) => host.step(n),
+    nextPass: () => host.nextPass(),
+    async loseContext() {
+      const e = ext();
+      if (!e) throw new Error('WEBGL_lose_context not available');
+      e.loseContext();
+      await until(() => host.lost, 'webglcontextlost');
+    },
+    async restoreContext() {
+      const e = ext();
+      if (!e) throw new Error('WEBGL_lose_context not available');
+      e.restoreContext();
+      await until(() => !host.lost, 'webglcontextrestored');
+      await host.nextPass();
+    },
+    stats: () => ({
+      demos: [...host.clients].map((c) => ({
+        demo: c.canvas.closest<HTMLElement>('figure')?.dataset.demo ?? '',
+        frames: c.frames,
+        firstFrameMs: c.firstFrameMs,
+      })),
+      frameMs: [...host.frameMs],
+    }),
+  };
+}

@@ -1,0 +1,371 @@
+// A demo in its figure: canvas, controls, readouts, messages, and its registration with the
+// page's shared GL host. See README.md for the contract and a complete example.
+import './controls.css';
+import {
+  Choice, type ChoiceOptions, keySymbol, MatrixReadout, type MatrixOptions, type Resettable, Slider,
+  type SliderOptions, TextReadout, type ReadoutOptions, Toggle, type ToggleOptions, uid,
+} from './controls';
+import { type Client, type GLEventListener, host } from './host';
+import { ShaderError } from './shaders';
+import { prefersReducedMotion, testMode } from './testmode';
+
+/** Removes a demo from its figure and deletes its GL resources. */
+export type Dispose = () => void;
+
+/** What a demo module exports (src/chapters/<chapter>/<name>.demo.ts). */
+export interface DemoModule {
+  mount(figure: HTMLElement): Dispose;
+}
+
+export interface DemoOptions {
+  /** Width / height of the canvas; default 4 / 3. The canvas is as wide as the figure. */
+  aspect?: number;
+  /** The demo is an animation: it gets a play/pause button and `frame.dt` advances while playing. */
+  animated?: boolean;
+  /** Start playing on load (default true). Never in test mode or with prefers-reduced-motion. */
+  autoplay?: boolean;
+  /** Accessible name of the canvas; default: the text of the figure's <figcaption>. */
+  label?: string;
+}
+
+export interface ButtonOptions {
+  label: string;
+  onClick(): void;
+}
+
+export interface DragOrbitOptions {
+  /** Slider whose value the horizontal drag changes (degrees). */
+  azimuth: Slider;
+  /** Slider whose value the vertical drag changes (degrees). */
+  elevation: Slider;
+  /** Degrees per CSS pixel dragged; default 0.5. */
+  degreesPerPixel?: number;
+}
+
+/** German message shown in every figure when the browser has no WebGL2. */
+export const NO_WEBGL_MESSAGE =
+  'WebGL2 ist in diesem Browser nicht verfügbar oder abgeschaltet, darum bleibt diese Abbildung leer. '
+  + 'Der Text der Seite ist vollständig lesbar; in einem aktuellen Browser mit WebGL2 wird die Abbildung interaktiv.';
+
+/**
+ * The demo helper. Create it in `mount`, add controls and readouts, then `start` it with the
+ * GLEventListener (init / reshape / display) and return what `start` returns.
+ */
+export class Demo implements Client {
+  readonly canvas: HTMLCanvasElement;
+  readonly bitmap: ImageBitmapRenderingContext;
+  readonly owned = new Set<object>();
+  listener: GLEventListener = { init() {}, display() {} };
+  width = 0;
+  height = 0;
+  visible = false;
+  seen = false;
+  dirty = true;
+  failed = false;
+  initialized = false;
+  needsReshape = true;
+  time = 0;
+  lastTick: number | null = null;
+  pendingSteps = 0;
+  frames = 0;
+  visibleSince: number | null = null;
+  firstFrameMs: number | null = null;
+
+  private readonly figure: HTMLElement;
+  private readonly body: HTMLElement;
+  private readonly stage: HTMLElement;
+  private readonly message: HTMLElement;
+  private readonly controls: HTMLElement;
+  private readonly readouts: HTMLElement;
+  private readonly status: HTMLElement;
+  private readonly hint: HTMLElement;
+  private readonly resettable: Resettable[] = [];
+  private readonly resetHooks: (() => void)[] = [];
+  private readonly keyBindings = new Map<string, () => void>();
+  private readonly keyHints: string[] = [];
+  private readonly updaters: { update(): void }[] = [];
+  private description: (() => string) | null = null;
+  private playButton: HTMLButtonElement | null = null;
+  private resetButton: HTMLButtonElement | null = null;
+  private isPlaying = false;
+  private started = false;
+  private readonly options: DemoOptions;
+
+  constructor(figure: HTMLElement, options: DemoOptions = {}) {
+    this.figure = figure;
+    this.options = options;
+    const aspect = options.aspect ?? 4 / 3;
+    if (!(aspect > 0) || !Number.isFinite(aspect)) throw new RangeError(`Demo: aspect must be a positive number, got ${aspect}`);
+
+    this.body = div('demo-body');
+    this.stage = div('demo-stage');
+    this.stage.style.aspectRatio = String(aspect);
+    this.canvas = document.createElement('canvas');
+    this.canvas.className = 'demo-canvas';
+    this.canvas.setAttribute('role', 'img');
+    const label = options.label ?? figure.querySelector('figcaption')?.textContent?.trim().replace(/\s+/g, ' ') ?? figure.dataset.demo ?? 'Abbildung';
+    this.canvas.setAttribute('aria-label', label);
+    this.bitmap = this.canvas.getContext('bitmaprenderer')!;
+    this.message = div('demo-message');
+    this.message.hidden = true;
+    this.stage.append(this.canvas, this.message);
+    this.controls = div('demo-controls');
+    this.readouts = div('demo-readouts');
+    this.hint = div('demo-hint');
+    this.hint.hidden = true;
+    this.status = div('demo-status');
+    this.status.id = uid('demo-status');
+    this.status.setAttribute('aria-live', 'polite');
+    this.canvas.setAttribute('aria-describedby', this.status.id);
+    this.body.append(this.stage, this.controls, this.hint, this.readouts, this.status);
+    figure.insertBefore(this.body, figure.querySelector('figcaption'));
+    figure.dataset.frames = '0';
+
+    this.canvas.addEventListener('keydown', (e) => {
+      const action = this.keyBindings.get(e.key);
+      if (!action || e.altKey || e.ctrlKey || e.metaKey) return;
+      e.preventDefault();      // arrow keys must not scroll the page
+      action();
+      this.redraw();
+    });
+  }
+
+  // ---------------------------------------------------------------- controls
+
+  /** A labelled slider with a number field; read `.value` in display. */
+  slider(options: SliderOptions): Slider {
+    const s = new Slider(options, () => this.redraw());
+    this.addControl(s.element, s);
+    if (options.keys) {
+      const [down, up] = options.keys;
+      this.keys({ [down]: () => s.nudge(-1), [up]: () => s.nudge(1) }, `${keySymbol(down)}/${keySymbol(up)}: ${options.label}`);
+    }
+    return s;
+  }
+
+  /** A checkbox; read `.value` in display. */
+  toggle(options: ToggleOptions): Toggle {
+    const t = new Toggle(options, () => this.redraw());
+    this.addControl(t.element, t);
+    return t;
+  }
+
+  /** A drop-down list; read `.value` in display. */
+  select<T extends string>(options: ChoiceOptions<T>): Choice<T> {
+    const c = new Choice(options, 'select', () => this.redraw());
+    this.addControl(c.element, c);
+    return c;
+  }
+
+  /** A radio group; read `.value` in display. */
+  radio<T extends string>(options: ChoiceOptions<T>): Choice<T> {
+    const c = new Choice(options, 'radio', () => this.redraw());
+    this.addControl(c.element, c);
+    return c;
+  }
+
+  /** A button; the demo redraws after onClick. */
+  button(options: ButtonOptions): HTMLButtonElement {
+    const b = button(options.label, () => {
+      options.onClick();
+      this.redraw();
+    });
+    this.controls.append(b);
+    return b;
+  }
+
+  /**
+   * Keyboard bindings (KeyboardEvent.key -> action), active while the canvas has focus
+   * (click it or tab to it). The demo redraws after each action.
+   * @param hint - shown below the controls, e.g. '↑/↓: Geschwindigkeit'
+   */
+  keys(bindings: Record<string, () => void>, hint?: string): void {
+    for (const [key, action] of Object.entries(bindings)) this.keyBindings.set(key, action);
+    this.canvas.tabIndex = 0;
+    if (hint) this.keyHints.push(hint);
+    this.hint.textContent = `Tasten (Bild anklicken): ${this.keyHints.join(', ')}`;
+    this.hint.hidden = this.keyHints.length === 0;
+  }
+
+  /** Mouse/touch drag on the canvas orbits the camera: horizontal -> azimuth, vertical -> elevation. */
+  dragOrbit(options: DragOrbitOptions): void {
+    const k = options.degreesPerPixel ?? 0.5;
+    let last: { x: number; y: number } | null = null;
+    this.canvas.classList.add('demo-draggable');
+    this.canvas.addEventListener('pointerdown', (e) => {
+      last = { x: e.clientX, y: e.clientY };
+      this.canvas.setPointerCapture(e.pointerId);
+      this.canvas.focus({ preventScroll: true });
+    });
+    this.canvas.addEventListener('pointermove', (e) => {
+      if (!last) return;
+      // Grab the scene: dragging right turns it to the right, dragging down shows it from higher up.
+      options.azimuth.value -= (e.clientX - last.x) * k;
+      options.elevation.value += (e.clientY - last.y) * k;
+      last = { x: e.clientX, y: e.clientY };
+    });
+    const end = () => (last = null);
+    this.canvas.addEventListener('pointerup', end);
+    this.canvas.addEventListener('pointercancel', end);
+  }
+
+  /** A live matrix readout (4x4 or 3x3), updated after every frame. */
+  matrix(options: MatrixOptions): MatrixReadout {
+    const m = new MatrixReadout(options);
+    this.readouts.append(m.element);
+    this.updaters.push(m);
+    return m;
+  }
+
+  /** A live text readout "label: value", updated after every frame. */
+  readout(options: ReadoutOptions): TextReadout {
+    const r = new TextReadout(options);
+    this.readouts.append(r.element);
+    this.updaters.push(r);
+    return r;
+  }
+
+  /** The live description for screen readers, e.g. () => `Azimut ${az}°, Elevation ${el}°`. */
+  describe(text: () => string): void {
+    this.description = text;
+  }
+
+  /** Called by the reset button after every control is back at its initial value. */
+  onReset(hook: () => void): void {
+    this.resetHooks.push(hook);
+    this.ensureResetButton();
+  }
+
+  // ---------------------------------------------------------------- lifecycle
+
+  /** Redraw on the next animation frame (controls do this themselves). */
+  redraw(): void {
+    this.dirty = true;
+    if (this.started) host.request();
+  }
+
+  /** Playing state of an animated demo. */
+  get playing(): boolean {
+    return this.isPlaying;
+  }
+
+  set playing(on: boolean) {
+    if (!this.options.animated || on === this.isPlaying) return;
+    this.isPlaying = on;
+    this.lastTick = null;
+    this.showPlaying();
+    this.redraw();
+  }
+
+  private showPlaying(): void {
+    if (!this.playButton) return;
+    this.playButton.textContent = this.isPlaying ? '⏸ Anhalten' : '▶ Abspielen';
+    this.playButton.setAttribute('aria-pressed', String(this.isPlaying));
+  }
+
+  /** Registers the demo with the page's GL host; returns the demo's Dispose. */
+  start(listener: GLEventListener): Dispose {
+    if (this.started) throw new Error('Demo.start called twice');
+    this.started = true;
+    this.listener = listener;
+    if (this.options.animated) {
+      this.playButton = button('', () => (this.playing = !this.playing));
+      this.playButton.classList.add('demo-play');
+      this.controls.prepend(this.playButton);
+      this.showPlaying();
+      if (this.options.autoplay !== false && !testMode && !prefersReducedMotion()) this.playing = true;
+    }
+    if (!host.context()) {
+      this.showMessage(NO_WEBGL_MESSAGE, 'demo-nowebgl');
+      this.failed = true;
+      return () => this.body.remove();
+    }
+    host.add(this);
+    host.request();
+    return () => {
+      host.remove(this);
+      this.body.remove();
+      delete this.figure.dataset.frames;
+    };
+  }
+
+  /** Host: after each drawn frame. */
+  afterFrame(): void {
+    this.figure.dataset.frames = String(this.frames);
+    for (const u of this.updaters) u.update();
+    // A playing animation would flood screen readers: describe it when it stands still.
+    if (this.description && !this.isPlaying) {
+      const text = this.description();
+      if (this.status.textContent !== text) this.status.textContent = text;
+    }
+  }
+
+  /** Host: init, reshape or display threw. */
+  fail(error: unknown): void {
+    console.error(error);
+    const title = error instanceof ShaderError ? 'Shader-Fehler' : 'Fehler in dieser Abbildung';
+    const text = error instanceof Error ? error.message : String(error);
+    this.showMessage(`${title}:`, 'demo-error', text);
+    this.figure.dataset.error = text.split('\n')[0] ?? '';
+  }
+
+  private showMessage(text: string, className: string, detail?: string): void {
+    this.message.replaceChildren(paragraph(text));
+    if (detail) {
+      const pre = document.createElement('pre');
+      pre.textContent = detail;
+      this.message.append(pre);
+    }
+    this.message.className = `demo-message ${className}`;
+    this.message.hidden = false;
+    this.canvas.hidden = true;
+  }
+
+  private addControl(element: HTMLElement, control: Resettable): void {
+    this.controls.append(element);
+    this.resettable.push(control);
+    this.ensureResetButton();
+  }
+
+  private ensureResetButton(): void {
+    if (this.resetButton) return;
+    this.resetButton = button('Zurücksetzen', () => {
+      for (const c of this.resettable) c.reset();
+      for (const h of this.resetHooks) h();
+      this.redraw();
+    });
+    this.resetButton.classList.add('demo-reset');
+    this.body.insertBefore(this.resetButton, this.hint);
+  }
+}
+
+/** Shows an error in a figure that has no demo (unknown name, module failed to load). */
+export function showFigureError(figure: HTMLElement, text: string): void {
+  const box = div('demo-body');
+  const message = div('demo-message demo-error');
+  message.append(paragraph(text));
+  box.append(message);
+  figure.insertBefore(box, figure.querySelector('figcaption'));
+  figure.dataset.error = text;
+}
+
+function div(className: string): HTMLDivElement {
+  const d = document.createElement('div');
+  d.className = className;
+  return d;
+}
+
+function paragraph(text: string): HTMLParagraphElement {
+  const p = document.createElement('p');
+  p.textContent = text;
+  return p;
+}
+
+function button(label: string, onClick: () => void): HTMLButtonElement {
+  const b = document.createElement('button');
+  b.type = 'button';
+  b.className = 'demo-button';
+  b.textContent = label;
+  b.addEventListener('click', onClick);
+  return b;
+}

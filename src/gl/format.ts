@@ -1,0 +1,34 @@
+// Number formatting for readouts and number fields: German decimal comma, a real minus sign,
+// and no "-0,00".
+
+const formats = new Map<number, Intl.NumberFormat>();
+
+/** `value` with exactly `decimals` decimals, German style: formatNumber(-0.5, 2) === '−0,50'. */
+export function formatNumber(value: number, decimals = 2): string {
+  if (!Number.isFinite(value)) return String(value);
+  let f = formats.get(decimals);
+  if (!f) {
+    f = new Intl.NumberFormat('de-DE', { minimumFractionDigits: decimals, maximumFractionDigits: decimals, useGrouping: false });
+    formats.set(decimals, f);
+  }
+  const text = f.format(value);
+  // Rounds to zero: show it without sign.
+  return /^-0(,0*)?$/.test(text) ? text.slice(1) : text.replace('-', '−');
+}
+
+/** Parses a typed number: "1,5", "1.5", "−2", " 3 " are numbers; "", "abc", "1,2,3" are not (null). */
+export function parseNumber(text: string): number | null {
+  const t = text.trim().replace(/[−–]/g, '-').replace(',', '.');
+  if (!/^[-+]?(\d+\.?\d*|\.\d+)(e[-+]?\d+)?$/i.test(t)) return null;
+  const v = Number(t);
+  return Number.isFinite(v) ? v : null;
+}
+
+/** Decimals a step needs to be shown exactly: 1 -> 0, 0.05 -> 2. */
+export function decimalsOf(step: number): number {
+  const s = String(step);
+  const e = /e-(\d+)$/.exec(s);
+  if (e) return Number(e[1]);
+  const dot = s.indexOf('.');
+  return dot < 0 ? 0 : s.length - dot - 1;
+}

@@ -1,0 +1,368 @@
+// The shared WebGL2 context of a page. Browsers keep only a few live contexts per page
+// (Chromium: 16) and a chapter has more demos than that, so every demo of a page draws with
+// ONE context on an OffscreenCanvas; each finished frame is handed to the demo's own
+// <canvas> (a 'bitmaprenderer' context) with transferToImageBitmap, which moves the pixels
+// without copying them.
+//
+// The host renders a demo only while it is visible (IntersectionObserver) and only when it is
+// dirty (a control changed) or playing (an animation). An idle page does no GL work.
+// Before each demo's frame the host resets the GL state (see resetState), so demos cannot
+// leak state into each other. GL objects a demo creates are recorded as its own and deleted
+// when the demo is disposed; after a context loss they are re-created by calling init again.
+import { clearShaderCache } from './shaders';
+import { testMode } from './testmode';
+
+/** What `display` gets each frame. */
+export interface Frame {
+  /** Animation clock in seconds: advances only while playing (frozen in test mode). */
+  readonly time: number;
+  /** Seconds since the previous frame while playing; 0 when paused or for a redraw. */
+  readonly dt: number;
+  /** Size of the drawing buffer in device pixels. */
+  readonly width: number;
+  readonly height: number;
+}
+
+/** The notes' GLEventListener (1.8): what a demo implements. */
+export interface GLEventListener {
+  /** Create programs, VertexArrays, Transform. Called before the first frame and again after a context loss. */
+  init(gl: WebGL2RenderingContext): void;
+  /** The drawing buffer got a new size (also once after every init). The host already set the viewport. */
+  reshape?(gl: WebGL2RenderingContext, width: number, height: number): void;
+  /** Draw one frame. */
+  display(gl: WebGL2RenderingContext, frame: Frame): void;
+}
+
+/** One demo as the host sees it (implemented by Demo in demo.ts). */
+export interface Client {
+  readonly canvas: HTMLCanvasElement;
+  /** The canvas's 'bitmaprenderer' context that receives each finished frame. */
+  readonly bitmap: ImageBitmapRenderingContext;
+  readonly listener: GLEventListener;
+  /** Drawing buffer size in device pixels (0 until laid out). */
+  width: number;
+  height: number;
+  visible: boolean;
+  seen: boolean;            // the IntersectionObserver has reported at least once
+  dirty: boolean;
+  playing: boolean;
+  failed: boolean;
+  initialized: boolean;
+  needsReshape: boolean;
+  time: number;
+  lastTick: number | null;  // performance.now() of the previous animation frame
+  pendingSteps: number;     // test mode: frames to advance on the next pass
+  frames: number;
+  visibleSince: number | null;
+  firstFrameMs: number | null;
+  readonly owned: Set<object>;
+  /** After each drawn frame (update readouts, data-frames). */
+  afterFrame(): void;
+  /** init/reshape/display threw. */
+  fail(error: unknown): void;
+}
+
+type Kind = 'buffers' | 'textures' | 'programs' | 'vertexArrays' | 'framebuffers' | 'renderbuffers' | 'shaders' | 'samplers' | 'queries';
+const KINDS: [string, Kind][] = [
+  ['Buffer', 'buffers'], ['Texture', 'textures'], ['Program', 'programs'], ['VertexArray', 'vertexArrays'],
+  ['Framebuffer', 'framebuffers'], ['Renderbuffer', 'renderbuffers'], ['Shader', 'shaders'],
+  ['Sampler', 'samplers'], ['Query', 'queries'],
+];
+const DRAWS = ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements'];
+
+class Host {
+  private canvas: OffscreenCanvas | null = null;
+  private gl: WebGL2RenderingContext | null = null;
+  private unavailable = false;
+  lost = false;
+  readonly clients = new Set<Client>();
+  private owner: Client | null = null;
+  private readonly objects = new Map<object, { kind: Kind; owner: Client | null }>();
+  private readonly deleters = new Map<Kind, (o: object) => void>();
+  readonly counts: Record<Kind, number> = {
+    buffers: 0, textures: 0, programs: 0, vertexArrays: 0, framebuffers: 0, renderbuffers: 0, shaders: 0, samplers: 0, queries: 0,
+  };
+  drawCalls = 0;
+  framesDrawn = 0;
+  contextsCreated = 0;
+  readonly frameMs: number[] = [];   // CPU time of the last frames (render + hand-over), ring of 240
+  pendingMounts = 0;
+  private raf = 0;
+  private passWaiters: (() => void)[] = [];
+  private io: IntersectionObserver | null = null;
+  private ro: ResizeObserver | null = null;
+  private readonly byCanvas = new Map<Element, Client>();
+
+  /** The shared context, created on first use; null when the browser has no WebGL2. */
+  context(): WebGL2RenderingContext | null {
+    if (this.gl || this.unavailable) return this.gl;
+    const canvas = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1) : null;
+    const gl = canvas?.getContext('webgl2', { alpha: false, antialias: true, preserveDrawingBuffer: false }) ?? null;
+    if (!canvas || !gl) {
+      this.unavailable = true;
+      return null;
+    }
+    this.canvas = canvas;
+    this.gl = gl;
+    this.contextsCreated++;
+    this.instrument(gl);
+    canvas.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault();     // tells the browser we want the context back
+      this.onLost();
+    });
+    canvas.addEventListener('webglcontextrestored', () => this.onRestored());
+    return gl;
+  }
+
+  add(client: Client): void {
+    this.clients.add(client);
+    this.byCanvas.set(client.canvas, client);
+    this.io ??= new IntersectionObserver((entries) => this.onIntersect(entries));
+    this.ro ??= new ResizeObserver((entries) => this.onResize(entries));
+    this.io.observe(client.canvas);
+    this.ro.observe(client.canvas);
+  }
+
+  remove(client: Client): void {
+    this.clients.delete(client);
+    this.byCanvas.delete(client.canvas);
+    this.io?.unobserve(client.canvas);
+    this.ro?.unobserve(client.canvas);
+    this.release(client);
+    this.checkReady();
+  }
+
+  /** Deletes every GL object the client created. */
+  release(client: Client): void {
+    if (this.gl && !this.lost) {
+      for (const o of [...client.owned]) this.deleters.get(this.objects.get(o)?.kind ?? 'buffers')?.(o);
+    }
+    client.owned.clear();
+  }
+
+  /** Schedules a render pass on the next animation frame. */
+  request(): void {
+    if (!this.raf) this.raf = requestAnimationFrame((now) => this.pass(now));
+  }
+
+  /** Resolves after the next render pass. */
+  nextPass(): Promise<void> {
+    this.request();
+    return new Promise((resolve) => this.passWaiters.push(resolve));
+  }
+
+  /** Test mode: advance every playing animation by n frames of 1/60 s on the next pass. */
+  step(n: number): Promise<void> {
+    for (const c of this.clients) if (c.playing) c.pendingSteps += n;
+    return this.nextPass();
+  }
+
+  private pass(now: number): void {
+    this.raf = 0;
+    const gl = this.gl;
+    if (gl && !this.lost) {
+      const todo = [...this.clients].filter((c) => c.visible && !c.failed && c.width > 0 && c.height > 0
+        && (c.dirty || c.pendingSteps > 0 || (c.playing && !testMode)));
+      // Group equal sizes: resizing the shared drawing buffer reallocates it.
+      todo.sort((a, b) => a.width - b.width || a.height - b.height);
+      for (const c of todo) this.render(gl, c, now);
+      if ([...this.clients].some((c) => c.visible && c.playing && !c.failed && !testMode)) this.request();
+    }
+    const waiters = this.passWaiters;
+    this.passWaiters = [];
+    for (const w of waiters) w();
+    this.checkReady();
+  }
+
+  private render(gl: WebGL2RenderingContext, c: Client, now: number): void {
+    const t0 = performance.now();
+    const canvas = this.canvas!;
+    if (canvas.width !== c.width || canvas.height !== c.height) {
+      canvas.width = c.width;
+      canvas.height = c.height;
+    }
+    let dt = 0;
+    if (testMode) {
+      dt = c.pendingSteps / 60;
+    } else if (c.playing) {
+      dt = c.lastTick === null ? 0 : Math.min((now - c.lastTick) / 1000, 0.1);
+      c.lastTick = now;
+    }
+    c.pendingSteps = 0;
+    this.owner = c;
+    try {
+      resetState(gl, c.width, c.height);
+      if (!c.initialized) {
+        c.listener.init(gl);
+        c.initialized = true;
+        c.needsReshape = true;
+        resetState(gl, c.width, c.height);
+      }
+      if (c.needsReshape) {
+        c.needsReshape = false;
+        c.listener.reshape?.(gl, c.width, c.height);
+        resetState(gl, c.width, c.height);
+      }
+      c.time += dt;
+      c.listener.display(gl, { time: c.time, dt, width: c.width, height: c.height });
+    } catch (error) {
+      this.owner = null;
+      c.failed = true;
+      this.release(c);
+      c.fail(error);
+      return;
+    }
+    this.owner = null;
+    if (this.lost) return;   // lost during the frame: the restore redraws
+    const bitmap = canvas.transferToImageBitmap();
+    c.bitmap.transferFromImageBitmap(bitmap);
+    c.dirty = false;
+    c.frames++;
+    this.framesDrawn++;
+    const t1 = performance.now();
+    if (c.firstFrameMs === null && c.visibleSince !== null) c.firstFrameMs = t1 - c.visibleSince;
+    this.frameMs.push(t1 - t0);
+    if (this.frameMs.length > 240) this.frameMs.shift();
+    c.afterFrame();
+  }
+
+  private onIntersect(entries: IntersectionObserverEntry[]): void {
+    for (const e of entries) {
+      const c = this.byCanvas.get(e.target);
+      if (!c) continue;
+      c.seen = true;
+      c.visible = e.isIntersecting;
+      if (c.visible) {
+        c.visibleSince ??= performance.now();
+        if (c.frames === 0 || c.playing) c.dirty = true;
+      } else {
+        c.lastTick = null;   // an animation off-screen stands still, without a jump on return
+      }
+    }
+    this.request();
+  }
+
+  private onResize(entries: ResizeObserverEntry[]): void {
+    for (const e of entries) {
+      const c = this.byCanvas.get(e.target);
+      if (!c) continue;
+      const box = e.devicePixelContentBoxSize?.[0];
+      const w = box ? box.inlineSize : Math.round(e.contentRect.width * devicePixelRatio);
+      const h = box ? box.blockSize : Math.round(e.contentRect.height * devicePixelRatio);
+      if (w === c.width && h === c.height) continue;
+      c.width = w;
+      c.height = h;
+      c.canvas.width = w;
+      c.canvas.height = h;
+      c.needsReshape = true;
+      c.dirty = true;
+    }
+    this.request();
+  }
+
+  private onLost(): void {
+    this.lost = true;
+    if (this.raf) cancelAnimationFrame(this.raf);
+    this.raf = 0;
+    this.objects.clear();
+    for (const k of Object.keys(this.counts) as Kind[]) this.counts[k] = 0;
+    clearShaderCache(this.gl!);
+    for (const c of this.clients) {
+      c.owned.clear();
+      c.initialized = false;
+    }
+  }
+
+  private onRestored(): void {
+    this.lost = false;
+    for (const c of this.clients) {
+      c.dirty = true;
+      c.lastTick = null;
+    }
+    this.request();
+  }
+
+  /** Sets <html data-ready="true"> in test mode once every visible demo has drawn (or failed). */
+  checkReady(): void {
+    if (!testMode || this.pendingMounts > 0) return;
+    const settled = [...this.clients].every((c) => c.failed || (c.seen && (!c.visible || c.frames > 0)));
+    if (settled) document.documentElement.dataset.ready = 'true';
+  }
+
+  /** Wraps the context's create/delete/draw functions to count objects and draw calls. */
+  private instrument(gl: WebGL2RenderingContext): void {
+    const g = gl as unknown as Record<string, (...args: unknown[]) => unknown>;
+    for (const [name, kind] of KINDS) {
+      const create = g[`create${name}`]!.bind(gl);
+      const remove = g[`delete${name}`]!.bind(gl);
+      g[`create${name}`] = (...args: unknown[]) => {
+        const o = create(...args);
+        if (o && typeof o === 'object') {
+          this.objects.set(o, { kind, owner: this.owner });
+          this.owner?.owned.add(o);
+          this.counts[kind]++;
+        }
+        return o;
+      };
+      g[`delete${name}`] = (o: unknown) => {
+        const entry = o && typeof o === 'object' ? this.objects.get(o) : undefined;
+        if (entry) {
+          this.objects.delete(o as object);
+          entry.owner?.owned.delete(o as object);
+          this.counts[kind]--;
+        }
+        return remove(o);
+      };
+      this.deleters.set(kind, g[`delete${name}`] as (o: object) => void);
+    }
+    for (const name of DRAWS) {
+      const draw = g[name]!.bind(gl);
+      g[name] = (...args: unknown[]) => {
+        this.drawCalls++;
+        return draw(...args);
+      };
+    }
+  }
+}
+
+/**
+ * The state every demo frame starts from: WebGL's defaults, viewport = whole canvas,
+ * nothing bound. A demo sets what it needs in display (clear colour, depth test, blending,
+ * culling, line width, ...) every frame; nothing survives from one frame to the next.
+ */
+export function resetState(gl: WebGL2RenderingContext, width: number, height: number): void {
+  gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  gl.bindRenderbuffer(gl.RENDERBUFFER, null);
+  gl.viewport(0, 0, width, height);
+  gl.disable(gl.SCISSOR_TEST);
+  gl.scissor(0, 0, width, height);
+  gl.clearColor(0, 0, 0, 1);
+  gl.clearDepth(1);
+  gl.clearStencil(0);
+  gl.colorMask(true, true, true, true);
+  gl.depthMask(true);
+  gl.disable(gl.DEPTH_TEST);
+  gl.depthFunc(gl.LESS);
+  gl.disable(gl.BLEND);
+  gl.blendFunc(gl.ONE, gl.ZERO);
+  gl.blendEquation(gl.FUNC_ADD);
+  gl.disable(gl.CULL_FACE);
+  gl.cullFace(gl.BACK);
+  gl.frontFace(gl.CCW);
+  gl.disable(gl.POLYGON_OFFSET_FILL);
+  gl.disable(gl.STENCIL_TEST);
+  gl.disable(gl.SAMPLE_ALPHA_TO_COVERAGE);
+  gl.lineWidth(1);
+  gl.useProgram(null);
+  gl.bindVertexArray(null);
+  gl.bindBuffer(gl.ARRAY_BUFFER, null);
+  gl.activeTexture(gl.TEXTURE0);
+  gl.bindTexture(gl.TEXTURE_2D, null);
+  gl.bindTexture(gl.TEXTURE_CUBE_MAP, null);
+  gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
+  gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, false);
+  gl.pixelStorei(gl.UNPACK_ALIGNMENT, 4);
+}
+
+/** The one host of this page. */
+export const host = new Host();

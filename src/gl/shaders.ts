@@ -1,0 +1,93 @@
+// The notes' class MyShaders (1.8.1): the standard shader sources and initShaders, which
+// compiles and links them. The sources live in public/shaders/ so a reader can open them;
+// the build inlines them here, so they work from every page and any sub-path.
+import vShader0 from '../../public/shaders/vShader0.vert?raw';
+import fShader0 from '../../public/shaders/fShader0.frag?raw';
+import vShader1 from '../../public/shaders/vShader1.vert?raw';
+import fShader1 from '../../public/shaders/fShader1.frag?raw';
+import vShader2 from '../../public/shaders/vShader2.vert?raw';
+import fShader2 from '../../public/shaders/fShader2.frag?raw';
+
+/** The standard shaders. 0: pass-through, 1: M, V, P with Phong shading, 2: Gouraud shading. */
+export const MyShaders = { vShader0, fShader0, vShader1, fShader1, vShader2, fShader2 } as const;
+
+/** Fixed attribute locations of every shader: `layout(location = N)` (STYLE.md item 11). */
+export const ATTRIB = { position: 0, color: 1, normal: 2, texCoord: 3 } as const;
+
+/** A shader failed to compile or a program failed to link; the message carries the driver log and the source lines. */
+export class ShaderError extends Error {
+  override name = 'ShaderError';
+}
+
+// Compiled shaders, shared by all demos of a page: many demos use the same sources.
+// Programs are never shared (each demo owns its uniform state). Cleared on context loss.
+const shaderCache = new WeakMap<WebGL2RenderingContext, Map<string, WebGLShader>>();
+
+/** Forget every cached shader of `gl` (after a context loss the objects are gone). */
+export function clearShaderCache(gl: WebGL2RenderingContext): void {
+  shaderCache.delete(gl);
+}
+
+/**
+ * Compiles both shaders and links them into a new program, like the notes' MyShaders.initShaders.
+ * @returns the program; the caller owns it (the demo host deletes it when the demo is disposed).
+ * @throws ShaderError with the driver's log and the numbered source around the failing line.
+ */
+export function initShaders(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): WebGLProgram {
+  const vs = compile(gl, gl.VERTEX_SHADER, vertexSource);
+  const fs = compile(gl, gl.FRAGMENT_SHADER, fragmentSource);
+  const program = gl.createProgram();
+  gl.attachShader(program, vs);
+  gl.attachShader(program, fs);
+  gl.linkProgram(program);
+  if (!gl.getProgramParameter(program, gl.LINK_STATUS) && !gl.isContextLost()) {
+    const log = gl.getProgramInfoLog(program) ?? '';
+    gl.deleteProgram(program);
+    throw new ShaderError(`Programm lässt sich nicht linken:\n${log.trim()}`);
+  }
+  return program;
+}
+
+function compile(gl: WebGL2RenderingContext, type: GLenum, source: string): WebGLShader {
+  let cache = shaderCache.get(gl);
+  if (!cache) shaderCache.set(gl, (cache = new Map()));
+  const key = `${type}\n${source}`;
+  const cached = cache.get(key);
+  if (cached) return cached;
+
+  const shader = gl.createShader(type);
+  if (!shader) throw new ShaderError('createShader fehlgeschlagen (Kontext verloren?)');
+  gl.shaderSource(shader, source);
+  gl.compileShader(shader);
+  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS) && !gl.isContextLost()) {
+    const log = (gl.getShaderInfoLog(shader) ?? '').trim();
+    gl.deleteShader(shader);
+    const kind = type === gl.VERTEX_SHADER ? 'Vertex-Shader' : 'Fragment-Shader';
+    throw new ShaderError(`${kind}: Übersetzung fehlgeschlagen\n${log}\n\n${excerpt(source, log)}`);
+  }
+  cache.set(key, shader);
+  return shader;
+}
+
+/**
+ * The source with line numbers around the first line the log names ("ERROR: 0:12: ..."),
+ * that line marked with '>' and underlined with '^' (after twgl.js).
+ */
+export function excerpt(source: string, log: string, context = 3): string {
+  const lines = source.split('\n');
+  const match = /ERROR:\s*\d+:(\d+)/.exec(log);
+  const bad = match ? Number(match[1]) : 0;
+  const from = bad > 0 ? Math.max(1, bad - context) : 1;
+  const to = bad > 0 ? Math.min(lines.length, bad + context) : lines.length;
+  const width = String(to).length;
+  const out: string[] = [];
+  for (let n = from; n <= to; n++) {
+    const text = lines[n - 1] ?? '';
+    out.push(`${n === bad ? '>' : ' '} ${String(n).padStart(width)} | ${text}`);
+    if (n === bad) {
+      const indent = /^\s*/.exec(text)?.[0] ?? '';
+      out.push(`  ${' '.repeat(width)} | ${indent}${'^'.repeat(Math.max(1, text.trim().length))}`);
+    }
+  }
+  return out.join('\n');
+}

@@ -1,0 +1,102 @@
+// Shared Playwright fixtures for every e2e test of the site. Use them instead of
+// '@playwright/test' directly:
+//
+//   import { test, expect, openDemo, redrawn, readMatrix } from './fixtures';
+//   test('the slider turns the camera', async ({ page }) => {
+//     const figure = await openDemo(page, 'ch1/my-first-3d');
+//     const before = await readMatrix(figure, 'V');
+//     await redrawn(figure, () => page.keyboard.press('ArrowLeft'));   // after a click on the canvas
+//     ...
+//   });
+//
+// Every test using `page` fails at the end when the page logged a console error (or threw),
+// or when a request left the site's origin. A test that expects a console error declares it:
+//   test.use({ allowConsoleErrors: [/Shader/] });
+import { test as base, expect, type Locator, type Page } from '@playwright/test';
+
+export { expect };
+
+interface GuardOptions {
+  /** Console errors matching one of these do not fail the test. */
+  allowConsoleErrors: RegExp[];
+}
+
+export const test = base.extend<GuardOptions>({
+  allowConsoleErrors: [[], { option: true }],
+  page: async ({ page, baseURL, allowConsoleErrors }, use) => {
+    const origin = new URL(baseURL ?? 'http://127.0.0.1/').origin;
+    const errors: string[] = [];
+    const foreign: string[] = [];
+    page.on('console', (m) => {
+      if (m.type() === 'error' && !allowConsoleErrors.some((re) => re.test(m.text()))) errors.push(m.text());
+    });
+    page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
+    page.on('request', (r) => {
+      const url = new URL(r.url());
+      if (url.protocol === 'data:' || url.protocol === 'blob:') return;
+      if (url.origin !== origin) foreign.push(r.url());
+    });
+    await use(page);
+    expect(foreign, 'requests that left the site').toEqual([]);
+    expect(errors, 'console errors').toEqual([]);
+  },
+});
+
+/** Waits until the page in test mode reports every visible demo drawn (<html data-ready="true">). */
+export async function waitReady(page: Page): Promise<void> {
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+}
+
+/** Opens a site page (e.g. 'kapitel/1.html') in test mode and waits until its visible demos drew. */
+export async function openPage(page: Page, path: string): Promise<void> {
+  await page.goto(path + (path.includes('?') ? '&test' : '?test'));
+  await waitReady(page);
+}
+
+/** Opens one demo in the gallery in test mode and waits until it drew; returns its <figure>. */
+export async function openDemo(page: Page, name: string): Promise<Locator> {
+  await openPage(page, `demos.html?demo=${encodeURIComponent(name)}`);
+  const figure = page.locator(`figure[data-demo="${name}"]`).first();
+  await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
+  return figure;
+}
+
+/** The demo's canvas: the element to screenshot. */
+export function canvasOf(figure: Locator): Locator {
+  return figure.locator('canvas.demo-canvas');
+}
+
+/** Frames the demo in `figure` has drawn so far. */
+export async function frames(figure: Locator): Promise<number> {
+  return Number(await figure.getAttribute('data-frames'));
+}
+
+/** Runs `action` and waits until the demo drew at least one more frame. */
+export async function redrawn(figure: Locator, action: () => Promise<unknown>): Promise<void> {
+  const before = await frames(figure);
+  await action();
+  await expect.poll(() => frames(figure)).toBeGreaterThan(before);
+}
+
+/** Test mode: advances every playing animation of the page by n frames of 1/60 s. */
+export async function step(page: Page, n: number): Promise<void> {
+  await page.evaluate((k) => window.__gl!.step(k), n);
+}
+
+/** The matrix readout `label` ('M', 'V', 'P', ...) of a demo, as rows of numbers. */
+export async function readMatrix(figure: Locator, label: string): Promise<number[][]> {
+  const rows = await figure.locator(`[data-matrix="${label}"] tr`).evaluateAll((trs) =>
+    trs.map((tr) => [...tr.querySelectorAll('td')].map((td) => td.textContent ?? '')));
+  return rows.map((r) => r.map(parseGerman));
+}
+
+/** Parses a number as the readouts show it: '−0,50' -> -0.5. */
+export function parseGerman(text: string): number {
+  return Number(text.trim().replace('−', '-').replace(',', '.'));
+}
+
+/** The slider of a demo by its label, with its number field. */
+export function sliderOf(figure: Locator, label: string): { range: Locator; number: Locator } {
+  const control = figure.locator('.demo-slider').filter({ has: figure.page().getByText(label, { exact: true }) });
+  return { range: control.locator('input[type="range"]'), number: control.locator('input.demo-number') };
+}
