@@ -22,7 +22,7 @@ export interface GlDebug {
   /** Restores it; resolves after the first pass that redrew the demos. */
   restoreContext(): Promise<void>;
   /** Timing: first frame after becoming visible, per demo, and CPU ms per frame. */
-  stats(): { demos: { demo: string; frames: number; firstFrameMs: number | null }[]; frameMs: number[] };
+  stats(): { demos: { demo: string; frames: number; firstFrameMs: number | null }[]; frameMs: { total: number; init: number; display: number }[] };
 }
 
 declare global {

@@ -60,6 +60,7 @@ export class Demo implements Client {
   height = 0;
   visible = false;
   seen = false;
+  near = false;
   dirty = true;
   failed = false;
   initialized = false;
@@ -259,7 +260,7 @@ export class Demo implements Client {
 
   private showPlaying(): void {
     if (!this.playButton) return;
-    this.playButton.textContent = this.isPlaying ? '⏸ Anhalten' : '▶ Abspielen';
+    this.playButton.textContent = this.isPlaying ? '‖ Anhalten' : '▶ Abspielen';
     this.playButton.setAttribute('aria-pressed', String(this.isPlaying));
   }
 

@@ -1,8 +1,9 @@
 // The shared WebGL2 context of a page. Browsers keep only a few live contexts per page
 // (Chromium: 16) and a chapter has more demos than that, so every demo of a page draws with
-// ONE context on an OffscreenCanvas; each finished frame is handed to the demo's own
-// <canvas> (a 'bitmaprenderer' context) with transferToImageBitmap, which moves the pixels
-// without copying them.
+// ONE context on an OffscreenCanvas. The OffscreenCanvas is as large as the largest demo and
+// never shrinks (reallocating a multisampled drawing buffer costs 10-30 ms in SwiftShader);
+// each demo draws into the lower left width x height pixels, which createImageBitmap cuts
+// out and hands to the demo's own <canvas> (a 'bitmaprenderer' context).
 //
 // The host renders a demo only while it is visible (IntersectionObserver) and only when it is
 // dirty (a control changed) or playing (an animation). An idle page does no GL work.
@@ -43,6 +44,7 @@ export interface Client {
   width: number;
   height: number;
   visible: boolean;
+  near: boolean;            // within a screen height of the viewport: init ahead of time
   seen: boolean;            // the IntersectionObserver has reported at least once
   dirty: boolean;
   playing: boolean;
@@ -85,11 +87,13 @@ class Host {
   drawCalls = 0;
   framesDrawn = 0;
   contextsCreated = 0;
-  readonly frameMs: number[] = [];   // CPU time of the last frames (render + hand-over), ring of 240
+  /** CPU milliseconds of the last 240 frames: whole frame, of it init (0 when none), of it display. */
+  readonly frameMs: { total: number; init: number; display: number }[] = [];
   pendingMounts = 0;
   private raf = 0;
   private passWaiters: (() => void)[] = [];
   private io: IntersectionObserver | null = null;
+  private nearIo: IntersectionObserver | null = null;
   private ro: ResizeObserver | null = null;
   private readonly byCanvas = new Map<Element, Client>();
 
@@ -118,8 +122,10 @@ class Host {
     this.clients.add(client);
     this.byCanvas.set(client.canvas, client);
     this.io ??= new IntersectionObserver((entries) => this.onIntersect(entries));
+    this.nearIo ??= new IntersectionObserver((entries) => this.onNear(entries), { rootMargin: '100% 0px' });
     this.ro ??= new ResizeObserver((entries) => this.onResize(entries));
     this.io.observe(client.canvas);
+    this.nearIo.observe(client.canvas);
     this.ro.observe(client.canvas);
   }
 
@@ -127,6 +133,7 @@ class Host {
     this.clients.delete(client);
     this.byCanvas.delete(client.canvas);
     this.io?.unobserve(client.canvas);
+    this.nearIo?.unobserve(client.canvas);
     this.ro?.unobserve(client.canvas);
     this.release(client);
     this.checkReady();
@@ -160,26 +167,38 @@ class Host {
   private pass(now: number): void {
     this.raf = 0;
     const gl = this.gl;
+    const landed: Promise<void>[] = [];
     if (gl && !this.lost) {
       const todo = [...this.clients].filter((c) => c.visible && !c.failed && c.width > 0 && c.height > 0
         && (c.dirty || c.pendingSteps > 0 || (c.playing && !testMode)));
-      // Group equal sizes: resizing the shared drawing buffer reallocates it.
-      todo.sort((a, b) => a.width - b.width || a.height - b.height);
-      for (const c of todo) this.render(gl, c, now);
+      for (const c of todo) {
+        const frame = this.render(gl, c, now);
+        if (frame) landed.push(frame);
+      }
       if ([...this.clients].some((c) => c.visible && c.playing && !c.failed && !testMode)) this.request();
+      // Linking shaders is the slow part of a first frame (SwiftShader: 5-100 ms): demos about
+      // to scroll into view run init ahead of time, one per animation frame.
+      const ahead = [...this.clients].find((c) => c.near && !c.visible && !c.initialized && !c.failed && c.width > 0);
+      if (ahead) {
+        this.initAhead(gl, ahead);
+        this.request();
+      }
     }
     const waiters = this.passWaiters;
     this.passWaiters = [];
-    for (const w of waiters) w();
-    this.checkReady();
+    void Promise.all(landed).then(() => {
+      for (const w of waiters) w();
+      this.checkReady();
+    });
   }
 
-  private render(gl: WebGL2RenderingContext, c: Client, now: number): void {
+  /** Draws one frame of `c`; resolves when the frame is on the demo's canvas. */
+  private render(gl: WebGL2RenderingContext, c: Client, now: number): Promise<void> | null {
     const t0 = performance.now();
     const canvas = this.canvas!;
-    if (canvas.width !== c.width || canvas.height !== c.height) {
-      canvas.width = c.width;
-      canvas.height = c.height;
+    if (canvas.width < c.width || canvas.height < c.height) {
+      canvas.width = Math.max(canvas.width, c.width);
+      canvas.height = Math.max(canvas.height, c.height);
     }
     let dt = 0;
     if (testMode) {
@@ -189,11 +208,16 @@ class Host {
       c.lastTick = now;
     }
     c.pendingSteps = 0;
+    c.dirty = false;
     this.owner = c;
+    let tInit = 0;
+    let tDisplay = 0;
     try {
       resetState(gl, c.width, c.height);
       if (!c.initialized) {
+        const ti = performance.now();
         c.listener.init(gl);
+        tInit = performance.now() - ti;
         c.initialized = true;
         c.needsReshape = true;
         resetState(gl, c.width, c.height);
@@ -204,26 +228,61 @@ class Host {
         resetState(gl, c.width, c.height);
       }
       c.time += dt;
+      // Whatever the previous demo left in the shared drawing buffer is gone.
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
+      const td = performance.now();
       c.listener.display(gl, { time: c.time, dt, width: c.width, height: c.height });
+      tDisplay = performance.now() - td;
     } catch (error) {
       this.owner = null;
       c.failed = true;
       this.release(c);
       c.fail(error);
-      return;
+      return null;
     }
     this.owner = null;
-    if (this.lost) return;   // lost during the frame: the restore redraws
-    const bitmap = canvas.transferToImageBitmap();
-    c.bitmap.transferFromImageBitmap(bitmap);
-    c.dirty = false;
-    c.frames++;
-    this.framesDrawn++;
-    const t1 = performance.now();
-    if (c.firstFrameMs === null && c.visibleSince !== null) c.firstFrameMs = t1 - c.visibleSince;
-    this.frameMs.push(t1 - t0);
+    if (this.lost) return null;   // lost during the frame: the restore redraws
+    const { width, height } = c;
+    // createImageBitmap copies the pixels now (image rows count from the top, GL's from the bottom).
+    const cut = createImageBitmap(canvas, 0, canvas.height - height, width, height);
+    this.frameMs.push({ total: performance.now() - t0, init: tInit, display: tDisplay });
     if (this.frameMs.length > 240) this.frameMs.shift();
-    c.afterFrame();
+    return cut.then((bitmap) => {
+      if (!this.clients.has(c) || c.width !== width || c.height !== height) {
+        bitmap.close();       // disposed or resized meanwhile: a newer frame follows
+        return;
+      }
+      c.bitmap.transferFromImageBitmap(bitmap);
+      c.frames++;
+      this.framesDrawn++;
+      if (c.firstFrameMs === null && c.visibleSince !== null) c.firstFrameMs = performance.now() - c.visibleSince;
+      c.afterFrame();
+    });
+  }
+
+  private initAhead(gl: WebGL2RenderingContext, c: Client): void {
+    this.owner = c;
+    try {
+      resetState(gl, c.width, c.height);
+      c.listener.init(gl);
+      c.initialized = true;
+      c.needsReshape = true;
+      c.dirty = true;
+    } catch (error) {
+      c.failed = true;
+      this.owner = null;
+      this.release(c);
+      c.fail(error);
+    }
+    this.owner = null;
+  }
+
+  private onNear(entries: IntersectionObserverEntry[]): void {
+    for (const e of entries) {
+      const c = this.byCanvas.get(e.target);
+      if (c) c.near = e.isIntersecting;
+    }
+    this.request();
   }
 
   private onIntersect(entries: IntersectionObserverEntry[]): void {
@@ -331,6 +390,7 @@ class Host {
  * culling, line width, ...) every frame; nothing survives from one frame to the next.
  */
 export function resetState(gl: WebGL2RenderingContext, width: number, height: number): void {
+  // The viewport is the demo's part (lower left) of the larger shared drawing buffer.
   gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   gl.bindRenderbuffer(gl.RENDERBUFFER, null);
   gl.viewport(0, 0, width, height);
