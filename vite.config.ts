@@ -1,7 +1,7 @@
 import { readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { defineConfig } from 'vitest/config';
-import { sitePages } from './src/site/build/plugin';
+import { sitePages } from './src/site/build/plugin.ts';
 
 const root = import.meta.dirname;
 

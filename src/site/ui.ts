@@ -1,2 +1,112 @@
-// Placeholder until the site issue lands.
-export function initSiteUi(): void {}
+// Browser side of the page shell: colour-scheme toggle, table-of-contents highlight, and print
+// snapshots of the live figures. Everything else on the page was built at build time.
+import 'katex/dist/katex.min.css';
+import './site.css';
+
+type Theme = 'auto' | 'light' | 'dark';
+
+const themeKey = 'lehrbuch-theme';
+const themeLabels: Record<Theme, string> = { auto: 'automatisch', light: 'hell', dark: 'dunkel' };
+const nextTheme: Record<Theme, Theme> = { auto: 'light', light: 'dark', dark: 'auto' };
+
+/** Wire up the page shell. Safe to call on every page, once. */
+export function initSiteUi(doc: Document = document): void {
+  initTheme(doc);
+  initTocHighlight(doc);
+  initPrintSnapshots(doc);
+}
+
+function storedTheme(): Theme {
+  try {
+    const value = localStorage.getItem(themeKey);
+    return value === 'light' || value === 'dark' ? value : 'auto';
+  } catch {
+    return 'auto'; // storage blocked: follow the system
+  }
+}
+
+function applyTheme(doc: Document, theme: Theme): void {
+  if (theme === 'auto') delete doc.documentElement.dataset.theme;
+  else doc.documentElement.dataset.theme = theme;
+}
+
+function initTheme(doc: Document): void {
+  let theme = storedTheme();
+  applyTheme(doc, theme);
+  const button = doc.querySelector<HTMLButtonElement>('.theme-toggle');
+  if (!button) return;
+  const label = (): void => {
+    button.textContent = `Farbschema: ${themeLabels[theme]}`;
+    button.title = `Umschalten auf ${themeLabels[nextTheme[theme]]}`;
+  };
+  label();
+  button.hidden = false;
+  button.addEventListener('click', () => {
+    theme = nextTheme[theme];
+    applyTheme(doc, theme);
+    try {
+      if (theme === 'auto') localStorage.removeItem(themeKey);
+      else localStorage.setItem(themeKey, theme);
+    } catch {
+      // storage blocked: the choice lasts for this page only
+    }
+    label();
+  });
+}
+
+/** Mark the TOC link of the section being read with aria-current="location". */
+function initTocHighlight(doc: Document): void {
+  const links = new Map<string, HTMLAnchorElement>();
+  for (const a of doc.querySelectorAll<HTMLAnchorElement>('.toc a[href^="#"]')) links.set(a.hash.slice(1), a);
+  const sections = [...doc.querySelectorAll<HTMLElement>('.chapter-text section[id]')].filter((s) => links.has(s.id));
+  if (sections.length === 0 || typeof IntersectionObserver === 'undefined') return;
+  const visible = new Set<HTMLElement>();
+  let current: HTMLAnchorElement | undefined;
+  const update = (): void => {
+    // the innermost, last-starting section among those on screen
+    let best: HTMLElement | undefined;
+    for (const s of sections) if (visible.has(s)) best = s;
+    const link = best ? links.get(best.id) : undefined;
+    if (link === current) return;
+    current?.removeAttribute('aria-current');
+    link?.setAttribute('aria-current', 'location');
+    current = link;
+  };
+  const observer = new IntersectionObserver((entries) => {
+    for (const e of entries) {
+      if (e.isIntersecting) visible.add(e.target as HTMLElement);
+      else visible.delete(e.target as HTMLElement);
+    }
+    update();
+  }, { rootMargin: '0px 0px -60% 0px' });
+  for (const s of sections) observer.observe(s);
+}
+
+/** Before printing, each figure's canvas is copied into an image so the print shows the current picture. */
+function initPrintSnapshots(doc: Document): void {
+  const win = doc.defaultView;
+  if (!win) return;
+  win.addEventListener('beforeprint', () => {
+    for (const figure of doc.querySelectorAll<HTMLElement>('figure.demo')) {
+      const canvas = figure.querySelector('canvas');
+      if (!canvas || canvas.width === 0) continue;
+      let url: string;
+      try {
+        url = canvas.toDataURL('image/png');
+      } catch {
+        continue; // nothing to copy: the canvas prints as it is
+      }
+      const img = doc.createElement('img');
+      img.className = 'print-snapshot';
+      img.alt = canvas.getAttribute('aria-label') ?? '';
+      img.src = url;
+      img.style.width = `${canvas.clientWidth}px`;
+      canvas.after(img);
+      figure.classList.add('has-snapshot');
+    }
+  });
+  win.addEventListener('afterprint', () => {
+    for (const img of doc.querySelectorAll('img.print-snapshot')) img.remove();
+    for (const f of doc.querySelectorAll('figure.has-snapshot')) f.classList.remove('has-snapshot');
+  });
+}

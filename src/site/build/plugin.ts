@@ -1,6 +1,55 @@
+// Vite plugin: every HTML page of the site is a tiny shell (`<body data-page="ch1">` + the module
+// script); this plugin builds the full document around it in dev and build (see src/site/README.md).
+import { relative, sep } from 'node:path';
 import type { Plugin } from 'vite';
+import { readShell, renderPage } from './shell.ts';
+import { loadSite, type Site } from './site.ts';
 
-/** Build-time page assembly (site shell, KaTeX, glossary). Placeholder until the site issue lands. */
 export function sitePages(): Plugin {
-  return { name: 'site-pages' };
+  let root = process.cwd();
+  let command: 'build' | 'serve' = 'build';
+  let cached: Site | undefined;
+  const warned = new Set<string>();
+  const warn = (message: string): void => {
+    if (warned.has(message)) return;
+    warned.add(message);
+    console.warn(`[site] ${message}`);
+  };
+  // In dev every request reads the texts afresh; a build reads them once.
+  const site = (): Site => {
+    if (command === 'serve') return loadSite({ root, missingDemo: 'placeholder', warn });
+    cached ??= loadSite({ root, missingDemo: 'omit', warn });
+    return cached;
+  };
+
+  return {
+    name: 'site-pages',
+    configResolved(config) {
+      root = config.root;
+      command = config.command;
+    },
+    buildStart() {
+      cached = undefined;
+    },
+    transformIndexHtml: {
+      order: 'pre',
+      handler(html, ctx) {
+        const page = relative(root, ctx.filename).split(sep).join('/');
+        return renderPage(readShell(html, page), page, site());
+      },
+    },
+    configureServer(server) {
+      // Chapter texts and demo sources are read by this plugin, not imported: reload on change.
+      const reload = (file: string): void => {
+        const rel = relative(root, file).split(sep).join('/');
+        if (/^src\/chapters\/[^/]+\/text\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/site\/.*\.ts$/.test(rel)) {
+          server.ws.send({ type: 'full-reload' });
+        }
+      };
+      server.watcher.add(`${root}/src/chapters`);
+      server.watcher.on('change', reload);
+      server.watcher.on('add', reload);
+      server.watcher.on('unlink', reload);
+    },
+  };
 }

@@ -1,0 +1,204 @@
+// One chapter text (src/chapters/<id>/text.html) becomes page content: numbered section headings,
+// a table of contents, glossary terms with ids, numbered figures with their Code disclosure, and
+// typeset formulas. The format is documented in src/site/README.md.
+import { highlightTs } from './highlight.ts';
+import { formatAttributes, lineOf, parseAttributes, SiteBuildError, slugify, stripTags } from './html.ts';
+import { renderMath, type Equation } from './math.ts';
+
+export interface TocEntry {
+  readonly nr: string;
+  readonly id: string;
+  /** Heading content as HTML (may contain typeset math). */
+  readonly titleHtml: string;
+  readonly children: TocEntry[];
+}
+
+export interface TermUse {
+  /** The term as it appears in the glossary, e.g. 'Viewport'. */
+  readonly term: string;
+  /** Short definition (may contain `$…$`), or undefined if this use gives none. */
+  readonly definition: string | undefined;
+  /** Anchor id in the chapter page, e.g. 'term-viewport'. */
+  readonly id: string;
+  /** Number of the section the term is explained in, e.g. '1.7'. */
+  readonly sectionNr: string | undefined;
+}
+
+export interface FigureInfo {
+  readonly id: string;
+  readonly demo: string;
+  /** 'Abbildung 1.3'. */
+  readonly label: string;
+}
+
+export interface ChapterResult {
+  readonly html: string;
+  readonly toc: TocEntry[];
+  readonly terms: TermUse[];
+  readonly figures: FigureInfo[];
+  readonly equations: Equation[];
+  /** Figures left out because their demo module does not exist yet (production build). */
+  readonly omitted: { id: string; demo: string }[];
+  /** Every id in the page content, with the text an empty link to it is given. */
+  readonly labels: Map<string, string>;
+}
+
+export interface ChapterOptions {
+  /** Path of the text for messages, e.g. 'src/chapters/ch1/text.html'. */
+  readonly file: string;
+  readonly chapterNumber: number;
+  /** Source of a demo module by name ('ch1/my-first-3d'), or undefined if the file does not exist. */
+  readonly demoSource: (demo: string) => string | undefined;
+  /** What to do with a figure whose demo does not exist: leave it out (build) or show a warning (dev). */
+  readonly missingDemo: 'omit' | 'placeholder';
+  readonly warn: (message: string) => void;
+}
+
+const attrs = `((?:[^>"']|"[^"]*"|'[^']*')*)`;
+const tokenRe = new RegExp(
+  [
+    `<!--[\\s\\S]*?-->`,
+    `<(pre|code)\\b[\\s\\S]*?<\\/\\1\\s*>`,
+    `<section\\b${attrs}>(\\s*)<(h[1-6])\\b${attrs}>([\\s\\S]*?)<\\/\\4\\s*>`,
+    `<section\\b(?:[^>"']|"[^"]*"|'[^']*')*>`,
+    `<\\/section\\s*>`,
+    `<dfn\\b${attrs}>([\\s\\S]*?)<\\/dfn\\s*>`,
+    `<figure\\b${attrs}>([\\s\\S]*?)<\\/figure\\s*>`,
+    `<h1\\b`,
+  ].join('|'),
+  'g',
+);
+
+interface OpenSection {
+  readonly nr: string;
+  readonly entry: TocEntry;
+}
+
+/** Assemble the content of one chapter page. Throws SiteBuildError naming file and line. */
+export function processChapter(source: string, opts: ChapterOptions): ChapterResult {
+  const { file, chapterNumber: n } = opts;
+  const fail = (offset: number, message: string): never => {
+    throw new SiteBuildError(file, lineOf(source, offset), message);
+  };
+  const toc: TocEntry[] = [];
+  const terms: TermUse[] = [];
+  const figures: FigureInfo[] = [];
+  const omitted: { id: string; demo: string }[] = [];
+  const codeBlocks: string[] = [];
+  const labels = new Map<string, string>();
+  const stack: OpenSection[] = [];
+  const termCount = new Map<string, number>();
+
+  let out = '';
+  let last = 0;
+  for (const m of source.matchAll(tokenRe)) {
+    const at = m.index;
+    const text = m[0];
+    out += source.slice(last, at);
+    last = at + text.length;
+
+    if (text.startsWith('<!--') || m[1] !== undefined) {
+      out += text;
+    } else if (m[2] !== undefined) {
+      // <section …> immediately followed by its heading
+      const sAttrs = parseAttributes(m[2]);
+      const level = Number(m[4]!.slice(1));
+      const nr = sAttrs.get('data-nr') ?? fail(at, '<section> without data-nr');
+      const id = sAttrs.get('id') ?? fail(at, `<section data-nr="${nr}"> without id`);
+      const depth = stack.length + 1;
+      if (level !== depth + 1) fail(at, `section ${nr} at depth ${depth} must open with <h${depth + 1}>, not <h${level}>`);
+      const parts = nr.split('.');
+      if (parts.length !== depth + 1 || !parts.every((p) => /^\d+$/.test(p)) || parts[0] !== String(n)) {
+        fail(at, `data-nr="${nr}" is not a section number of chapter ${n} at depth ${depth} (e.g. ${depth === 1 ? `${n}.3` : `${n}.8.3`})`);
+      }
+      const parent = stack[stack.length - 1];
+      if (parent && !nr.startsWith(`${parent.nr}.`)) fail(at, `section ${nr} lies inside section ${parent.nr}`);
+      const expectedId = `s-${parts.join('-')}`;
+      if (id !== expectedId) fail(at, `section ${nr} must have id="${expectedId}", not "${id}"`);
+      if (labels.has(id)) fail(at, `id "${id}" used twice`);
+      const titleHtml = m[6]!.trim();
+      if (titleHtml === '') fail(at, `section ${nr} has an empty heading`);
+      const entry: TocEntry = { nr, id, titleHtml, children: [] };
+      (parent ? parent.entry.children : toc).push(entry);
+      stack.push({ nr, entry });
+      labels.set(id, `Abschnitt ${nr}`);
+      out += `<section${formatAttributes(sAttrs)}>${m[3]}<${m[4]}${m[5]}><a class="secnr" href="#${id}">${nr}</a> ${m[6]}</${m[4]}>`;
+    } else if (text.startsWith('<section')) {
+      fail(at, '<section> must be followed directly by its heading (<h2> for n.m, <h3> for n.m.k)');
+    } else if (text.startsWith('</section')) {
+      if (!stack.pop()) fail(at, '</section> without an open <section>');
+      out += text;
+    } else if (m[8] !== undefined || text.startsWith('<dfn')) {
+      out += term(at, parseAttributes(m[7] ?? ''), m[8] ?? '');
+    } else if (text.startsWith('<figure')) {
+      out += figure(at, m[9] ?? '', m[10] ?? '');
+    } else {
+      fail(at, '<h1> is reserved for the chapter title (pages.ts); sections start with <h2>');
+    }
+  }
+  out += source.slice(last);
+  if (stack.length > 0) fail(source.length, `section ${stack[stack.length - 1]!.nr} is not closed`);
+
+  function term(at: number, a: Map<string, string>, inner: string): string {
+    const name = (a.get('data-term') ?? stripTags(inner)).trim();
+    if (name === '') fail(at, '<dfn> without a term');
+    const slug = slugify(name);
+    const count = (termCount.get(slug) ?? 0) + 1;
+    termCount.set(slug, count);
+    const id = count === 1 ? `term-${slug}` : `term-${slug}-${count}`;
+    const definition = a.get('data-def')?.trim() || undefined;
+    terms.push({ term: name, definition, id, sectionNr: stack[stack.length - 1]?.nr });
+    labels.set(id, name);
+    a.delete('data-def');
+    a.set('id', id);
+    a.set('data-term', name);
+    return `<dfn${formatAttributes(a)}>${inner}</dfn>`;
+  }
+
+  function figure(at: number, attrText: string, inner: string): string {
+    const a = parseAttributes(attrText);
+    const classes = (a.get('class') ?? '').split(/\s+/);
+    if (!classes.includes('demo')) return `<figure${attrText}>${inner}</figure>`;
+    const id = a.get('id') ?? fail(at, '<figure class="demo"> without id');
+    if (!/^fig-[a-z0-9-]+$/.test(id)) fail(at, `figure id "${id}" must look like fig-my-first-3d`);
+    if (labels.has(id)) fail(at, `id "${id}" used twice`);
+    const demo = a.get('data-demo') ?? fail(at, `figure ${id} without data-demo`);
+    if (!/^ch\d+\/[a-z0-9-]+$/.test(demo)) fail(at, `figure ${id}: data-demo="${demo}" must look like ch1/my-first-3d`);
+    const captions = inner.match(/<figcaption\b/g)?.length ?? 0;
+    if (captions !== 1) fail(at, `figure ${id} needs exactly one <figcaption>, has ${captions}`);
+    const code = opts.demoSource(demo);
+    const demoFile = `src/chapters/${demo}.demo.ts`;
+    if (code === undefined) {
+      if (opts.missingDemo === 'omit') {
+        opts.warn(`${file}:${lineOf(source, at)}: figure ${id} left out of the build: ${demoFile} does not exist yet`);
+        omitted.push({ id, demo });
+        return '\n'.repeat(lineOf(inner, inner.length) - 1);
+      }
+      opts.warn(`${file}:${lineOf(source, at)}: figure ${id}: ${demoFile} does not exist (shown only in dev)`);
+    }
+    const label = `Abbildung ${n}.${figures.length + 1}`;
+    figures.push({ id, demo, label });
+    labels.set(id, label);
+    const body = inner.replace(/<figcaption\b([^>]*)>/, (_, capAttrs: string) =>
+      `<figcaption${capAttrs}><a class="fig-nr" href="#${id}">${label}</a> `);
+    codeBlocks.push(code === undefined
+      ? `<p class="dev-warning" role="alert">Entwicklungshinweis: ${demoFile} fehlt noch. Diese Abbildung erscheint nicht im Build.</p>`
+      : `<details class="code"><summary>Code</summary><p class="code-file">${demoFile}</p><pre><code class="language-ts">${highlightTs(code.trimEnd())}</code></pre></details>`);
+    return `<figure${formatAttributes(a)}>${body}\u0000code${codeBlocks.length - 1}\u0000</figure>`;
+  }
+
+  const math = renderMath(out, file);
+  for (const eq of math.equations) {
+    if (labels.has(eq.id)) throw new SiteBuildError(file, undefined, `id "${eq.id}" used twice`);
+    labels.set(eq.id, `(${eq.tag})`);
+  }
+  const html = math.html.replace(/\u0000code(\d+)\u0000/g, (_, i: string) => codeBlocks[Number(i)]!);
+  // ids written by hand in the text (tables, boxes) may be linked as well
+  for (const idm of html.matchAll(/<[a-z][^>]*?\sid="([^"]+)"/g)) {
+    const id = idm[1]!;
+    if (!labels.has(id) && !/^(eq|fig|s|term)-/.test(id)) labels.set(id, '');
+  }
+  const tocHtml = (entries: TocEntry[]): TocEntry[] =>
+    entries.map((e) => ({ ...e, titleHtml: renderMath(e.titleHtml, file).html, children: tocHtml(e.children) }));
+  return { html, toc: tocHtml(toc), terms, figures, equations: math.equations, omitted, labels };
+}

@@ -1,0 +1,184 @@
+// The page shell around every page's content: head, header, breadcrumbs, table of contents,
+// previous/next links, footer. Links are relative, so dist/ works under any sub-path.
+import { chapterById, chapters, extraPages, siteTitle, type ChapterInfo } from '../pages.ts';
+import type { TocEntry } from './chapter.ts';
+import { escapeHtml, parseAttributes, SiteBuildError } from './html.ts';
+import { renderMath } from './math.ts';
+import { letterOf, resolveLinks, type Site } from './site.ts';
+
+/** What the tiny shell file (index.html, kapitel/1.html, …) says about its page. */
+export interface Shell {
+  readonly pageId: string;
+  /** `src` of the one module script, as written in the shell. */
+  readonly script: string;
+}
+
+export function readShell(html: string, file: string): Shell {
+  const body = /<body\b([^>]*)>/.exec(html);
+  const pageId = body ? parseAttributes(body[1]!).get('data-page') : undefined;
+  if (!pageId) throw new SiteBuildError(file, undefined, 'the page shell needs <body data-page="…">');
+  const script = /<script\b[^>]*\btype="module"[^>]*\bsrc="([^"]+)"[^>]*><\/script>/.exec(html)?.[1];
+  if (!script) throw new SiteBuildError(file, undefined, 'the page shell needs <script type="module" src="…/src/main.ts">');
+  return { pageId, script };
+}
+
+/** The complete HTML document of the page at `page` (path relative to the root, e.g. 'kapitel/1.html'). */
+export function renderPage(shell: Shell, page: string, site: Site): string {
+  const up = page.includes('/') ? '../'.repeat(page.split('/').length - 1) : '';
+  const href = (target: string): string => up + target;
+  const chapter = chapterById(shell.pageId);
+  if (chapter) {
+    if (chapter.file !== page) throw new SiteBuildError(page, undefined, `data-page="${chapter.id}" belongs to ${chapter.file}`);
+    return chapterPage(chapter, shell, page, site, href);
+  }
+  const extra = extraPages.find((p) => p.id === shell.pageId);
+  if (!extra) throw new SiteBuildError(page, undefined, `unknown data-page="${shell.pageId}" (see src/site/pages.ts)`);
+  if (extra.file !== page) throw new SiteBuildError(page, undefined, `data-page="${extra.id}" belongs to ${extra.file}`);
+  if (extra.id === 'start') return document({ title: siteTitle, description: startDescription, bodyClass: 'page-start', pageId: 'start', shell, href, main: startMain(site, href) });
+  if (extra.id === 'glossar') {
+    return document({
+      title: `Glossar – ${siteTitle}`, description: 'Die Fachbegriffe aller Kapitel mit kurzer Erklärung und Verweis auf die Textstelle.',
+      bodyClass: 'page-glossary', pageId: 'glossar', shell, href,
+      crumbs: [{ text: 'Start', href: href('index.html') }, { text: 'Glossar' }],
+      main: glossaryMain(site, href),
+    });
+  }
+  throw new SiteBuildError(page, undefined, `page "${extra.id}" has no content yet`);
+}
+
+const startDescription = 'Interaktive Ausgabe der Vorlesung „Mathematische Grundlagen der 3D Graphik“: jede Abbildung ist ein lebendes WebGL-Bild.';
+
+interface DocumentParts {
+  readonly title: string;
+  readonly description: string;
+  readonly bodyClass: string;
+  readonly pageId: string;
+  readonly shell: Shell;
+  readonly href: (target: string) => string;
+  readonly crumbs?: { text: string; href?: string }[];
+  readonly toc?: string;
+  readonly main: string;
+  readonly after?: string;
+}
+
+function document(p: DocumentParts): string {
+  const crumbs = p.crumbs
+    ? `<nav class="breadcrumbs" aria-label="Brotkrumen"><ol>${p.crumbs
+      .map((c) => (c.href ? `<li><a href="${c.href}">${escapeHtml(c.text)}</a></li>` : `<li aria-current="page">${escapeHtml(c.text)}</li>`))
+      .join('')}</ol></nav>`
+    : '';
+  return `<!doctype html>
+<html lang="de">
+<head>
+<meta charset="utf-8">
+<meta name="viewport" content="width=device-width, initial-scale=1">
+<meta name="color-scheme" content="light dark">
+<meta name="description" content="${escapeHtml(p.description)}">
+<title>${escapeHtml(p.title)}</title>
+</head>
+<body data-page="${p.pageId}" class="${p.bodyClass}">
+<a class="skip-link" href="#inhalt">Zum Inhalt springen</a>
+<header class="site-header">
+<a class="site-title" href="${p.href('index.html')}">${escapeHtml(siteTitle)}</a>
+<nav class="site-nav" aria-label="Hauptnavigation"><a href="${p.href('index.html')}">Kapitel</a> <a href="${p.href('glossar.html')}">Glossar</a></nav>
+<button type="button" class="theme-toggle" hidden>Farbschema</button>
+</header>
+<div class="page${p.toc ? ' has-toc' : ''}">
+${crumbs}
+${p.toc ?? ''}
+<main id="inhalt" tabindex="-1">
+${p.main}
+</main>
+${p.after ?? ''}
+</div>
+<footer class="site-footer">
+<p>Interaktive Ausgabe nach den Vorlesungsnotizen „Mathematische Grundlagen der 3D Graphik“ von E.&nbsp;Gutknecht. Text und Programme dieser Ausgabe sind neu geschrieben; Formeln, Zahlen und Begriffe folgen den Notizen.</p>
+</footer>
+<script type="module" src="${p.shell.script}"></script>
+</body>
+</html>
+`;
+}
+
+function chapterPage(info: ChapterInfo, shell: Shell, page: string, site: Site, href: (t: string) => string): string {
+  const ch = site.chapters.find((c) => c.info.id === info.id);
+  if (!ch) throw new SiteBuildError(page, undefined, `src/chapters/${info.id}/text.html does not exist`);
+  const content = resolveLinks(ch.result.html, page, ch.result.labels, site, ch.textFile);
+  const index = site.chapters.indexOf(ch);
+  const prev = site.chapters[index - 1];
+  const next = site.chapters[index + 1];
+  const prevLink = prev
+    ? `<a class="prev" rel="prev" href="${href(prev.info.file)}"><span class="dir">Zurück</span> ${prev.info.number} ${escapeHtml(prev.info.title)}</a>`
+    : `<a class="prev" rel="prev" href="${href('index.html')}"><span class="dir">Zurück</span> Startseite</a>`;
+  const nextLink = next
+    ? `<a class="next" rel="next" href="${href(next.info.file)}"><span class="dir">Weiter</span> ${next.info.number} ${escapeHtml(next.info.title)}</a>`
+    : `<a class="next" rel="next" href="${href('glossar.html')}"><span class="dir">Weiter</span> Glossar</a>`;
+  const toc = `<nav class="toc" aria-labelledby="toc-title"><h2 id="toc-title">Inhalt</h2>${tocList(ch.result.toc)}</nav>`;
+  return document({
+    title: `${info.number} ${info.title} – ${siteTitle}`,
+    description: info.summary,
+    bodyClass: 'page-chapter',
+    pageId: info.id,
+    shell,
+    href,
+    crumbs: [{ text: 'Start', href: href('index.html') }, { text: `Kapitel ${info.number}` }],
+    toc,
+    main: `<header class="chapter-head"><p class="chapter-nr">Kapitel ${info.number}</p><h1>${escapeHtml(info.title)}</h1></header>
+<article class="chapter-text">
+${content}
+</article>
+<nav class="prevnext" aria-label="Kapitel blättern">${prevLink}${nextLink}</nav>`,
+  });
+}
+
+function tocList(entries: TocEntry[]): string {
+  if (entries.length === 0) return '';
+  return `<ol>${entries
+    .map((e) => `<li><a href="#${e.id}"><span class="secnr">${e.nr}</span> ${stripLinks(e.titleHtml)}</a>${tocList(e.children)}</li>`)
+    .join('')}</ol>`;
+}
+
+/** Headings may contain links or dfns; inside the TOC link they become plain text. */
+function stripLinks(html: string): string {
+  return html.replace(/<\/?(a|dfn)\b[^>]*>/g, '');
+}
+
+function startMain(site: Site, href: (t: string) => string): string {
+  const items = chapters.map((info) => {
+    const ready = site.chapters.some((c) => c.info.id === info.id);
+    const head = `<span class="nr">${info.number}</span> <span class="title">${escapeHtml(info.title)}</span>`;
+    return ready
+      ? `<li><a href="${href(info.file)}">${head}</a><p>${escapeHtml(info.summary)}</p></li>`
+      : `<li class="pending"><span class="pending-head">${head} <span class="badge">in Vorbereitung</span></span><p>${escapeHtml(info.summary)}</p></li>`;
+  });
+  return `<h1>${escapeHtml(siteTitle)}</h1>
+<p class="lead">Wie wird aus ein paar Zahlen ein räumliches Bild auf dem Bildschirm? Diese Ausgabe der Vorlesung von E.&nbsp;Gutknecht erklärt die Mathematik dahinter – Koordinatensysteme, Vektoren, Matrizen, Projektionen und Quaternionen – und zeigt sie an der Arbeit, so wie OpenGL und WebGL sie verwenden.</p>
+<p class="interactive-note"><strong>Zum Anfassen:</strong> Jede Abbildung ist ein lebendes WebGL-Bild. Schieberegler, Schalter, Pfeiltasten und Ziehen mit Maus oder Finger verändern die Szene, und die Matrizen und Zahlen daneben rechnen sofort mit. Unter jeder Abbildung steht der kurze TypeScript-Code, der sie zeichnet.</p>
+<p>Vorausgesetzt wird Schulmathematik; alles Weitere wird im Text entwickelt. Zum Lesen genügt ein aktueller Browser mit WebGL2.</p>
+<h2>Kapitel</h2>
+<ol class="chapter-list">
+${items.join('\n')}
+</ol>
+<p>Die Fachbegriffe aller Kapitel stehen mit kurzer Erklärung im <a href="${href('glossar.html')}">Glossar</a>.</p>`;
+}
+
+function glossaryMain(site: Site, href: (t: string) => string): string {
+  if (site.glossary.length === 0) return '<h1>Glossar</h1>\n<p>Noch keine Begriffe.</p>';
+  const letters = [...new Set(site.glossary.map((g) => letterOf(g.term)))];
+  const groups = letters.map((letter) => {
+    const items = site.glossary.filter((g) => letterOf(g.term) === letter).map((g) => {
+      const refs = g.refs.map((r) => {
+        const where = r.sectionNr ? `Abschnitt ${r.sectionNr}` : `Kapitel ${r.chapter.number}`;
+        return `<a href="${href(r.chapter.file)}#${r.id}">${where}</a>`;
+      });
+      const definition = renderMath(escapeHtml(g.definition), `glossary entry "${g.term}"`).html;
+      return `<dt id="${g.id}">${escapeHtml(g.term)}</dt>\n<dd><p>${definition}</p><p class="refs">Erklärt in ${refs.join(', ')}</p></dd>`;
+    });
+    return `<section class="letter" id="buchstabe-${letter === '#' ? 'ziffern' : letter.toLowerCase()}" aria-labelledby="h-${letter === '#' ? 'ziffern' : letter.toLowerCase()}"><h2 id="h-${letter === '#' ? 'ziffern' : letter.toLowerCase()}">${letter}</h2>\n<dl>\n${items.join('\n')}\n</dl></section>`;
+  });
+  const jump = letters.map((l) => `<a href="#buchstabe-${l === '#' ? 'ziffern' : l.toLowerCase()}">${l}</a>`).join(' ');
+  return `<h1>Glossar</h1>
+<p class="lead">Die Fachbegriffe, die die Notizen am Rand hervorheben, mit einer kurzen Erklärung. Jeder Verweis führt an die Stelle im Text, an der der Begriff eingeführt wird.</p>
+<nav class="letters" aria-label="Buchstaben">${jump}</nav>
+${groups.join('\n')}`;
+}
