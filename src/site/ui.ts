@@ -14,6 +14,24 @@ export function initSiteUi(doc: Document = document): void {
   initTheme(doc);
   initTocHighlight(doc);
   initPrintSnapshots(doc);
+  initScrollableRegions(doc);
+}
+
+/** Wide formulas, tables and code scroll sideways on narrow screens; make those reachable by keyboard. */
+function initScrollableRegions(doc: Document): void {
+  const update = (): void => {
+    for (const el of doc.querySelectorAll<HTMLElement>('main .equation, main table, main pre')) {
+      const scrolls = el.scrollWidth > el.clientWidth + 1;
+      if (scrolls && !el.hasAttribute('tabindex')) el.tabIndex = 0;
+      else if (!scrolls && el.getAttribute('tabindex') === '0') el.removeAttribute('tabindex');
+    }
+  };
+  update();
+  let pending = 0;
+  doc.defaultView?.addEventListener('resize', () => {
+    cancelAnimationFrame(pending);
+    pending = requestAnimationFrame(update);
+  });
 }
 
 function storedTheme(): Theme {

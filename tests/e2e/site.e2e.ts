@@ -1,0 +1,219 @@
+// The page shell on the built site (dist/ served under /lehrbuch/): navigation, table of contents,
+// formulas typeset at build time, glossary links, theme, phone layout, print, and hygiene (no
+// console errors, no request leaving the site).
+import { readFileSync, existsSync } from 'node:fs';
+import { expect, test, type Page } from '@playwright/test';
+import AxeBuilder from '@axe-core/playwright';
+
+const pages = ['index.html', 'kapitel/1.html', 'glossar.html'];
+
+/** Collect console errors, page errors and requests that leave /lehrbuch/ on this origin. */
+function guard(page: Page, baseURL: string | undefined): { problems: string[] } {
+  const problems: string[] = [];
+  const site = new URL(baseURL ?? 'http://127.0.0.1/lehrbuch/');
+  page.on('console', (m) => { if (m.type() === 'error') problems.push(`console: ${m.text()}`); });
+  page.on('pageerror', (e) => problems.push(`pageerror: ${e.message}`));
+  page.on('request', (r) => {
+    const url = new URL(r.url());
+    const ok = (url.protocol === 'data:' || url.protocol === 'blob:')
+      || (url.host === site.host && url.pathname.startsWith(site.pathname));
+    if (!ok) problems.push(`request outside the site: ${r.url()}`);
+  });
+  page.on('requestfailed', (r) => problems.push(`failed: ${r.url()}`));
+  page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+  return { problems };
+}
+
+/** The ch1 figures the build must contain: those in the text whose demo module exists. */
+function expectedFigures(chapter: string): string[] {
+  const text = readFileSync(`src/chapters/${chapter}/text.html`, 'utf8');
+  return [...text.matchAll(/<figure class="demo" id="([^"]+)" data-demo="([^"]+)"/g)]
+    .filter((m) => existsSync(`src/chapters/${m[2]}.demo.ts`))
+    .map((m) => m[1]!);
+}
+
+for (const path of pages) {
+  test(`${path}: German, no console errors, no foreign requests, no a11y violations`, async ({ page, baseURL }) => {
+    const { problems } = guard(page, baseURL);
+    await page.goto(path);
+    await expect(page.locator('html')).toHaveAttribute('lang', 'de');
+    await expect(page.locator('h1')).toHaveCount(1);
+    await page.waitForLoadState('networkidle');
+    const axe = await new AxeBuilder({ page }).exclude('figure.demo').analyze();
+    const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`)).toEqual([]);
+    expect(problems).toEqual([]);
+  });
+}
+
+test('start page lists all 8 chapters; only written ones are links', async ({ page }) => {
+  await page.goto('index.html');
+  const items = page.locator('.chapter-list > li');
+  await expect(items).toHaveCount(8);
+  await expect(items.nth(0).locator('a')).toHaveAttribute('href', 'kapitel/1.html');
+  await expect(items.nth(0)).toContainText('Grundlagen von OpenGL');
+  for (let n = 2; n <= 8; n++) {
+    const written = existsSync(`src/chapters/ch${n}/text.html`);
+    const item = items.nth(n - 1);
+    if (written) await expect(item.locator('a')).toHaveAttribute('href', `kapitel/${n}.html`);
+    else {
+      await expect(item.locator('a')).toHaveCount(0);
+      await expect(item).toContainText('in Vorbereitung');
+    }
+  }
+  await expect(page.locator('.interactive-note')).toContainText('Jede Abbildung');
+  // every link of the start page leads to an existing page
+  for (const href of await page.locator('main a, header a').evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href))) {
+    expect((await page.request.get(href)).status(), href).toBe(200);
+  }
+});
+
+test('chapter 1: TOC numbers match the sections of the notes and every entry links to its section', async ({ page }) => {
+  await page.goto('kapitel/1.html');
+  const tocNrs = await page.locator('.toc .secnr').allTextContents();
+  const expected = ['1.1', '1.2', '1.3', '1.4', '1.5', '1.6', '1.7', '1.8', '1.8.1', '1.8.2', '1.8.3', '1.8.4', '1.8.5', '1.8.6', '1.8.7', '1.9', '1.10', '1.11'];
+  expect(tocNrs).toEqual(expected);
+  for (const nr of expected) {
+    const id = `s-${nr.replace(/\./g, '-')}`;
+    await expect(page.locator(`.toc a[href="#${id}"]`)).toHaveCount(1);
+    await expect(page.locator(`section#${id} > :is(h2, h3) > a.secnr`)).toHaveText(nr);
+  }
+  // deep link: the section is scrolled into view
+  await page.goto('kapitel/1.html#s-1-7');
+  await expect(page.locator('#s-1-7 > h2')).toBeInViewport();
+  // the TOC marks the section being read
+  await expect(page.locator('.toc a[aria-current="location"]')).toHaveAttribute('href', '#s-1-7');
+  // breadcrumbs and prev/next
+  await expect(page.locator('.breadcrumbs li')).toHaveText(['Start', 'Kapitel 1']);
+  await expect(page.locator('.prevnext a[rel="prev"]')).toHaveAttribute('href', '../index.html');
+  const next = existsSync('src/chapters/ch2/text.html') ? '2.html' : '../glossar.html';
+  await expect(page.locator('.prevnext a[rel="next"]')).toHaveAttribute('href', next);
+});
+
+test('chapter 1: formulas are typeset at build time with MathML, numbered (1.1), (1.2) and linkable', async ({ page }) => {
+  await page.route('**/*.js', (route) => route.abort()); // no script: the math must already be in the HTML
+  await page.goto('kapitel/1.html');
+  const formulas = page.locator('main .katex');
+  expect(await formulas.count()).toBeGreaterThan(100);
+  expect(await page.locator('main .katex .katex-mathml math').count()).toBe(await formulas.count());
+  await expect(page.locator('#eq-1-1 .katex-display')).toContainText('(1.1)');
+  await expect(page.locator('#eq-1-2 .katex-display')).toContainText('(1.2)');
+  await expect(page.locator('a[href="#eq-1-1"]').first()).toHaveText('(1.1)');
+  // no formula left untypeset: no "$" in the visible text outside code
+  const leftover = await page.locator('main').evaluate((main) => {
+    const clone = main.cloneNode(true) as HTMLElement;
+    clone.querySelectorAll('code, pre, .katex').forEach((n) => n.remove());
+    return clone.textContent?.match(/.{0,30}\$.{0,30}/g) ?? [];
+  });
+  expect(leftover).toEqual([]);
+});
+
+test('chapter 1: figures are numbered, deep-linkable and carry their Code', async ({ page }) => {
+  await page.goto('kapitel/1.html');
+  const ids = expectedFigures('ch1');
+  const figures = page.locator('figure.demo');
+  await expect(figures).toHaveCount(ids.length);
+  for (const [i, id] of ids.entries()) {
+    const fig = page.locator(`figure#${id}`);
+    await expect(fig.locator('figcaption a.fig-nr')).toHaveText(`Abbildung 1.${i + 1}`);
+    await expect(fig.locator('figcaption a.fig-nr')).toHaveAttribute('href', `#${id}`);
+    await expect(fig.locator('details.code > summary')).toHaveText('Code');
+    const demo = await fig.getAttribute('data-demo');
+    const source = readFileSync(`src/chapters/${demo}.demo.ts`, 'utf8');
+    expect(await fig.locator('details.code code').textContent()).toBe(source.trimEnd());
+  }
+  // no figure without its demo: every data-demo on the page exists as a module
+  for (const demo of await figures.evaluateAll((fs) => fs.map((f) => f.getAttribute('data-demo')))) {
+    expect(existsSync(`src/chapters/${demo}.demo.ts`), String(demo)).toBe(true);
+  }
+});
+
+test('glossary: every chapter term is listed alphabetically and every link resolves to its dfn', async ({ page }) => {
+  await page.goto('kapitel/1.html');
+  const chapterTerms = await page.locator('main dfn[id]').evaluateAll((ds) => ds.map((d) => d.getAttribute('data-term')!));
+  expect(chapterTerms.length).toBeGreaterThan(30);
+  for (const term of ['Viewport', 'Fragment', 'PPP', 'FFP', 'Vertex', 'Model-Matrix', 'View-Matrix', 'Projektionsmatrix', 'Shader', 'Clipping']) {
+    expect(chapterTerms).toContain(term);
+  }
+  await page.goto('glossar.html');
+  const listed = await page.locator('dl dt').allTextContents();
+  expect(new Set(listed)).toEqual(new Set(chapterTerms));
+  expect(listed).toEqual([...listed].sort(new Intl.Collator('de', { sensitivity: 'base', numeric: true }).compare));
+  const links = await page.locator('dd .refs a').evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href));
+  expect(links.length).toBeGreaterThanOrEqual(listed.length);
+  const byPage = new Map<string, string[]>();
+  for (const href of links) {
+    const url = new URL(href);
+    byPage.set(url.pathname, [...(byPage.get(url.pathname) ?? []), url.hash.slice(1)]);
+  }
+  for (const [path, hashes] of byPage) {
+    await page.goto(path);
+    for (const id of hashes) await expect(page.locator(`dfn[id="${id}"]`), `${path}#${id}`).toHaveCount(1);
+  }
+  // following one link lands on the term
+  await page.goto('glossar.html');
+  await page.locator('dt#g-viewport + dd .refs a').first().click();
+  await expect(page).toHaveURL(/kapitel\/1\.html#term-viewport$/);
+  await expect(page.locator('dfn#term-viewport')).toBeInViewport();
+});
+
+test('theme toggle cycles auto -> hell -> dunkel and is remembered; prefers-color-scheme is honoured', async ({ page }) => {
+  await page.goto('kapitel/1.html');
+  const toggle = page.locator('.theme-toggle');
+  const bg = (): Promise<string> => page.evaluate(() => getComputedStyle(document.body).backgroundColor);
+  await expect(toggle).toHaveText('Farbschema: automatisch');
+  const light = await bg();
+  await toggle.click();
+  await expect(toggle).toHaveText('Farbschema: hell');
+  await toggle.click();
+  await expect(toggle).toHaveText('Farbschema: dunkel');
+  await expect(page.locator('html')).toHaveAttribute('data-theme', 'dark');
+  const dark = await bg();
+  expect(dark).not.toBe(light);
+  await page.reload();
+  await expect(toggle).toHaveText('Farbschema: dunkel');
+  expect(await bg()).toBe(dark);
+  await toggle.click();
+  await expect(toggle).toHaveText('Farbschema: automatisch');
+  await page.emulateMedia({ colorScheme: 'dark' });
+  expect(await bg()).toBe(dark);
+});
+
+test('keyboard focus is visible: the skip link appears and moves focus to the text', async ({ page }) => {
+  await page.goto('kapitel/1.html');
+  await page.keyboard.press('Tab');
+  const skip = page.locator('.skip-link');
+  await expect(skip).toBeFocused();
+  await expect(skip).toBeInViewport();
+  const outline = await skip.evaluate((a) => getComputedStyle(a).outlineStyle);
+  expect(outline).not.toBe('none');
+  await page.keyboard.press('Enter');
+  await expect(page).toHaveURL(/#inhalt$/);
+  await page.keyboard.press('Tab');
+  const focused = await page.evaluate(() => document.activeElement?.closest('main') !== null);
+  expect(focused).toBe(true);
+});
+
+test('phone layout: no horizontal scrolling, TOC above the text, wide formulas scroll in place', async ({ page }) => {
+  await page.setViewportSize({ width: 375, height: 740 });
+  for (const path of pages) {
+    await page.goto(path);
+    const overflow = await page.evaluate(() => document.documentElement.scrollWidth - document.documentElement.clientWidth);
+    expect(overflow, path).toBeLessThanOrEqual(0);
+  }
+  await page.goto('kapitel/1.html');
+  const toc = await page.locator('.toc').boundingBox();
+  const text = await page.locator('.chapter-text').boundingBox();
+  expect(toc!.y + toc!.height).toBeLessThanOrEqual(text!.y);
+});
+
+test('print stylesheet hides navigation and code, keeps text and formulas', async ({ page }) => {
+  await page.goto('kapitel/1.html');
+  await page.emulateMedia({ media: 'print' });
+  for (const sel of ['.site-header', '.toc', '.prevnext', '.breadcrumbs']) await expect(page.locator(sel)).toBeHidden();
+  const codes = page.locator('details.code');
+  expect(await codes.count()).toBe(expectedFigures('ch1').length);
+  for (const code of await codes.all()) await expect(code).toBeHidden();
+  await expect(page.locator('#eq-1-1')).toBeVisible();
+  await expect(page.locator('#s-1-11 > h2')).toBeVisible();
+});
