@@ -102,10 +102,7 @@ function typeset(tex: string, display: boolean, file: string, line: number, equa
     const reason = err instanceof Error ? err.message : String(err);
     throw new SiteBuildError(file, line, `KaTeX cannot typeset ${display ? '$$' : '$'}${tex.trim()}${display ? '$$' : '$'}: ${reason}`);
   }
-  if (!display) {
-    if (/\\tag\b/.test(tex)) throw new SiteBuildError(file, line, `\\tag only in display math $$…$$: ${tex.trim()}`);
-    return rendered;
-  }
+  if (!display) return rendered;
   const tag = /\\tag\*?\s*\{([^}]*)\}/.exec(tex)?.[1]?.trim();
   if (tag === undefined) return `<span class="equation">${rendered}</span>`;
   const eq: Equation = { tag, id: equationId(tag) };
