@@ -7,7 +7,9 @@ import './gallery.css';
 import { demoLoaders } from './chapters/registry';
 import { mountFigures } from './gl';
 import { selfTestDemos } from './gl/selftest';
+import { initSiteUi } from './site/ui';
 
+initSiteUi();
 const loaders = { ...demoLoaders, ...selfTestDemos };
 const params = new URLSearchParams(location.search);
 const names = params.getAll('demo').flatMap((d) => d.split(',')).map((d) => d.trim()).filter(Boolean);

@@ -43,6 +43,15 @@ export function renderPage(shell: Shell, page: string, site: Site): string {
       main: glossaryMain(site, href),
     });
   }
+  if (extra.id === 'demos') {
+    // The gallery (src/gallery.ts) fills #gallery at run time: one demo by name, or the list of all.
+    return document({
+      title: `Demo-Galerie – ${siteTitle}`, description: 'Jede Abbildung des Lehrbuchs einzeln, zum Testen und Einbetten.',
+      bodyClass: 'page-gallery', pageId: 'demos', shell, href,
+      crumbs: [{ text: 'Start', href: href('index.html') }, { text: 'Demo-Galerie' }],
+      main: '<div id="gallery"><h1>Demo-Galerie</h1><p>Jede Abbildung einzeln, z.&nbsp;B. <code>demos.html?demo=ch1/my-first-3d</code>; mit <code>&amp;test</code> im Testmodus.</p></div>',
+    });
+  }
   throw new SiteBuildError(page, undefined, `page "${extra.id}" has no content yet`);
 }
 
