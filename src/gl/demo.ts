@@ -130,6 +130,14 @@ export class Demo implements Client {
     });
   }
 
+  /**
+   * The positioned box around the canvas (CSS position: relative, same size as the canvas):
+   * the place for HTML overlays such as the 3D text labels of labels.ts.
+   */
+  get overlay(): HTMLElement {
+    return this.stage;
+  }
+
   // ---------------------------------------------------------------- controls
 
   /** A labelled slider with a number field; read `.value` in display. */

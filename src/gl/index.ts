@@ -11,5 +11,7 @@ export { Transform } from './transform';
 export { Choice, MatrixReadout, Slider, TextReadout, Toggle, type MatrixLike } from './controls';
 export { formatNumber, parseNumber } from './format';
 export { testMode } from './testmode';
+export * from './shapes';
+export { Labels, type LabelOptions } from './labels';
 
 installDebugHook();
