@@ -1,0 +1,73 @@
+// The three coordinate systems (1.1): the Welt-System (fixed), the Objekt-System (moved by
+// M, here a translation followed by a rotation about its own y-axis) and the Kamera-System
+// (placed by V with azimuth, elevation and distance). Seen either by an outside observer, who
+// also sees the camera and its viewing volume, or through the camera itself.
+import { Mat4, Vec3 } from '../../math';
+import {
+  Demo, type Dispose, drawAxes, drawBox, drawGrid, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
+import { drawCamera, GRID_COLOR, observerProjection, observerView, orthoBounds, WORLD_COLOR } from './scene';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const view = demo.radio({ label: 'Ansicht', options: { observer: 'Beobachter von aussen', camera: 'Blick der Kamera' }, value: 'observer' });
+  const phi = demo.slider({ label: 'Objekt: Drehung φ um y', min: -180, max: 180, value: 30, unit: '°' });
+  const tx = demo.slider({ label: 'Objekt: Verschiebung x', min: -3, max: 3, step: 0.1, value: 1.5 });
+  const tz = demo.slider({ label: 'Objekt: Verschiebung z', min: -3, max: 3, step: 0.1, value: 0.5 });
+  const azimut = demo.slider({ label: 'Kamera: Azimut', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
+  const elevation = demo.slider({ label: 'Kamera: Elevation', min: -89, max: 89, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  const dist = demo.slider({ label: 'Kamera: Distanz', min: 3, max: 10, step: 0.1, value: 6 });
+  const labels = new Labels(demo.overlay);
+  let aspect = 0.75;
+
+  // M: the Objekt-System is moved to (tx, 0, tz) and turned about its own y-axis.
+  const modelMatrix = () => Mat4.translate(tx.value, 0, tz.value).postMultiply(Mat4.rotate(phi.value, 0, 1, 0));
+  const viewMatrix = () => Mat4.lookAt2(dist.value, azimut.value, elevation.value);
+  const cameraProjection = () => {
+    const b = orthoBounds(3.5, aspect);
+    return Mat4.ortho(b.left, b.right, b.bottom, b.top, 0.5, 12);
+  };
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  demo.matrix({ label: 'M', value: modelMatrix });
+  demo.matrix({ label: 'V', value: viewMatrix });
+  demo.describe(() => `${view.value === 'observer' ? 'Blick von aussen auf' : 'Blick der Kamera auf'} Welt-, Objekt- und Kamera-System; `
+    + `Objekt-System um ${formatNumber(phi.value, 0)}° gedreht und nach (${formatNumber(tx.value, 1)}; 0; ${formatNumber(tz.value, 1)}) verschoben; `
+    + `Kamera mit Azimut ${formatNumber(azimut.value, 0)}°, Elevation ${formatNumber(elevation.value, 0)}°, Distanz ${formatNumber(dist.value, 1)}`);
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 4096);
+      transform = new Transform(gl, program);
+    },
+    reshape(_gl, width, height) {
+      aspect = height / width;
+    },
+    display(gl) {
+      gl.clearColor(0.05, 0.05, 0.08, 1);
+      gl.enable(gl.DEPTH_TEST);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      labels.clear();
+      const observer = view.value === 'observer';
+      transform.setP(gl, observer ? observerProjection(aspect) : cameraProjection());
+      transform.setV(gl, observer ? observerView(35, 25, 18) : viewMatrix());
+      transform.resetM(gl);
+      transform.setLightPosition(gl, 4, 8, 6);            // light in the Welt-System
+
+      transform.setShadingLevel(gl, 0);
+      vArray.setColor(GRID_COLOR.x, GRID_COLOR.y, GRID_COLOR.z);
+      drawGrid(gl, vArray, 'xz', 4, 1);                    // floor of the Welt-System
+      drawAxes(gl, vArray, { length: 2.5, colors: WORLD_COLOR, names: ['X', 'Y', 'Z'], labels, transform });
+
+      transform.setM(gl, modelMatrix());                   // now in the Objekt-System
+      drawAxes(gl, vArray, { length: 1.6, names: ['x', 'y', 'z'], labels, transform });
+      transform.setShadingLevel(gl, 1);
+      vArray.setColor(0.3, 0.55, 0.9);
+      drawBox(gl, vArray, new Vec3(0.2, 0, 0.2), new Vec3(1, 0.8, 1));   // an object, given in object coordinates
+
+      if (observer) drawCamera(gl, vArray, transform, viewMatrix(), cameraProjection(), labels);
+    },
+  });
+}
