@@ -1,0 +1,221 @@
+// Performance figures of the built site in headless Chromium with SwiftShader (this machine).
+// Prints tables, never passes or fails. Run: npm run bench (builds dist/ first).
+//
+// What is measured, and how:
+// - first frame: every figure of every page is scrolled into view one after the other; the
+//   runtime's own clock (window.__gl.stats(), test mode) gives the ms from "became visible" to
+//   "frame handed to its canvas". Budget: 100 ms.
+// - animated demos: each alone in the gallery, in normal mode (time runs, autoplay on); the
+//   intervals between frames the demo actually drew (its data-frames counter, sampled every
+//   animation frame) over ~3 s, median and p95; and the CPU ms the runtime spends per frame
+//   (test mode, 120 single steps). Budget: p95 frame within 16.7 ms.
+// - idle: every page in normal mode with the reader doing nothing for 3 s after load and after
+//   scrolling to the end; GL draw calls per second, counted by wrapping
+//   WebGL2RenderingContext.drawArrays/drawElements before any page script runs. Budget: 0 with
+//   prefers-reduced-motion (no animation runs by itself); the default column shows what visible
+//   autoplaying animations cost.
+// - JavaScript per page: every script the page loaded while all its figures were shown,
+//   gzipped; CSS and fonts (mostly KaTeX) counted apart. Budget: JS under 80 kB gzip.
+import { spawn } from 'node:child_process';
+import { readdirSync, readFileSync, existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { gzipSync } from 'node:zlib';
+import { chromium, type Browser, type Page } from '@playwright/test';
+import { chromiumArgs } from '../playwright.config';
+
+const port = Number(process.env.BENCH_PORT ?? 4490);
+const root = `http://127.0.0.1:${port}/lehrbuch/`;
+const dist = 'dist';
+
+function pages(): string[] {
+  const top = readdirSync(dist).filter((f) => f.endsWith('.html') && f !== 'demos.html');
+  const chapters = existsSync(join(dist, 'kapitel'))
+    ? readdirSync(join(dist, 'kapitel')).filter((f) => f.endsWith('.html')).map((f) => `kapitel/${f}`)
+    : [];
+  return [...top.sort(), ...chapters.sort((a, b) => a.localeCompare(b, 'de', { numeric: true }))];
+}
+
+const median = (xs: number[]) => quantile(xs, 0.5);
+function quantile(xs: number[], q: number): number {
+  if (xs.length === 0) return NaN;
+  const s = [...xs].sort((a, b) => a - b);
+  return s[Math.min(s.length - 1, Math.floor(q * s.length))]!;
+}
+const fmt = (x: number | null | undefined, digits = 1) => (x === null || x === undefined || Number.isNaN(x) ? '–' : x.toFixed(digits));
+
+function table(title: string, head: string[], rows: (string | number)[][]): void {
+  const cells = [head, ...rows.map((r) => r.map(String))];
+  const widths = head.map((_, i) => Math.max(...cells.map((r) => r[i]!.length)));
+  console.log(`\n${title}`);
+  for (const [k, r] of cells.entries()) {
+    console.log(r.map((c, i) => (i === 0 ? c.padEnd(widths[i]!) : c.padStart(widths[i]!))).join('  '));
+    if (k === 0) console.log(widths.map((w) => '-'.repeat(w)).join('  '));
+  }
+}
+
+/** Counts GL draw calls of every context in the page, installed before any page script. */
+const countDraws = () => {
+  const w = window as unknown as { __draws: number };
+  w.__draws = 0;
+  const proto = WebGL2RenderingContext.prototype as unknown as Record<string, (...a: unknown[]) => unknown>;
+  for (const name of ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements']) {
+    const original = proto[name]!;
+    proto[name] = function (this: unknown, ...args: unknown[]) { w.__draws++; return original.apply(this, args); };
+  }
+};
+
+async function firstFrames(browser: Browser, path: string) {
+  const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
+  const scripts = new Map<string, number>();
+  const styles = new Map<string, number>();
+  page.on('response', async (r) => {
+    const url = r.url();
+    try {
+      const body = await r.body();
+      const size = gzipSync(body).length;
+      if (/\.js(\?|$)/.test(url)) scripts.set(url, size);
+      else if (/\.(css|woff2?|ttf)(\?|$)/.test(url)) styles.set(url, size);
+    } catch { /* redirects have no body */ }
+  });
+  await page.goto(`${root}${path}?test`);
+  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  const figures = await page.locator('figure[data-demo]').count();
+  for (let i = 0; i < figures; i++) {
+    const figure = page.locator('figure[data-demo]').nth(i);
+    await figure.scrollIntoViewIfNeeded();
+    await page.waitForFunction((el) => Number(el!.getAttribute('data-frames')) > 0 || el!.hasAttribute('data-error'), await figure.elementHandle(), { timeout: 20_000 });
+  }
+  const stats = await page.evaluate(() => window.__gl!.stats().demos);
+  await page.waitForLoadState('networkidle');
+  await page.close();
+  const sum = (m: Map<string, number>) => [...m.values()].reduce((a, b) => a + b, 0) / 1024;
+  return { stats, jsKb: sum(scripts), cssFontKb: sum(styles) };
+}
+
+/** Idle draw calls per second, and the draw calls counted during load (proves the counter works). */
+async function idleDraws(browser: Browser, path: string, reducedMotion: boolean): Promise<{ perSecond: number; atLoad: number }> {
+  const context = await browser.newContext({ viewport: { width: 1200, height: 900 }, reducedMotion: reducedMotion ? 'reduce' : 'no-preference' });
+  const page = await context.newPage();
+  await page.addInitScript(countDraws);
+  await page.goto(`${root}${path}`);
+  await page.waitForLoadState('networkidle');
+  await page.waitForTimeout(1000); // let the first frames of the visible demos settle
+  const atLoad = await page.evaluate(() => (window as unknown as { __draws: number }).__draws);
+  const rate = async () => {
+    const d0 = await page.evaluate(() => (window as unknown as { __draws: number }).__draws);
+    await page.waitForTimeout(3000);
+    const d1 = await page.evaluate(() => (window as unknown as { __draws: number }).__draws);
+    return (d1 - d0) / 3;
+  };
+  const top = await rate();
+  await page.evaluate(() => window.scrollTo(0, document.documentElement.scrollHeight));
+  await page.waitForTimeout(1000);
+  const bottom = await rate();
+  await context.close();
+  return { perSecond: Math.max(top, bottom), atLoad };
+}
+
+async function animation(browser: Browser, demo: string) {
+  // Normal mode: intervals between the frames the demo drew, sampled every animation frame.
+  const page: Page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
+  await page.goto(`${root}demos.html?demo=${encodeURIComponent(demo)}`);
+  await page.waitForFunction(() => Number(document.querySelector('figure[data-demo]')?.getAttribute('data-frames')) > 0);
+  // A string, not a function: tsx would wrap named closures in a helper the page does not have.
+  const intervals = await page.evaluate<number[]>(`new Promise((resolve) => {
+    const figure = document.querySelector('figure[data-demo]');
+    const out = [];
+    let last = Number(figure.getAttribute('data-frames'));
+    let lastT = performance.now();
+    const t0 = lastT;
+    function tick(t) {
+      const n = Number(figure.getAttribute('data-frames'));
+      if (n !== last) { out.push(t - lastT); last = n; lastT = t; }
+      if (t - t0 < 3000) requestAnimationFrame(tick); else resolve(out);
+    }
+    requestAnimationFrame(tick);
+  })`);
+  await page.close();
+  // Test mode: the runtime's own CPU ms per frame, 120 single steps.
+  const tpage = await browser.newPage({ viewport: { width: 1200, height: 900 } });
+  await tpage.goto(`${root}demos.html?demo=${encodeURIComponent(demo)}&test`);
+  await tpage.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await tpage.locator('.demo-play').first().click();
+  const cpu = await tpage.evaluate(async () => {
+    const ms: number[] = [];
+    for (let i = 0; i < 120; i++) {
+      await window.__gl!.step(1);
+      const last = window.__gl!.stats().frameMs.at(-1);
+      if (last) ms.push(last.total);
+    }
+    return ms;
+  });
+  await tpage.close();
+  return { intervals: intervals.slice(2), cpu };
+}
+
+/** Intervals of requestAnimationFrame on a page without demos: what the browser itself delivers here. */
+async function rafBaseline(browser: Browser): Promise<number[]> {
+  const page = await browser.newPage();
+  await page.goto(`${root}index.html`);
+  const out = await page.evaluate<number[]>(`new Promise((resolve) => {
+    const out = []; let last = performance.now(); const t0 = last;
+    function tick(t) { out.push(t - last); last = t; if (t - t0 < 3000) requestAnimationFrame(tick); else resolve(out); }
+    requestAnimationFrame(tick);
+  })`);
+  await page.close();
+  return out.slice(2);
+}
+
+async function animatedDemos(browser: Browser): Promise<string[]> {
+  const page = await browser.newPage();
+  await page.goto(`${root}demos.html`);
+  const names = await page.locator('.gallery-list a').allTextContents();
+  const animated: string[] = [];
+  for (const name of names) {
+    await page.goto(`${root}demos.html?demo=${encodeURIComponent(name)}&test`);
+    await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+    if (await page.locator('.demo-play').count()) animated.push(name);
+  }
+  await page.close();
+  return animated;
+}
+
+async function main(): Promise<void> {
+  if (!existsSync(join(dist, 'index.html'))) throw new Error('dist/ is missing: run `npx vite build` first (npm run bench does)');
+  const server = spawn('node', ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/'], { stdio: 'ignore' });
+  await new Promise((r) => setTimeout(r, 400));
+  const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+  const browser = await chromium.launch({ executablePath, args: chromiumArgs });
+  try {
+    console.log(`Site benchmark, ${new Date().toISOString().slice(0, 10)}, ${readFileSync('/proc/cpuinfo', 'utf8').match(/model name\s*:\s*(.*)/)?.[1] ?? 'unknown CPU'}, headless Chromium + SwiftShader`);
+
+    const firstRows: (string | number)[][] = [];
+    const pageRows: (string | number)[][] = [];
+    for (const path of pages()) {
+      const { stats, jsKb, cssFontKb } = await firstFrames(browser, path);
+      for (const s of stats) firstRows.push([s.demo, path, fmt(s.firstFrameMs), s.firstFrameMs !== null && s.firstFrameMs <= 100 ? 'ok' : 'MISS']);
+      const idle = await idleDraws(browser, path, true);
+      const idleDefault = await idleDraws(browser, path, false);
+      pageRows.push([path, stats.length, idle.atLoad, fmt(idle.perSecond), fmt(idleDefault.perSecond), fmt(jsKb), jsKb < 80 ? 'ok' : 'MISS', fmt(cssFontKb)]);
+    }
+    table('First frame after scrolling into view (budget 100 ms)', ['demo', 'page', 'ms', 'budget'], firstRows);
+    const ff = firstRows.map((r) => Number(r[2])).filter(Number.isFinite);
+    console.log(`all ${ff.length} figures: median ${fmt(median(ff))} ms, p95 ${fmt(quantile(ff, 0.95))} ms, max ${fmt(Math.max(...ff))} ms`);
+
+    table('Pages: idle GL draw calls per second, JavaScript loaded (gzip)', ['page', 'figures', 'draws at load', 'idle draws/s (reduced motion)', 'idle draws/s (default)', 'JS kB', 'budget 80', 'CSS+fonts kB'], pageRows);
+
+    const raf = await rafBaseline(browser);
+    const animRows: (string | number)[][] = [['(browser rAF, no demo)', raf.length, fmt(median(raf)), fmt(quantile(raf, 0.95)), '', '', '']];
+    for (const demo of await animatedDemos(browser)) {
+      const { intervals, cpu } = await animation(browser, demo);
+      const p95 = quantile(intervals, 0.95);
+      animRows.push([demo, intervals.length, fmt(median(intervals)), fmt(p95), p95 <= 16.7 ? 'ok' : 'MISS', fmt(median(cpu), 2), fmt(quantile(cpu, 0.95), 2)]);
+    }
+    table('Animated demos: frame interval over 3 s (budget p95 16.7 ms) and runtime CPU per frame', ['demo', 'frames', 'median ms', 'p95 ms', 'budget', 'CPU median ms', 'CPU p95 ms'], animRows);
+  } finally {
+    await browser.close();
+    server.kill();
+  }
+}
+
+await main();
