@@ -1,4 +1,5 @@
 // Worked examples of chapter 4 (Lineare Abbildungen).
+import fc from 'fast-check';
 import { describe, expect, it } from 'vitest';
 import {
   Mat3,
@@ -7,12 +8,42 @@ import {
   Vec4,
   crossProductMatrix,
   eulerYZY,
+  pointOnLine,
   projectionMatrix,
   rotationAboutPoint,
 } from '../../../../src/math';
+import { vec3 } from '../arbitraries';
 
 const v = (x: number, y: number, z: number) => new Vec3(x, y, z);
 const deg = Math.PI / 180;
+
+describe('4.1 Definition einer linearen Abbildung', () => {
+  it('example: the stretch x -> c x is linear (4.1); every linear map sends 0 to 0', () => {
+    const c = 2.5;
+    const stretch = Mat3.scale(c, c, c);
+    fc.assert(
+      fc.property(vec3, vec3, fc.double({ min: -5, max: 5, noNaN: true }), (a, b, t) => {
+        expect(stretch.transform(a.add(b))).toBeCloseToVec(stretch.transform(a).add(stretch.transform(b)), 1e-12);
+        expect(stretch.transform(a.scale(t))).toBeCloseToVec(stretch.transform(a).scale(t), 1e-12);
+      }),
+    );
+    expect(stretch.transform(Vec3.ZERO)).toBeCloseToVec([0, 0, 0]);
+  });
+
+  it('consequence 2: a translation by v != 0 is not linear, it moves the origin to v', () => {
+    expect(Mat4.translate(1, 2, 3).transform(Vec3.ZERO)).toBeCloseToVec([1, 2, 3]);
+  });
+
+  it('consequences 3 and 4: images of linear combinations and of division points of a segment', () => {
+    const a = Mat3.fromRows(2, 4, 3, -1, 3, 2, 4, -2, 1);
+    fc.assert(
+      fc.property(vec3, vec3, fc.double({ min: -2, max: 2, noNaN: true }), (p, q, t) => {
+        expect(a.transform(p.scale(3).add(q.scale(t)))).toBeCloseToVec(a.transform(p).scale(3).add(a.transform(q).scale(t)), 1e-9);
+        expect(a.transform(pointOnLine(p, q, t))).toBeCloseToVec(pointOnLine(a.transform(p), a.transform(q), t), 1e-9);
+      }),
+    );
+  });
+});
 
 describe('4.2 Die Matrix einer linearen Abbildung', () => {
   const a = Mat3.fromRows(2, 4, 3, -1, 3, 2, 4, -2, 1);

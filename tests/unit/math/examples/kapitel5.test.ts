@@ -138,6 +138,15 @@ describe('5.4 Die ModelView-Transformation', () => {
     expect(model.preMultiply(r).transform(Vec3.ZERO)).toBeCloseToVec([0, 2, 0]);
   });
 
+  it('5.4.2 example (roll): a relative rotation M = M R about the aircraft\'s own axis keeps that axis and the origin', () => {
+    const aircraft = Mat4.affine(Mat3.rotate(35, v(1, 2, 0)), v(100, 50, -20));
+    const ownAxis = aircraft.transformDirection(Vec3.E2);
+    const rolled = aircraft.postMultiply(Mat4.rotateY(15));
+    expect(rolled.transform(Vec3.ZERO)).toBeCloseToVec([100, 50, -20]);
+    expect(rolled.transformDirection(Vec3.E2)).toBeCloseToVec(ownAxis);
+    expect(rolled.transformDirection(Vec3.E1).angle(aircraft.transformDirection(Vec3.E1))).toBeCloseTo(15, 10);
+  });
+
   it('5.4.3 table: for the camera, V = V R^-1 is absolute, V = R^-1 V relative, the same for T', () => {
     const camera = Mat4.affine(Mat3.rotateY(30), v(0, 1, 5));
     const view = camera.inverse();
