@@ -36,21 +36,47 @@ function measure(body: (i: number) => void): number {
   return best;
 }
 
-// Random inputs, the same numbers for both libraries.
-const rnd = (lo: number, hi: number) => lo + Math.random() * (hi - lo);
-const axes = Array.from({ length: N }, () => new Vec3(rnd(-1, 1), rnd(-1, 1), rnd(-1, 1) + 2));
-const angles = Array.from({ length: N }, () => rnd(-180, 180));
-const points = Array.from({ length: N }, () => new Vec3(rnd(-10, 10), rnd(-10, 10), rnd(-10, 10)));
-const ours = Array.from({ length: N }, (_, i) =>
-  Mat4.translate(points[i]!).postMultiply(Mat4.rotate(angles[i]!, axes[i]!)).postMultiply(Mat4.scale(2, 1, 0.5)),
-);
-const quats = Array.from({ length: N }, (_, i) => Quaternion.fromAxisAngle(angles[i]!, axes[i]!));
+// The same pseudo-random inputs in every worker (fixed seed). Each worker builds only the inputs of
+// the library it measures, so the other library's code never runs there.
+function mulberry32(seed: number): () => number {
+  return () => {
+    seed = (seed + 0x6d2b79f5) | 0;
+    let t = Math.imul(seed ^ (seed >>> 15), 1 | seed);
+    t = (t + Math.imul(t ^ (t >>> 7), 61 | t)) ^ t;
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+const random = mulberry32(20261213);
+const rnd = (lo: number, hi: number) => lo + random() * (hi - lo);
+const raw = Array.from({ length: N }, () => ({
+  angleDeg: rnd(-180, 180),
+  axis: [rnd(-1, 1), rnd(-1, 1), rnd(-1, 1) + 2] as const,
+  point: [rnd(-10, 10), rnd(-10, 10), rnd(-10, 10)] as const,
+}));
+const lib: 'ours' | 'gl' | undefined = isMainThread ? undefined : (workerData as { lib: 'ours' | 'gl' }).lib;
 
-const glMats = ours.map((m) => m.toArray()); // Float32Array, gl-matrix's own storage type
-const glAxes = axes.map((a) => new Float32Array([a.x, a.y, a.z]));
-const glRad = angles.map((a) => (a * Math.PI) / 180);
-const glPoints = points.map((p) => new Float32Array([p.x, p.y, p.z]));
-const glQuats = quats.map((q) => new Float32Array([q.q1, q.q2, q.q3, q.q0]));
+// Ours: the matrix T(p) R(angle, axis) S(2, 1, 0.5) and the quaternion of R(angle, axis).
+const oursIn =
+  lib === 'ours'
+    ? raw.map((r) => {
+        const axis = new Vec3(...r.axis);
+        const point = new Vec3(...r.point);
+        const m = Mat4.translate(point).postMultiply(Mat4.rotate(r.angleDeg, axis)).postMultiply(Mat4.scale(2, 1, 0.5));
+        return { angleDeg: r.angleDeg, axis, point, m, q: Quaternion.fromAxisAngle(r.angleDeg, axis) };
+      })
+    : [];
+// gl-matrix: the same matrix and quaternion in its own Float32Array storage, built by gl-matrix.
+const glIn =
+  lib === 'gl'
+    ? raw.map((r) => {
+        const rad = (r.angleDeg * Math.PI) / 180;
+        const axis = vec3.normalize(vec3.create(), new Float32Array(r.axis));
+        const q = quat.setAxisAngle(quat.create(), axis, rad);
+        const point = new Float32Array(r.point);
+        const m = mat4.fromRotationTranslationScale(mat4.create(), q, point, [2, 1, 0.5]);
+        return { rad, axis: new Float32Array(r.axis), point, m, q };
+      })
+    : [];
 const outMat = mat4.create();
 const outVec = vec3.create();
 const outQuat = quat.create();
@@ -61,31 +87,32 @@ interface Case {
   gl: (i: number) => void;
 }
 
+const next = (i: number) => (i + 1) & MASK;
 const cases: Case[] = [
   {
     op: 'Mat4 multiply',
-    ours: (i) => (sink += Mat4.multiply(ours[i]!, ours[(i + 1) & MASK]!).get(0, 0)),
-    gl: (i) => (sink += mat4.multiply(outMat, glMats[i]!, glMats[(i + 1) & MASK]!)[0]!),
+    ours: (i) => (sink += Mat4.multiply(oursIn[i]!.m, oursIn[next(i)]!.m).get(0, 0)),
+    gl: (i) => (sink += mat4.multiply(outMat, glIn[i]!.m, glIn[next(i)]!.m)[0]!),
   },
   {
     op: 'Mat4 inverse',
-    ours: (i) => (sink += ours[i]!.inverse().get(0, 0)),
-    gl: (i) => (sink += mat4.invert(outMat, glMats[i]!)![0]!),
+    ours: (i) => (sink += oursIn[i]!.m.inverse().get(0, 0)),
+    gl: (i) => (sink += mat4.invert(outMat, glIn[i]!.m)![0]!),
   },
   {
     op: 'Mat4 transform point',
-    ours: (i) => (sink += ours[i]!.transform(points[i]!).x),
-    gl: (i) => (sink += vec3.transformMat4(outVec, glPoints[i]!, glMats[i]!)[0]!),
+    ours: (i) => (sink += oursIn[i]!.m.transform(oursIn[next(i)]!.point).x),
+    gl: (i) => (sink += vec3.transformMat4(outVec, glIn[next(i)]!.point, glIn[i]!.m)[0]!),
   },
   {
     op: 'Mat4 rotate (angle, axis)',
-    ours: (i) => (sink += Mat4.rotate(angles[i]!, axes[i]!).get(0, 0)),
-    gl: (i) => (sink += mat4.fromRotation(outMat, glRad[i]!, glAxes[i]!)![0]!),
+    ours: (i) => (sink += Mat4.rotate(oursIn[i]!.angleDeg, oursIn[i]!.axis).get(0, 0)),
+    gl: (i) => (sink += mat4.fromRotation(outMat, glIn[i]!.rad, glIn[i]!.axis)![0]!),
   },
   {
     op: 'Quaternion slerp',
-    ours: (i) => (sink += Quaternion.slerp(quats[i]!, quats[(i + 1) & MASK]!, 0.3).q0),
-    gl: (i) => (sink += quat.slerp(outQuat, glQuats[i]!, glQuats[(i + 1) & MASK]!, 0.3)[3]!),
+    ours: (i) => (sink += Quaternion.slerp(oursIn[i]!.q, oursIn[next(i)]!.q, 0.3).q0),
+    gl: (i) => (sink += quat.slerp(outQuat, glIn[i]!.q, glIn[next(i)]!.q, 0.3)[3]!),
   },
 ];
 
@@ -105,7 +132,7 @@ function runInWorker(index: number, lib: 'ours' | 'gl'): Promise<number> {
 }
 
 if (!isMainThread) {
-  const { index, lib } = workerData as { index: number; lib: 'ours' | 'gl' };
+  const { index } = workerData as { index: number };
   const c = cases[index]!;
   const ops = measure(lib === 'gl' ? c.gl : c.ours);
   if (!Number.isFinite(sink)) throw new Error('benchmark results are not finite');

@@ -2,6 +2,7 @@
 // and Phong's specular intensity with their sign conditions. All directions point AWAY from the
 // surface point (toLight, toEye) and the normal points outwards.
 
+import { requireFinite } from './common';
 import { Vec3 } from './vec3';
 
 /** The parameters of 2.4.3 and of the shader fShader1: I_ambient 0.2, a 0.4, b 0.4, p 20. */
@@ -25,6 +26,7 @@ export function halfway(toLight: Vec3, toEye: Vec3): Vec3 {
 
 /** Lambert's law I = a (l.n) for unit l and n (2.15); I = 0 when the light is behind the surface (l.n < 0). */
 export function diffuseIntensity(a: number, toLight: Vec3, normal: Vec3): number {
+  requireFinite('diffuseIntensity', a);
   const ln = toLight.normalize().dot(normal.normalize());
   return ln < 0 ? 0 : a * ln;
 }
@@ -35,6 +37,7 @@ export function diffuseIntensity(a: number, toLight: Vec3, normal: Vec3): number
  * The notes print (2.17) with h.e; the angle beta is the one between n and h, as in 2.4.3.
  */
 export function specularIntensity(b: number, p: number, toLight: Vec3, toEye: Vec3, normal: Vec3): number {
+  requireFinite('specularIntensity', b, p);
   const n = normal.normalize();
   const l = toLight.normalize();
   const e = toEye.normalize();

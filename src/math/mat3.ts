@@ -154,6 +154,7 @@ export class Mat3 {
 
   /** s * this, entry by entry (3.2). */
   multiplyScalar(s: number): Mat3 {
+    requireFinite('Mat3.multiplyScalar', s);
     return new Mat3(this.m.map((v) => s * v));
   }
 

@@ -90,18 +90,12 @@ export class Mat4 {
   static rotate(angleDeg: number, axis: Vec3): Mat4;
   static rotate(angleDeg: number, xOrAxis: number | Vec3, y = 0, z = 0): Mat4 {
     const axis = typeof xOrAxis === 'number' ? new Vec3(xOrAxis, y, z) : xOrAxis;
-    if (!Number.isFinite(angleDeg)) throw new RangeError(`Mat4.rotate: the angle must be finite, got ${angleDeg}`);
     const len = axis.length();
     if (len === 0) throw new RangeError('Mat4.rotate: the rotation axis is the zero vector');
-    const x = axis.x;
-    y = axis.y;
-    z = axis.z;
-    const a1 = x / len;
-    const a2 = y / len;
-    const a3 = z / len;
-    const phi = toRadians(angleDeg);
-    const c = Math.cos(phi);
-    const s = Math.sin(phi);
+    const a1 = axis.x / len;
+    const a2 = axis.y / len;
+    const a3 = axis.z / len;
+    const [c, s] = cosSin('Mat4.rotate', angleDeg);
     const t = 1 - c;
     // (4.11) extended to 4x4 (4.8, item 4): R = (1-c) a a^T + c I + s A.
     return Mat4.rows(
@@ -114,8 +108,7 @@ export class Mat4 {
 
   /** R1(phi): rotation about the x-axis (4.8, item 3). */
   static rotateX(angleDeg: number): Mat4 {
-    const c = Math.cos(toRadians(angleDeg));
-    const s = Math.sin(toRadians(angleDeg));
+    const [c, s] = cosSin('Mat4.rotateX', angleDeg);
     return Mat4.rows(
       1, 0, 0,  0,
       0, c, -s, 0,
@@ -126,8 +119,7 @@ export class Mat4 {
 
   /** R2(phi): rotation about the y-axis (4.8, item 3). */
   static rotateY(angleDeg: number): Mat4 {
-    const c = Math.cos(toRadians(angleDeg));
-    const s = Math.sin(toRadians(angleDeg));
+    const [c, s] = cosSin('Mat4.rotateY', angleDeg);
     return Mat4.rows(
       c,  0, s, 0,
       0,  1, 0, 0,
@@ -138,8 +130,7 @@ export class Mat4 {
 
   /** R3(phi): rotation about the z-axis (4.8, item 3). */
   static rotateZ(angleDeg: number): Mat4 {
-    const c = Math.cos(toRadians(angleDeg));
-    const s = Math.sin(toRadians(angleDeg));
+    const [c, s] = cosSin('Mat4.rotateZ', angleDeg);
     return Mat4.rows(
       c, -s, 0, 0,
       s, c,  0, 0,
@@ -150,6 +141,7 @@ export class Mat4 {
 
   /** Scaling S(q1, q2, q3) along the axes (4.8, item 2). */
   static scale(sx: number, sy: number, sz: number): Mat4 {
+    requireFinite('Mat4.scale', sx, sy, sz);
     return Mat4.rows(
       sx, 0,  0,  0,
       0,  sy, 0,  0,
@@ -289,6 +281,7 @@ export class Mat4 {
 
   /** s * this, entry by entry (3.2). */
   multiplyScalar(s: number): Mat4 {
+    requireFinite('Mat4.multiplyScalar', s);
     return new Mat4(this.m.map((v) => s * v));
   }
 
@@ -350,6 +343,13 @@ export class Mat4 {
     }
     return rows.join('\n');
   }
+}
+
+/** cos and sin of an angle in degrees; a non-finite angle throws, naming the caller. */
+function cosSin(what: string, angleDeg: number): [number, number] {
+  if (!Number.isFinite(angleDeg)) throw new RangeError(`${what}: the angle must be a finite number, got ${angleDeg}`);
+  const phi = toRadians(angleDeg);
+  return [Math.cos(phi), Math.sin(phi)];
 }
 
 /** A fresh packed array for gl-matrix to write into (a literal allocates faster than new Array(16)). */

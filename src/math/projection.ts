@@ -1,6 +1,7 @@
 // Helpers of chapter 6: the central projection, the perspective division, the viewport transform
 // and the viewing volumes of a stereo camera pair.
 
+import { requireFinite } from './common';
 import { Vec3 } from './vec3';
 import { Vec4 } from './vec4';
 
@@ -31,6 +32,7 @@ export interface Viewport {
 /** Viewport transform (6.3): x_w = x0 + w/2 (x_n + 1), y_w = y0 + h/2 (y_n + 1). */
 export function viewportTransform(ndc: Vec3, viewport: Viewport): { x: number; y: number } {
   const { x0, y0, width, height } = viewport;
+  requireFinite('viewportTransform', x0, y0, width, height);
   if (!(width > 0 && height > 0)) {
     throw new RangeError(`viewportTransform: width and height must be positive, got ${width} x ${height}`);
   }
@@ -47,6 +49,7 @@ export type Eye = 'left' | 'right';
  * for the left camera -e becomes +e. Both cameras then see the same rectangle of the screen.
  */
 export function stereoFrustumBounds(eye: Eye, e: number, d: number, w: number, n: number): { left: number; right: number } {
+  requireFinite('stereoFrustumBounds', e);
   if (!(d > 0)) throw new RangeError(`stereoFrustumBounds: the screen distance d must be positive, got ${d}`);
   if (!(n > 0)) throw new RangeError(`stereoFrustumBounds: near must be positive, got ${n}`);
   if (!(w > 0)) throw new RangeError(`stereoFrustumBounds: the screen width w must be positive, got ${w}`);

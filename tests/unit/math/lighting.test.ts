@@ -58,5 +58,7 @@ describe('lighting helpers', () => {
     expect(() => halfway(Vec3.E1, Vec3.E1.negate())).toThrow(/opposite/);
     expect(() => reflect(Vec3.E1, Vec3.ZERO)).toThrow(/zero vector/);
     expect(() => diffuseIntensity(0.4, Vec3.E1, Vec3.ZERO)).toThrow(/zero vector/);
+    expect(() => diffuseIntensity(Number.NaN, Vec3.E1, Vec3.E2)).toThrow(/finite/);
+    expect(() => specularIntensity(0.4, Number.NaN, Vec3.E1, Vec3.E2, Vec3.E2)).toThrow(/finite/);
   });
 });

@@ -41,5 +41,7 @@ describe('projection helpers', () => {
     expect(() => stereoFrustumBounds('left', 0.05, 0, 2, 0.5)).toThrow(/screen distance/);
     expect(() => stereoFrustumBounds('left', 0.05, 3, 2, -1)).toThrow(/near/);
     expect(() => stereoFrustumBounds('left', 0.05, 3, Number.NaN, 0.5)).toThrow(/width/);
+    expect(() => stereoFrustumBounds('left', Number.NaN, 3, 2, 0.5)).toThrow(/finite/);
+    expect(() => viewportTransform(Vec3.ZERO, { x0: Number.NaN, y0: 0, width: 10, height: 10 })).toThrow(/finite/);
   });
 });
