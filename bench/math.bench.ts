@@ -5,7 +5,9 @@
 // Every (op, library) pair is measured in its own worker thread, i.e. its own V8 isolate: our Mat4
 // calls gl-matrix's mat4.multiply/invert on number[] storage, and sharing the JIT state with the
 // Float32Array calls would make those functions polymorphic and slow down whichever side runs second.
-// Each side reports the best of several rounds, which filters out other load on the machine.
+// Time is CPU time of the process (the main thread only waits), so other load on the machine does
+// not count; each side reports the best of several rounds. The CPU time includes V8's garbage
+// collector, which is part of the price of a new object per operation.
 import { Worker, isMainThread, parentPort, workerData } from 'node:worker_threads';
 import { mat4, quat, vec3 } from 'gl-matrix';
 import { Mat4, Quaternion, Vec3 } from '../src/math';
@@ -17,19 +19,25 @@ const MASK = N - 1;
 
 let sink = 0; // every result feeds this, so the JIT cannot drop the work
 
-/** Runs `body(i)` in batches for ROUNDS rounds of SECONDS_PER_ROUND; returns the best operations per second. */
+/** CPU seconds used by this process so far: unlike wall time, not inflated by other load on the machine. */
+function cpuSeconds(): number {
+  const { user, system } = process.cpuUsage();
+  return (user + system) / 1e6;
+}
+
+/** Runs `body(i)` in batches for ROUNDS rounds of SECONDS_PER_ROUND CPU seconds; returns the best operations per CPU second. */
 function measure(body: (i: number) => void): number {
   for (let i = 0; i < 50_000; i++) body(i & MASK); // warm-up: let the JIT optimise first
   const batch = 10_000;
   let best = 0;
   for (let round = 0; round < ROUNDS; round++) {
     let ops = 0;
-    const start = performance.now();
+    const start = cpuSeconds();
     let elapsed = 0;
     do {
       for (let i = 0; i < batch; i++) body(i & MASK);
       ops += batch;
-      elapsed = (performance.now() - start) / 1000;
+      elapsed = cpuSeconds() - start;
     } while (elapsed < SECONDS_PER_ROUND);
     best = Math.max(best, ops / elapsed);
   }
@@ -145,8 +153,8 @@ if (!isMainThread) {
     rows.push({ op: c.op, oursOps, glOps, ratio: oursOps / glOps });
   }
   const fmt = (x: number) => `${(x / 1e6).toFixed(2)} M`;
-  console.log(`Node ${process.version}; each figure the best of ${ROUNDS} rounds of ${SECONDS_PER_ROUND} s in its own worker.`);
-  console.log('Operations per second. ours: immutable, a new object per operation;');
+  console.log(`Node ${process.version}; each figure the best of ${ROUNDS} rounds of ${SECONDS_PER_ROUND} CPU s in its own worker.`);
+  console.log('Operations per CPU second. ours: immutable, a new object per operation;');
   console.log('gl-matrix: in place into a preallocated Float32Array.\n');
   console.log(`${'op'.padEnd(28)}${'ours'.padStart(12)}${'gl-matrix'.padStart(12)}${'ratio'.padStart(8)}`);
   for (const r of rows) {
