@@ -7,12 +7,14 @@ type Theme = 'auto' | 'light' | 'dark';
 
 const themeKey = 'lehrbuch-theme';
 const themeLabels: Record<Theme, string> = { auto: 'automatisch', light: 'hell', dark: 'dunkel' };
+const themeShort: Record<Theme, string> = { auto: '◐ Auto', light: '☀ Hell', dark: '☾ Dunkel' };
 const nextTheme: Record<Theme, Theme> = { auto: 'light', light: 'dark', dark: 'auto' };
 
 /** Wire up the page shell. Safe to call on every page, once. */
 export function initSiteUi(doc: Document = document): void {
   initTheme(doc);
   initTocHighlight(doc);
+  initTocCollapse(doc);
   initPrintSnapshots(doc);
   initScrollableRegions(doc);
 }
@@ -54,8 +56,9 @@ function initTheme(doc: Document): void {
   const button = doc.querySelector<HTMLButtonElement>('.theme-toggle');
   if (!button) return;
   const label = (): void => {
-    button.textContent = `Farbschema: ${themeLabels[theme]}`;
-    button.title = `Umschalten auf ${themeLabels[nextTheme[theme]]}`;
+    button.textContent = themeShort[theme];
+    button.setAttribute('aria-label', `Farbschema: ${themeLabels[theme]}`);
+    button.title = `Farbschema: ${themeLabels[theme]} – umschalten auf ${themeLabels[nextTheme[theme]]}`;
   };
   label();
   button.hidden = false;
@@ -70,6 +73,15 @@ function initTheme(doc: Document): void {
     }
     label();
   });
+}
+
+/** On narrow screens the TOC sits above the text: start it collapsed so the text comes first. */
+function initTocCollapse(doc: Document): void {
+  const details = doc.querySelector<HTMLDetailsElement>('.toc-details');
+  const wide = doc.defaultView?.matchMedia('(min-width: 72rem)');
+  if (!details || !wide) return;
+  details.open = wide.matches;
+  wide.addEventListener('change', () => { details.open = wide.matches; });
 }
 
 /** Mark the TOC link of the section being read with aria-current="location". */

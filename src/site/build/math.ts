@@ -67,8 +67,13 @@ function renderText(html: string, start: number, end: number, file: string, equa
       throw new SiteBuildError(file, lineOf(html, i), `formula opened with ${display ? '$$' : '$'} is not closed (a literal dollar is written \\$; math cannot span tags): ${snippet(html, i, end)}`);
     }
     const tex = decodeEntities(html.slice(i + open, close));
-    out += html.slice(textStart, i) + typeset(tex, display, file, lineOf(html, i), equations);
-    i = close + open;
+    let rendered = typeset(tex, display, file, lineOf(html, i), equations);
+    const after = close + open;
+    // keep punctuation right after inline math on the same line as the formula
+    const punct = display ? '' : (/^[.,;:!?)]+/.exec(html.slice(after, Math.min(end, after + 4)))?.[0] ?? '');
+    if (punct !== '') rendered = `<span class="nowrap">${rendered}${punct}</span>`;
+    out += html.slice(textStart, i) + rendered;
+    i = after + punct.length;
     textStart = i;
   }
   return out + html.slice(textStart, end);

@@ -113,7 +113,7 @@ function chapterPage(info: ChapterInfo, shell: Shell, page: string, site: Site, 
   const nextLink = next
     ? `<a class="next" rel="next" href="${href(next.info.file)}"><span class="dir">Weiter</span> ${next.info.number} ${escapeHtml(next.info.title)}</a>`
     : `<a class="next" rel="next" href="${href('glossar.html')}"><span class="dir">Weiter</span> Glossar</a>`;
-  const toc = `<nav class="toc" aria-labelledby="toc-title"><h2 id="toc-title">Inhalt</h2>${tocList(ch.result.toc)}</nav>`;
+  const toc = `<nav class="toc" aria-labelledby="toc-title"><details class="toc-details" open><summary id="toc-title">Inhalt</summary>${tocList(ch.result.toc)}</details></nav>`;
   return document({
     title: `${info.number} ${info.title} – ${siteTitle}`,
     description: info.summary,

@@ -168,3 +168,10 @@ describe('helpers', () => {
     );
   });
 });
+
+describe('inline math and punctuation', () => {
+  it('keeps a period after inline math on the formula line', () => {
+    const { html } = renderMath('<p>also $z + a_3$. Weiter $x$ und</p>', 'f');
+    expect(html).toMatch(/<span class="nowrap"><span class="katex">.*<\/span>\.<\/span> Weiter <span class="katex">/);
+  });
+});
