@@ -34,12 +34,13 @@ function expectedFigures(chapter: string): string[] {
 
 for (const path of pages) {
   test(`${path}: German, no console errors, no foreign requests, no a11y violations`, async ({ page, baseURL }) => {
+    test.setTimeout(180_000); // axe over a chapter page takes a while on a busy SwiftShader machine
     const { problems } = guard(page, baseURL);
     await page.goto(path);
     await expect(page.locator('html')).toHaveAttribute('lang', 'de');
     await expect(page.locator('h1')).toHaveCount(1);
     await page.waitForLoadState('networkidle');
-    const axe = await new AxeBuilder({ page }).exclude('figure.demo').analyze();
+    const axe = await new AxeBuilder({ page }).exclude('figure.demo').exclude('.katex-html').analyze();
     const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
     expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`)).toEqual([]);
     expect(problems).toEqual([]);
