@@ -208,8 +208,25 @@ test('phone layout: no horizontal scrolling, TOC above the text, wide formulas s
   expect(toc!.y + toc!.height).toBeLessThanOrEqual(text!.y);
 });
 
-test('print stylesheet hides navigation and code, keeps text and formulas', async ({ page }) => {
-  await page.goto('kapitel/1.html');
+test('print stylesheet hides navigation and code, keeps text, formulas and each figure as its picture', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto('kapitel/1.html?test');
+  // a figure draws once it has been on screen; look at each once
+  const figures = page.locator('figure.demo');
+  const n = expectedFigures('ch1').length;
+  await expect(figures).toHaveCount(n);
+  for (const fig of await figures.all()) {
+    await fig.scrollIntoViewIfNeeded();
+    await expect(fig).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 20_000 });
+  }
+  // before printing, every canvas is copied into an image (the current picture)
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  const shots = page.locator('figure.demo.has-snapshot img.print-snapshot');
+  await expect(shots).toHaveCount(n);
+  for (const src of await shots.evaluateAll((imgs) => imgs.map((i) => (i as HTMLImageElement).src))) {
+    expect(src.startsWith('data:image/png;base64,')).toBe(true);
+    expect(src.length).toBeGreaterThan(2000); // a real picture, not an empty canvas
+  }
   await page.emulateMedia({ media: 'print' });
   for (const sel of ['.site-header', '.toc', '.prevnext', '.breadcrumbs']) await expect(page.locator(sel)).toBeHidden();
   const codes = page.locator('details.code');
@@ -217,4 +234,10 @@ test('print stylesheet hides navigation and code, keeps text and formulas', asyn
   for (const code of await codes.all()) await expect(code).toBeHidden();
   await expect(page.locator('#eq-1-1')).toBeVisible();
   await expect(page.locator('#s-1-11 > h2')).toBeVisible();
+  for (const fig of await figures.all()) {
+    await expect(fig.locator('img.print-snapshot')).toBeVisible();
+    await expect(fig.locator('canvas')).toBeHidden();
+  }
+  await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+  await expect(page.locator('img.print-snapshot')).toHaveCount(0);
 });
