@@ -49,8 +49,8 @@ export interface ChapterOptions {
   readonly chapterNumber: number;
   /** Source of a demo module by name ('ch1/my-first-3d'), or undefined if the file does not exist. */
   readonly demoSource: (demo: string) => string | undefined;
-  /** What to do with a figure whose demo does not exist: leave it out (build) or show a warning (dev). */
-  readonly missingDemo: 'omit' | 'placeholder';
+  /** A figure whose demo does not exist: leave it out (build), show a warning (dev), or fail (strict build). */
+  readonly missingDemo: 'omit' | 'placeholder' | 'error';
   readonly warn: (message: string) => void;
 }
 
@@ -169,6 +169,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     const code = opts.demoSource(demo);
     const demoFile = `src/chapters/${demo}.demo.ts`;
     if (code === undefined) {
+      if (opts.missingDemo === 'error') fail(at, `figure ${id}: ${demoFile} does not exist`);
       if (opts.missingDemo === 'omit') {
         opts.warn(`${file}:${lineOf(source, at)}: figure ${id} left out of the build: ${demoFile} does not exist yet`);
         omitted.push({ id, demo });

@@ -18,7 +18,8 @@ export function sitePages(): Plugin {
   // In dev every request reads the texts afresh; a build reads them once.
   const site = (): Site => {
     if (command === 'serve') return loadSite({ root, missingDemo: 'placeholder', warn });
-    cached ??= loadSite({ root, missingDemo: 'omit', warn });
+    // SITE_STRICT_DEMOS=1: a figure without its demo fails the build instead of being left out.
+    cached ??= loadSite({ root, missingDemo: process.env.SITE_STRICT_DEMOS ? 'error' : 'omit', warn });
     return cached;
   };
 

@@ -39,7 +39,7 @@ export interface Site {
 
 export interface SiteOptions {
   readonly root: string;
-  readonly missingDemo: 'omit' | 'placeholder';
+  readonly missingDemo: 'omit' | 'placeholder' | 'error';
   readonly warn: (message: string) => void;
 }
 

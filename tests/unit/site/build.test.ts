@@ -106,6 +106,10 @@ $$X = Mx \\tag{1.1}$$
     expect(r.html.split('\n').length).toBeGreaterThan(0);
   });
 
+  it('fails on a missing demo in a strict build, naming the figure', () => {
+    expect(() => processChapter(text, opts({ missingDemo: 'error' }))).toThrow(/text\.html:9: figure fig-b: src\/chapters\/ch1\/missing\.demo\.ts does not exist/);
+  });
+
   it('shows a missing demo with a visible note in dev', () => {
     const r = processChapter(text, opts({ missingDemo: 'placeholder' }));
     expect(r.html).toContain('id="fig-b"');
