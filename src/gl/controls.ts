@@ -122,7 +122,7 @@ export class Slider implements Resettable {
     }
     this.number.removeAttribute('aria-invalid');
     this.number.title = '';
-    this.set(typed);
+    this.set(this.snap(typed));
     this.show();
   }
 
@@ -132,6 +132,12 @@ export class Slider implements Resettable {
     if (clearInvalid && this.number.getAttribute('aria-invalid') === 'true' && document.activeElement !== this.number) {
       this.number.removeAttribute('aria-invalid');
     }
+  }
+
+  /** The nearest value on the step grid min + k·step. */
+  private snap(v: number): number {
+    const k = Math.round((v - this.min) / this.step);
+    return Number((this.min + k * this.step).toFixed(decimalsOf(this.step)));
   }
 
   private clamp(v: number): number {

@@ -100,3 +100,19 @@ export function sliderOf(figure: Locator, label: string): { range: Locator; numb
   const control = figure.locator('.demo-slider').filter({ has: figure.page().getByText(label, { exact: true }) });
   return { range: control.locator('input[type="range"]'), number: control.locator('input.demo-number') };
 }
+
+/**
+ * RGBA of the demo's canvas at (x, y) in canvas pixels (from the top left), read in the page by
+ * drawing the canvas into a 2D canvas. Default: the centre.
+ */
+export async function pixelAt(figure: Locator, x?: number, y?: number): Promise<[number, number, number, number]> {
+  return canvasOf(figure).evaluate((canvas: HTMLCanvasElement, [px, py]) => {
+    const c = document.createElement('canvas');
+    c.width = canvas.width;
+    c.height = canvas.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(canvas, 0, 0);
+    const d = ctx.getImageData(px ?? canvas.width >> 1, py ?? canvas.height >> 1, 1, 1).data;
+    return [d[0]!, d[1]!, d[2]!, d[3]!] as [number, number, number, number];
+  }, [x, y] as const);
+}

@@ -1,0 +1,201 @@
+// The notes' four programs (1.8): strict screenshots and their behaviour.
+import { canvasOf, expect, openDemo, pixelAt, readMatrix, redrawn, sliderOf, step, test } from './fixtures';
+
+const PROGRAMS = ['my-first-gl', 'my-first-2d', 'rotating-triangle', 'my-first-3d'];
+
+for (const name of PROGRAMS) {
+  test(`${name}: the picture matches its baseline`, async ({ page }) => {
+    const figure = await openDemo(page, `ch1/${name}`);
+    await expect(canvasOf(figure)).toHaveScreenshot(`${name}.png`);
+  });
+}
+
+test('my-first-gl shows the GL and GLSL versions and its clear colour', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/my-first-gl');
+  await expect(figure.locator('.demo-text').filter({ hasText: 'OpenGL-Version' })).toContainText('WebGL 2.0');
+  await expect(figure.locator('.demo-text').filter({ hasText: 'Shading Language' })).toContainText('GLSL ES 3.00');
+  const pixel = () => pixelAt(figure);
+  expect(await pixel()).toEqual([0, 0, 255, 255]);        // glClearColor(0, 0, 1, 1)
+  await redrawn(figure, async () => {
+    await sliderOf(figure, 'Rot').number.fill('1');
+    await sliderOf(figure, 'Rot').number.press('Enter');
+  });
+  expect(await pixel()).toEqual([255, 0, 255, 255]);
+});
+
+test('my-first-2d: the side length moves the corners', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/my-first-2d');
+  // s = 1.2, h = s·√3/2: A = (−s/2, −h/3)
+  await expect(figure.locator('.demo-text').filter({ hasText: 'A:' })).toContainText('(−0,600; −0,346)');
+  const before = await canvasOf(figure).screenshot();
+  await redrawn(figure, async () => {
+    await sliderOf(figure, 'Seitenlänge s').number.fill('0,6');
+    await sliderOf(figure, 'Seitenlänge s').number.press('Enter');
+  });
+  await expect(figure.locator('.demo-text').filter({ hasText: 'A:' })).toContainText('(−0,300; −0,173)');
+  expect((await canvasOf(figure).screenshot()).equals(before)).toBe(false);
+});
+
+/** Drehwinkel φ from the readout of M = Rz(φ): atan2(m10, m00), in degrees 0..360. */
+async function rotationAngle(figure: Parameters<typeof readMatrix>[0]): Promise<number> {
+  const m = await readMatrix(figure, 'M');
+  return (Math.atan2(m[1]![0]!, m[0]![0]!) * 180 / Math.PI + 360) % 360;
+}
+
+test('rotating-triangle: play turns it by Δφ per frame, the speed slider and the keys change Δφ, pause stops it', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/rotating-triangle');
+  const play = figure.locator('.demo-play');
+  await expect(play).toHaveText(/Abspielen/);        // test mode: no autoplay
+  const phi = sliderOf(figure, 'Drehwinkel φ').number;
+  await expect(phi).toHaveValue('0');
+
+  await play.click();
+  await step(page, 30);                               // 30 frames at Δφ = 1°
+  await expect(phi).toHaveValue('30');
+  expect(await rotationAngle(figure)).toBeCloseTo(30, 0);   // from a readout with 2 decimals
+  const at30 = await canvasOf(figure).screenshot();
+
+  const speed = sliderOf(figure, 'Zunahme Δφ').number;
+  await speed.fill('2');
+  await speed.press('Enter');
+  await step(page, 30);                               // 30 frames at Δφ = 2°
+  await expect(phi).toHaveValue('90');
+  expect(await rotationAngle(figure)).toBeCloseTo(90, 0);
+  expect((await canvasOf(figure).screenshot()).equals(at30)).toBe(false);
+
+  await canvasOf(figure).focus();
+  await page.keyboard.press('ArrowUp');               // Δφ += 0.05, as in the notes
+  await page.keyboard.press('ArrowUp');
+  await expect(speed).toHaveValue('2,10');
+  await page.keyboard.press('ArrowDown');
+  await expect(speed).toHaveValue('2,05');
+
+  await redrawn(figure, () => play.click());         // pausing redraws once (the description)
+  await expect(play).toHaveText(/Abspielen/);
+  const frames = await figure.getAttribute('data-frames');
+  await step(page, 30);
+  await expect(phi).toHaveValue('90');                // paused: no change, no frame
+  expect(await figure.getAttribute('data-frames')).toBe(frames);
+});
+
+test('rotating-triangle plays by itself outside test mode and stops on pause', async ({ page }) => {
+  await page.goto('demos.html?demo=ch1/rotating-triangle');
+  const figure = page.locator('figure').first();
+  const phi = sliderOf(figure, 'Drehwinkel φ').number;
+  await expect(figure.locator('.demo-play')).toHaveText(/Anhalten/);
+  await expect.poll(async () => Number((await phi.inputValue()).replace(',', '.'))).toBeGreaterThan(5);
+  await figure.locator('.demo-play').click();
+  const stopped = await phi.inputValue();
+  await page.waitForTimeout(300);
+  expect(await phi.inputValue()).toBe(stopped);
+});
+
+test('rotating-triangle does not start by itself with prefers-reduced-motion', async ({ page }) => {
+  await page.emulateMedia({ reducedMotion: 'reduce' });
+  await page.goto('demos.html?demo=ch1/rotating-triangle');
+  const figure = page.locator('figure').first();
+  await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+  await expect(figure.locator('.demo-play')).toHaveText(/Abspielen/);
+  await page.waitForTimeout(300);
+  await expect(sliderOf(figure, 'Drehwinkel φ').number).toHaveValue('0');
+});
+
+test('my-first-3d: the arrow keys change the picture and V', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/my-first-3d');
+  const canvas = canvasOf(figure);
+  const V0 = await readMatrix(figure, 'V');
+  const picture0 = await canvas.screenshot();
+  await canvas.focus();
+
+  await redrawn(figure, () => page.keyboard.press('ArrowLeft'));     // azimut--
+  await expect(sliderOf(figure, 'Azimut').number).toHaveValue('29');
+  const V1 = await readMatrix(figure, 'V');
+  expect(V1).not.toEqual(V0);
+  // V = T(0,0,−8)·R1(elevation)·R2(−azimuth) (5.4.1): first row (cos φ, 0, −sin φ, 0) for φ = 29°.
+  expect(V1[0]![0]).toBeCloseTo(Math.cos(29 * Math.PI / 180), 2);
+  expect(V1[0]![2]).toBeCloseTo(-Math.sin(29 * Math.PI / 180), 2);
+  const picture1 = await canvas.screenshot();
+  expect(picture1.equals(picture0)).toBe(false);
+
+  await redrawn(figure, () => page.keyboard.press('ArrowUp'));       // elevation++
+  await expect(sliderOf(figure, 'Elevation').number).toHaveValue('11');
+  expect(await readMatrix(figure, 'V')).not.toEqual(V1);
+  expect((await canvas.screenshot()).equals(picture1)).toBe(false);
+
+  // The keys did not scroll the page.
+  expect(await page.evaluate(() => scrollY)).toBe(0);
+
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Zurücksetzen' }).click());
+  expect(await readMatrix(figure, 'V')).toEqual(V0);
+  expect((await canvas.screenshot()).equals(picture0)).toBe(true);
+});
+
+test('my-first-3d: dragging orbits the camera', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/my-first-3d');
+  const box = (await canvasOf(figure).boundingBox())!;
+  await page.mouse.move(box.x + 200, box.y + 200);
+  await page.mouse.down();
+  await page.mouse.move(box.x + 240, box.y + 220, { steps: 4 });
+  await page.mouse.up();
+  await expect(sliderOf(figure, 'Azimut').number).toHaveValue('10');     // 30 − 40 · 0.5
+  await expect(sliderOf(figure, 'Elevation').number).toHaveValue('20');  // 10 + 20 · 0.5
+});
+
+test('my-first-3d: the orthographic y-bounds follow the canvas aspect ratio', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/my-first-3d');
+  const box = (await canvasOf(figure).boundingBox())!;
+  // P = ortho(−3, 3, −3a, 3a, ...) with a = height / width: P00 = 2/6, P11 = 2/(6a) = width / (3 height).
+  const P = await readMatrix(figure, 'P');
+  expect(P[0]![0]).toBeCloseTo(1 / 3, 2);
+  expect(Math.abs(P[1]![1]! - box.width / (3 * box.height))).toBeLessThan(0.006);   // readout: 2 decimals
+  // A narrower, taller-relative window: the canvas gets narrower and P follows.
+  await redrawn(figure, () => page.setViewportSize({ width: 440, height: 900 }));
+  await expect.poll(async () => {
+    const b = (await canvasOf(figure).boundingBox())!;
+    const P2 = await readMatrix(figure, 'P');
+    return b.width < box.width && Math.abs(P2[1]![1]! - b.width / (3 * b.height)) < 0.006;
+  }).toBe(true);
+});
+
+test('number fields: garbage is rejected and the field restored, numbers are clamped', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/my-first-3d');
+  const { number, range } = sliderOf(figure, 'Azimut');
+  const V0 = await readMatrix(figure, 'V');
+  const frames0 = await figure.getAttribute('data-frames');
+
+  for (const garbage of ['abc', '', '1,2,3', '12°', 'NaN']) {
+    await number.fill(garbage);
+    await number.press('Enter');
+    await expect(number).toHaveValue('30');
+    await expect(number).toHaveAttribute('aria-invalid', 'true');
+  }
+  await expect(range).toHaveValue('30');
+  expect(await readMatrix(figure, 'V')).toEqual(V0);
+  expect(await figure.getAttribute('data-frames')).toBe(frames0);
+
+  await redrawn(figure, async () => {
+    await number.fill('500');
+    await number.press('Enter');
+  });
+  await expect(number).toHaveValue('180');              // clamped to the maximum
+  await expect(number).not.toHaveAttribute('aria-invalid', 'true');
+  await number.fill('−12,4');
+  await number.press('Enter');
+  await expect(number).toHaveValue('−12');              // typed values snap to the step (1°)
+  await expect(range).toHaveValue('-12');
+  await number.fill('7.6');
+  await number.press('Enter');
+  await expect(number).toHaveValue('8');
+});
+
+test('each canvas has an accessible name and a live description', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/my-first-3d');
+  const canvas = canvasOf(figure);
+  await expect(canvas).toHaveAttribute('aria-label', 'ch1/my-first-3d');
+  const status = page.locator(`#${await canvas.getAttribute('aria-describedby')}`);
+  await expect(status).toHaveAttribute('aria-live', 'polite');
+  await expect(status).toHaveText('Dreieck mit rotem Lichtstrahl, Azimut 30°, Elevation 10°');
+  await canvas.focus();
+  await page.keyboard.press('ArrowRight');
+  await expect(status).toHaveText('Dreieck mit rotem Lichtstrahl, Azimut 31°, Elevation 10°');
+});
