@@ -2,10 +2,10 @@
 //   demos.html                                  list of every demo
 //   demos.html?demo=ch1/rotating-triangle       one demo
 //   demos.html?demo=ch1/my-first-2d,ch1/my-first-3d&repeat=10   several, each repeated (stress test)
-//   add &test for test mode (see src/gl/README.md)
+//   add &test for test mode (see src/gl/README.md); then window.__mountDemo(name) mounts one more
 import './gallery.css';
 import { demoLoaders } from './chapters/registry';
-import { mountFigures } from './gl';
+import { mountFigures, testMode } from './gl';
 import { selfTestDemos } from './gl/selftest';
 
 const loaders = { ...demoLoaders, ...selfTestDemos };
@@ -42,3 +42,26 @@ if (names.length === 0) {
   document.title = `${names.join(', ')} – Demo-Galerie`;
 }
 mountFigures(document, loaders);
+
+declare global {
+  interface Window {
+    /** Test mode only: mounts demo `name` in a new figure at the top of the page; resolves to its dispose. */
+    __mountDemo?: (name: string) => Promise<() => void>;
+  }
+}
+
+if (testMode) {
+  window.__mountDemo = async (name) => {
+    const load = loaders[name];
+    if (!load) throw new Error(`unknown demo ${name}`);
+    const figure = document.createElement('figure');
+    figure.className = 'demo';
+    figure.dataset.demo = name;
+    main.prepend(figure);
+    const dispose = (await load()).mount(figure);
+    return () => {
+      dispose();
+      figure.remove();
+    };
+  };
+}

@@ -357,8 +357,10 @@ class Host {
       g[`create${name}`] = (...args: unknown[]) => {
         const o = create(...args);
         if (o && typeof o === 'object') {
-          this.objects.set(o, { kind, owner: this.owner });
-          this.owner?.owned.add(o);
+          // Shaders belong to the page-wide cache of initShaders, not to the demo that compiled them first.
+          const owner = kind === 'shaders' ? null : this.owner;
+          this.objects.set(o, { kind, owner });
+          owner?.owned.add(o);
           this.counts[kind]++;
         }
         return o;

@@ -1,0 +1,154 @@
+// The GL runtime: one shared context for many demos, state isolation, context loss, shader
+// errors, unknown demos, idle pages, disposal.
+import { type Page } from '@playwright/test';
+import { canvasOf, expect, openPage, test, waitReady } from './fixtures';
+
+const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
+
+/** Per canvas: a hash of its pixels and the number of distinct colours (1 = blank or uniform). */
+async function pictures(page: Page): Promise<{ demo: string; hash: number; colours: number }[]> {
+  return page.locator('figure[data-demo]').evaluateAll((figures) => figures.map((f) => {
+    const canvas = f.querySelector('canvas')!;
+    const c = document.createElement('canvas');
+    c.width = canvas.width;
+    c.height = canvas.height;
+    const ctx = c.getContext('2d')!;
+    ctx.drawImage(canvas, 0, 0);
+    const data = ctx.getImageData(0, 0, c.width, c.height).data;
+    let hash = 0;
+    const colours = new Set<number>();
+    for (let i = 0; i < data.length; i += 4) {
+      const rgba = ((data[i]! << 24) | (data[i + 1]! << 16) | (data[i + 2]! << 8) | data[i + 3]!) >>> 0;
+      hash = (Math.imul(hash, 31) + rgba) | 0;
+      if (colours.size < 50) colours.add(rgba);
+    }
+    return { demo: (f as HTMLElement).dataset.demo!, hash, colours: colours.size };
+  }));
+}
+
+test('40 demos on one page: one WebGL context, none blank, none lost, equal demos give equal pictures', async ({ page }) => {
+  test.setTimeout(180_000);
+  await openPage(page, `demos.html?demo=${FOUR}&repeat=10`);
+  const figures = page.locator('figure[data-demo]');
+  await expect(figures).toHaveCount(40);
+  for (let i = 0; i < 40; i++) {
+    const f = figures.nth(i);
+    await f.scrollIntoViewIfNeeded();
+    await expect(f).toHaveAttribute('data-frames', /^[1-9]/);
+  }
+  const shots = await pictures(page);
+  expect(await page.evaluate(() => [window.__gl!.contexts, window.__gl!.lost])).toEqual([1, false]);
+  for (const s of shots) {
+    if (s.demo === 'ch1/my-first-gl') expect(s.colours, s.demo).toBe(1);      // the uniform clear colour...
+    else expect(s.colours, s.demo).toBeGreaterThan(10);                        // ...the others draw
+    expect(s.hash, `${s.demo} is not all zero`).not.toBe(0);
+  }
+  // No demo leaks GL state into the next: all ten copies of a demo look exactly alike.
+  for (const name of FOUR.split(',')) {
+    expect(new Set(shots.filter((s) => s.demo === name).map((s) => s.hash)).size, name).toBe(1);
+  }
+  expect(await page.locator('[data-error]').count()).toBe(0);
+});
+
+test('context loss: every demo is re-created from CPU-side data and redraws the same picture', async ({ page }) => {
+  await page.setViewportSize({ width: 1200, height: 3400 });   // all four demos visible
+  await openPage(page, `demos.html?demo=${FOUR}`);
+  const figures = page.locator('figure[data-demo]');
+  // Change state first: it must survive the loss.
+  await canvasOf(figures.nth(3)).focus();
+  await page.keyboard.press('ArrowLeft');
+  await expect(figures.nth(3).locator('.demo-slider input.demo-number').first()).toHaveValue('29');
+  await page.evaluate(() => window.__gl!.nextPass());
+  const before = await pictures(page);
+  const resources = await page.evaluate(() => window.__gl!.resources());
+  const frames = await figures.evaluateAll((fs) => fs.map((f) => Number((f as HTMLElement).dataset.frames)));
+
+  await page.evaluate(() => window.__gl!.loseContext());
+  expect(await page.evaluate(() => window.__gl!.lost)).toBe(true);
+  await page.evaluate(() => window.__gl!.restoreContext());
+  await expect.poll(() => figures.evaluateAll((fs, f0) => fs.every((f, i) => Number((f as HTMLElement).dataset.frames) > f0[i]!), frames)).toBe(true);
+
+  expect(await pictures(page)).toEqual(before);
+  expect(await page.evaluate(() => window.__gl!.resources())).toEqual(resources);
+  expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);
+  await expect(figures.nth(3).locator('.demo-slider input.demo-number').first()).toHaveValue('29');
+});
+
+test.describe('a shader that does not compile', () => {
+  test.use({ allowConsoleErrors: [/ShaderError|Übersetzung fehlgeschlagen/] });
+  test('shows the compiler message with the failing line in the demo frame', async ({ page }) => {
+    await openPage(page, 'demos.html?demo=test/broken-shader');
+    const figure = page.locator('figure[data-demo="test/broken-shader"]');
+    const message = figure.locator('.demo-message');
+    await expect(message).toBeVisible();
+    await expect(message).toContainText('Shader-Fehler');
+    await expect(message).toContainText('Vertex-Shader: Übersetzung fehlgeschlagen');
+    await expect(message).toContainText("'undeclaredColour' : undeclared identifier");
+    await expect(message.locator('pre')).toContainText('> 6 |   fColor = undeclaredColour;');
+    await expect(figure).toHaveAttribute('data-error', /Vertex-Shader/);
+    await expect(canvasOf(figure)).toBeHidden();
+    // The failed program was deleted again.
+    expect((await page.evaluate(() => window.__gl!.resources())).programs).toBe(0);
+  });
+});
+
+test.describe('an unknown demo name', () => {
+  test.use({ allowConsoleErrors: [/unknown demo/] });
+  test('shows a visible error in its figure', async ({ page }) => {
+    await openPage(page, 'demos.html?demo=ch9/gibt-es-nicht');
+    await expect(page.locator('figure .demo-message')).toHaveText('Unbekannte Demo „ch9/gibt-es-nicht“.');
+  });
+});
+
+test('an idle page does no GL work', async ({ page }) => {
+  await openPage(page, `demos.html?demo=${FOUR}`);
+  const count = () => page.evaluate(() => [window.__gl!.drawCalls, window.__gl!.frames]);
+  const before = await count();
+  await page.waitForTimeout(1000);
+  expect(await count()).toEqual(before);
+});
+
+test('an animation stops drawing off-screen and resumes on-screen', async ({ page }) => {
+  await page.goto('demos.html?demo=ch1/rotating-triangle,ch1/my-first-gl,ch1/my-first-gl,ch1/my-first-gl');
+  const triangle = page.locator('figure[data-demo="ch1/rotating-triangle"]');
+  const frames = async () => Number(await triangle.getAttribute('data-frames'));
+  await expect.poll(frames, { timeout: 30_000 }).toBeGreaterThan(3);   // playing
+  await page.locator('figure').last().scrollIntoViewIfNeeded();
+  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await page.waitForTimeout(300);                              // a frame in flight may still land
+  const off = await frames();
+  await page.waitForTimeout(1000);
+  expect(await frames()).toBe(off);                            // off-screen: stands still
+  await triangle.scrollIntoViewIfNeeded();
+  await expect.poll(frames, { timeout: 30_000 }).toBeGreaterThan(off + 3);
+});
+
+// Each mount links a new program, which takes SwiftShader 5-500 ms on a busy machine: 30 rounds.
+test('disposing demos deletes their GL objects (30 mounts)', async ({ page }) => {
+  test.setTimeout(180_000);
+  await openPage(page, 'demos.html?demo=ch1/my-first-gl');
+  const baseline = await page.evaluate(() => window.__gl!.resources());
+  const after = await page.evaluate(async () => {
+    for (let i = 0; i < 30; i++) {
+      const dispose = await window.__mountDemo!(['ch1/my-first-2d', 'ch1/rotating-triangle', 'ch1/my-first-3d'][i % 3]!);
+      const figure = document.querySelector<HTMLElement>('figure')!;     // __mountDemo prepends
+      while (figure.dataset.frames === '0') await window.__gl!.nextPass();
+      dispose();
+    }
+    return window.__gl!.resources();
+  });
+  // Compiled shaders are cached by source (one per distinct source), everything else is gone.
+  expect({ ...after, shaders: 0 }).toEqual({ ...baseline, shaders: 0 });
+  expect(after.shaders).toBeLessThanOrEqual(4);
+  expect(await page.evaluate(() => window.__gl!.frames)).toBeGreaterThan(30);
+});
+
+test('figures are not remounted and every demo gets its own program', async ({ page }) => {
+  await page.setViewportSize({ width: 1200, height: 3400 });
+  await openPage(page, `demos.html?demo=${FOUR}`);
+  await waitReady(page);
+  const r = await page.evaluate(() => window.__gl!.resources());
+  expect(r.programs).toBe(3);        // my-first-gl draws nothing; the other three own one program each
+  expect(r.vertexArrays).toBe(3);
+  expect(await page.locator('.demo-body').count()).toBe(4);
+});
