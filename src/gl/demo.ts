@@ -278,6 +278,9 @@ export class Demo implements Client {
     }
     if (!host.context()) {
       this.showMessage(NO_WEBGL_MESSAGE, 'demo-nowebgl');
+      // Nothing to control: only the message stays, as tall as its text.
+      this.body.classList.add('demo-unavailable');
+      this.stage.style.aspectRatio = '';
       this.failed = true;
       return () => this.body.remove();
     }

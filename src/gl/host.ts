@@ -100,7 +100,7 @@ class Host {
   /** The shared context, created on first use; null when the browser has no WebGL2. */
   context(): WebGL2RenderingContext | null {
     if (this.gl || this.unavailable) return this.gl;
-    const canvas = typeof OffscreenCanvas === 'function' ? new OffscreenCanvas(1, 1) : null;
+    const canvas = typeof OffscreenCanvas === 'function' && webgl2Enabled() ? new OffscreenCanvas(1, 1) : null;
     const gl = canvas?.getContext('webgl2', { alpha: false, antialias: true, preserveDrawingBuffer: false }) ?? null;
     if (!canvas || !gl) {
       this.unavailable = true;
@@ -384,6 +384,17 @@ class Host {
       };
     }
   }
+}
+
+/**
+ * Whether the browser allows WebGL2 on a page canvas. Chromium with --disable-webgl (or a
+ * blocklisted GPU) refuses it there but may still hand out an OffscreenCanvas context, so ask
+ * a throw-away canvas and give its context back at once.
+ */
+function webgl2Enabled(): boolean {
+  const probe = document.createElement('canvas').getContext('webgl2');
+  probe?.getExtension('WEBGL_lose_context')?.loseContext();
+  return probe !== null;
 }
 
 /**
