@@ -216,6 +216,18 @@ export function arcPoints(center: Vec3, u: Vec3, v: Vec3, radius: number, segmen
   return points;
 }
 
+/** The circle of radius r around `center` in the plane perpendicular to `normal`, as `segments` points (for gl.LINE_LOOP). */
+export function circlePoints(center: Vec3, normal: Vec3, radius: number, segments = 64): Vec3[] {
+  requirePositive('circlePoints: radius', radius);
+  const [u, w] = perpendicularBasis(normal);
+  const points: Vec3[] = [];
+  for (let i = 0; i < segments; i++) {
+    const t = (2 * Math.PI * i) / segments;
+    points.push(center.add(u.scale(radius * Math.cos(t))).add(w.scale(radius * Math.sin(t))));
+  }
+  return points;
+}
+
 // ------------------------------------------------------------------ drawing
 
 /** Draws a mesh as gl.TRIANGLES in the current colour, with its normals. */
@@ -326,6 +338,11 @@ export function drawBox(gl: WebGL2RenderingContext, vArray: VertexArray, min: Ve
 /** A point marker: a small sphere of radius r around p (a round dot when not lit). */
 export function drawPoint(gl: WebGL2RenderingContext, vArray: VertexArray, p: Vec3, r: number): void {
   drawMesh(gl, vArray, sphereMesh(p, r, 12, 8), 'drawPoint');
+}
+
+/** A circle around `center` perpendicular to `normal` (see circlePoints). */
+export function drawCircle(gl: WebGL2RenderingContext, vArray: VertexArray, center: Vec3, normal: Vec3, radius: number): void {
+  drawLines(gl, vArray, circlePoints(center, normal, radius), gl.LINE_LOOP, 'drawCircle');
 }
 
 /** The arc showing the angle between u and v at `center` (see arcPoints). */

@@ -5,7 +5,7 @@ import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation',
 ];
 
 /** The canvas as PNG, without the text labels over it. */
@@ -69,4 +69,84 @@ test('coordinate-systems: sliders move the Objekt-System (M) and the camera (V);
   await redrawn(figure, () => figure.getByLabel('Blick der Kamera').check());
   expect(await labelTexts(figure)).not.toContain("x'");
   expect((await picture(page, figure)).equals(moved)).toBe(false);
+});
+
+test('modelview: x, X = M·x and x\' = V·X follow the point, the object and the camera', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/modelview');
+  // By hand: Ry(30°)·(1, 0.8, 1) = (cos30 + sin30, 0.8, cos30 − sin30), then + (1.5, 0, 0).
+  await expect(readout(figure, 'x \\(Objekt-System\\)')).toHaveText('(1,00; 0,80; 1,00; 1,00)');
+  await expect(readout(figure, 'X = M · x \\(Welt-System\\)')).toHaveText('(2,87; 0,80; 0,37; 1,00)');
+  const before = await picture(page, figure);
+  await setSlider(figure, 'P: x', '0');
+  await expect(readout(figure, 'X = M · x \\(Welt-System\\)')).toHaveText('(2,00; 0,80; 0,87; 1,00)');
+  expect((await picture(page, figure)).equals(before)).toBe(false);
+  // Camera on the z-axis (azimuth = elevation = 0, distance 6): x' = X − (0, 0, 6).
+  await setSlider(figure, 'Kamera: Azimut', '0');
+  await setSlider(figure, 'Kamera: Elevation', '0');
+  await expect(readout(figure, "x' = V · X \\(Kamera-System\\)")).toHaveText('(2,00; 0,80; −5,13; 1,00)');
+  expect(await labelTexts(figure)).toContain('P');
+});
+
+test('ortho-volume: the bounds set P (6.2) and clip the camera picture; znear >= zfar is refused with a message', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/ortho-volume');
+  const P = await readMatrix(figure, 'P');
+  // 2/(xright − xleft) = 0.5, −2/(zfar − znear) = −0.33, −(zfar + znear)/(zfar − znear) = −2.
+  expect([P[0]![0], P[1]![1], P[2]![2], P[2]![3]]).toEqual([0.5, 0.5, -0.33, -2]);
+  const before = await picture(page, figure);
+  await setSlider(figure, 'zfar', '6');            // the far box falls out of the volume
+  expect((await readMatrix(figure, 'P'))[2]![2]).toBe(-0.67);
+  const nearer = await picture(page, figure);
+  expect(nearer.equals(before)).toBe(false);
+  await setSlider(figure, 'xright', '4');
+  expect((await readMatrix(figure, 'P'))[0]![0]).toBe(0.33);
+  await setSlider(figure, 'znear', '7');
+  await expect(readout(figure, 'Sichtbereich')).toHaveText('leer: znear muss kleiner als zfar sein');
+  expect((await picture(page, figure)).equals(nearer)).toBe(false);
+});
+
+/** PNG of the left or right half of a canvas (two viewports side by side). */
+async function half(page: Page, figure: Locator, side: 'left' | 'right'): Promise<Buffer> {
+  await hideLabels(page);
+  const box = (await canvasOf(figure).boundingBox())!;
+  const w = Math.floor(box.width / 2);
+  return page.screenshot({ clip: { x: box.x + (side === 'left' ? 0 : w + 2), y: box.y, width: w - 2, height: box.height } });
+}
+
+test('default-config: inside the cube [-1, 1]^3 z does not change the picture; outside, the figure is clipped', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/default-config');
+  for (const m of ['M', 'V', 'P']) expect(await readMatrix(figure, m)).toEqual([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
+  const right = await half(page, figure, 'right');
+  const left = await half(page, figure, 'left');
+  await setSlider(figure, 'z der Figur', '0,8');
+  expect((await half(page, figure, 'right')).equals(right)).toBe(true);    // orthogonal onto the xy-plane
+  expect((await half(page, figure, 'left')).equals(left)).toBe(false);     // from outside it moved
+  await setSlider(figure, 'z der Figur', '1,2');
+  await expect(readout(figure, 'Figur')).toContainText('abgeschnitten');
+  expect((await half(page, figure, 'right')).equals(right)).toBe(false);
+});
+
+test('azimuth-elevation: the camera position is r·(cos el sin az, sin el, cos el cos az); keys and drag turn it', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/azimuth-elevation');
+  // r = 4, azimuth 40°, elevation 30°: (4·cos30·sin40, 4·sin30, 4·cos30·cos40).
+  await expect(readout(figure, 'Kamera-Position')).toHaveText('(2,23; 2,00; 2,65)');
+  expect(await labelTexts(figure)).toEqual(expect.arrayContaining(['Azimut', 'Elevation']));
+  const before = await picture(page, figure);
+  await canvasOf(figure).click();
+  await redrawn(figure, () => page.keyboard.press('ArrowLeft'));
+  await redrawn(figure, () => page.keyboard.press('ArrowUp'));
+  await expect(sliderOf(figure, 'Azimut').number).toHaveValue('39');
+  await expect(sliderOf(figure, 'Elevation').number).toHaveValue('31');
+  expect((await picture(page, figure)).equals(before)).toBe(false);
+  await setSlider(figure, 'Azimut', '90');
+  await setSlider(figure, 'Elevation', '0');
+  await expect(readout(figure, 'Kamera-Position')).toHaveText('(4,00; 0,00; 0,00)');
+  // Dragging to the left increases the azimuth (the scene follows the hand).
+  const box = (await canvasOf(figure).boundingBox())!;
+  await redrawn(figure, async () => {
+    await page.mouse.move(box.x + 200, box.y + 150);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 180, box.y + 150, { steps: 2 });
+    await page.mouse.up();
+  });
+  await expect(sliderOf(figure, 'Azimut').number).toHaveValue('100');
 });

@@ -2,11 +2,9 @@
 // M, here a translation followed by a rotation about its own y-axis) and the Kamera-System
 // (placed by V with azimuth, elevation and distance). Seen either by an outside observer, who
 // also sees the camera and its viewing volume, or through the camera itself.
-import { Mat4, Vec3 } from '../../math';
-import {
-  Demo, type Dispose, drawAxes, drawBox, drawGrid, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
-} from '../../gl';
-import { drawCamera, GRID_COLOR, observerProjection, observerView, orthoBounds, WORLD_COLOR } from './scene';
+import { Mat4 } from '../../math';
+import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { drawCamera, drawObject, drawWorld, observerProjection, observerView, orthoBounds } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -56,17 +54,8 @@ export function mount(figure: HTMLElement): Dispose {
       transform.resetM(gl);
       transform.setLightPosition(gl, 4, 8, 6);            // light in the Welt-System
 
-      transform.setShadingLevel(gl, 0);
-      vArray.setColor(GRID_COLOR.x, GRID_COLOR.y, GRID_COLOR.z);
-      drawGrid(gl, vArray, 'xz', 4, 1);                    // floor of the Welt-System
-      drawAxes(gl, vArray, { length: 2.5, colors: WORLD_COLOR, names: ['X', 'Y', 'Z'], labels, transform });
-
-      transform.setM(gl, modelMatrix());                   // now in the Objekt-System
-      drawAxes(gl, vArray, { length: 1.6, names: ['x', 'y', 'z'], labels, transform });
-      transform.setShadingLevel(gl, 1);
-      vArray.setColor(0.3, 0.55, 0.9);
-      drawBox(gl, vArray, new Vec3(0.2, 0, 0.2), new Vec3(1, 0.8, 1));   // an object, given in object coordinates
-
+      drawWorld(gl, vArray, transform, labels);             // the Welt-System
+      drawObject(gl, vArray, transform, modelMatrix(), labels);   // the Objekt-System and its object
       if (observer) drawCamera(gl, vArray, transform, viewMatrix(), cameraProjection(), labels);
     },
   });

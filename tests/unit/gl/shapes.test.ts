@@ -4,7 +4,7 @@
 import { describe, expect, it } from 'vitest';
 import { Mat4, Vec3 } from '../../../src/math';
 import {
-  arcPoints, arrowMesh, boxEdges, boxMesh, coneMesh, cylinderMesh, gridLines, type Mesh, perpendicularBasis, sphereMesh,
+  arcPoints, arrowMesh, circlePoints, boxEdges, boxMesh, coneMesh, cylinderMesh, gridLines, type Mesh, perpendicularBasis, sphereMesh,
   viewingVolumeEdges,
 } from '../../../src/gl/shapes';
 
@@ -142,5 +142,17 @@ describe('gridLines and arcPoints', () => {
     expect(pts[0]).toBeCloseToVec([2, 0, 0]);
     expect(pts[8]).toBeCloseToVec([Math.SQRT2, Math.SQRT2, 0]);
     expect(pts[4]!.angle(Vec3.E1)).toBeCloseTo(22.5, 9);
+  });
+});
+
+describe('circlePoints', () => {
+  it('lies in the plane perpendicular to the normal, at distance r from the centre', () => {
+    const c = new Vec3(1, 2, 3), n = new Vec3(0, 1, 1);
+    const pts = circlePoints(c, n, 1.5, 12);
+    expect(pts).toHaveLength(12);
+    for (const p of pts) {
+      expect(p.distance(c)).toBeCloseTo(1.5, 12);
+      expect(p.subtract(c).dot(n)).toBeCloseTo(0, 12);
+    }
   });
 });

@@ -1,0 +1,69 @@
+// The ModelView transformation (1.2): one point P of the object has three sets of coordinates,
+// x in the Objekt-System, X = M·x in the Welt-System (1.1) and x' = V·X in the Kamera-System
+// (1.2). The point does not move: only its coordinates change with the systems.
+import { Mat4, Vec3, Vec4 } from '../../math';
+import { Demo, type Dispose, drawPoint, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { drawCamera, drawObject, drawWorld, observerProjection, observerView, orthoBounds } from './scene';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const px = demo.slider({ label: 'P: x', min: -1, max: 2, step: 0.1, value: 1 });
+  const py = demo.slider({ label: 'P: y', min: -1, max: 2, step: 0.1, value: 0.8 });
+  const pz = demo.slider({ label: 'P: z', min: -1, max: 2, step: 0.1, value: 1 });
+  const phi = demo.slider({ label: 'Objekt: Drehung φ um y', min: -180, max: 180, value: 30, unit: '°' });
+  const tx = demo.slider({ label: 'Objekt: Verschiebung x', min: -3, max: 3, step: 0.1, value: 1.5 });
+  const azimut = demo.slider({ label: 'Kamera: Azimut', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
+  const elevation = demo.slider({ label: 'Kamera: Elevation', min: -89, max: 89, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  const labels = new Labels(demo.overlay);
+  let aspect = 0.75;
+
+  const M = () => Mat4.translate(tx.value, 0, 0).postMultiply(Mat4.rotate(phi.value, 0, 1, 0));
+  const V = () => Mat4.lookAt2(6, azimut.value, elevation.value);
+  const x = () => new Vec4(px.value, py.value, pz.value, 1);   // homogeneous, w = 1
+  const X = () => M().transform(x());                           // (1.1)
+  const xEye = () => V().transform(X());                        // (1.2)
+  const show = (v: Vec4) => `(${[v.x, v.y, v.z, v.w].map((c) => formatNumber(c, 2)).join('; ')})`;
+
+  demo.readout({ label: 'x (Objekt-System)', value: () => show(x()) });
+  demo.readout({ label: 'X = M · x (Welt-System)', value: () => show(X()) });
+  demo.readout({ label: "x' = V · X (Kamera-System)", value: () => show(xEye()) });
+  demo.matrix({ label: 'M', value: M });
+  demo.matrix({ label: 'V', value: V });
+  demo.describe(() => `Punkt P mit Objekt-Koordinaten ${show(x())}, Welt-Koordinaten ${show(X())} und Kamera-Koordinaten ${show(xEye())}`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 4096);
+      transform = new Transform(gl, program);
+    },
+    reshape(_gl, width, height) {
+      aspect = height / width;
+    },
+    display(gl) {
+      gl.clearColor(0.05, 0.05, 0.08, 1);
+      gl.enable(gl.DEPTH_TEST);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      labels.clear();
+      transform.setP(gl, observerProjection(aspect));       // seen from outside
+      transform.setV(gl, observerView(35, 25, 18));
+      transform.resetM(gl);
+      transform.setLightPosition(gl, 4, 8, 6);
+      drawWorld(gl, vArray, transform, labels);
+      drawObject(gl, vArray, transform, M(), labels);
+
+      // P is given in object coordinates: drawn with the current M, it lands at X = M x.
+      transform.setShadingLevel(gl, 0);
+      vArray.setColor(1, 0.3, 0.8);
+      const p = new Vec3(px.value, py.value, pz.value);
+      drawPoint(gl, vArray, p, 0.09);
+      labels.put(gl, transform, 'P', p, { color: new Vec3(1, 0.45, 0.85) });
+
+      const b = orthoBounds(3.5, aspect);
+      drawCamera(gl, vArray, transform, V(), Mat4.ortho(b.left, b.right, b.bottom, b.top, 0.5, 12), labels);
+    },
+  });
+}
