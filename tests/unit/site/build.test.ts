@@ -106,6 +106,10 @@ $$X = Mx \\tag{1.1}$$
     expect(r.html.split('\n').length).toBeGreaterThan(0);
   });
 
+  it('fails on a missing demo in a strict build, naming the figure', () => {
+    expect(() => processChapter(text, opts({ missingDemo: 'error' }))).toThrow(/text\.html:9: figure fig-b: src\/chapters\/ch1\/missing\.demo\.ts does not exist/);
+  });
+
   it('shows a missing demo with a visible note in dev', () => {
     const r = processChapter(text, opts({ missingDemo: 'placeholder' }));
     expect(r.html).toContain('id="fig-b"');
@@ -166,5 +170,12 @@ describe('helpers', () => {
     expect(highlightTs('const a = "<b>"; // x < 1\nreturn 2;')).toBe(
       '<span class="tok-k">const</span> a = <span class="tok-s">&quot;&lt;b&gt;&quot;</span>; <span class="tok-c">// x &lt; 1</span>\n<span class="tok-k">return</span> <span class="tok-n">2</span>;',
     );
+  });
+});
+
+describe('inline math and punctuation', () => {
+  it('keeps a period after inline math on the formula line', () => {
+    const { html } = renderMath('<p>also $z + a_3$. Weiter $x$ und</p>', 'f');
+    expect(html).toMatch(/<span class="nowrap"><span class="katex">.*<\/span>\.<\/span> Weiter <span class="katex">/);
   });
 });
