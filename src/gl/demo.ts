@@ -55,6 +55,7 @@ export class Demo implements Client {
   readonly canvas: HTMLCanvasElement;
   readonly bitmap: ImageBitmapRenderingContext;
   readonly owned = new Set<object>();
+  readonly aspect: number;
   listener: GLEventListener = { init() {}, display() {} };
   width = 0;
   height = 0;
@@ -100,9 +101,10 @@ export class Demo implements Client {
 
     this.body = div('demo-body');
     this.stage = div('demo-stage');
-    this.stage.style.aspectRatio = String(aspect);
+    this.aspect = aspect;
     this.canvas = document.createElement('canvas');
     this.canvas.className = 'demo-canvas';
+    this.canvas.style.aspectRatio = String(aspect);
     this.canvas.setAttribute('role', 'img');
     const label = options.label ?? figure.querySelector('figcaption')?.textContent?.trim().replace(/\s+/g, ' ') ?? figure.dataset.demo ?? 'Abbildung';
     this.canvas.setAttribute('aria-label', label);
@@ -288,7 +290,6 @@ export class Demo implements Client {
       this.showMessage(NO_WEBGL_MESSAGE, 'demo-nowebgl');
       // Nothing to control: only the message stays, as tall as its text.
       this.body.classList.add('demo-unavailable');
-      this.stage.style.aspectRatio = '';
       this.failed = true;
       return () => this.body.remove();
     }

@@ -40,6 +40,8 @@ export interface Client {
   /** The canvas's 'bitmaprenderer' context that receives each finished frame. */
   readonly bitmap: ImageBitmapRenderingContext;
   readonly listener: GLEventListener;
+  /** Width / height; the pixel height is the pixel width divided by it, rounded. */
+  readonly aspect: number;
   /** Drawing buffer size in device pixels (0 until laid out). */
   width: number;
   height: number;
@@ -96,6 +98,14 @@ class Host {
   private nearIo: IntersectionObserver | null = null;
   private ro: ResizeObserver | null = null;
   private readonly byCanvas = new Map<Element, Client>();
+
+  /**
+   * Size in device pixels of the demo being drawn right now (the shared drawing buffer is
+   * larger); null outside init/reshape/display.
+   */
+  currentSize(): { width: number; height: number } | null {
+    return this.owner ? { width: this.owner.width, height: this.owner.height } : null;
+  }
 
   /** The shared context, created on first use; null when the browser has no WebGL2. */
   context(): WebGL2RenderingContext | null {
@@ -307,7 +317,9 @@ class Host {
       if (!c) continue;
       const box = e.devicePixelContentBoxSize?.[0];
       const w = box ? box.inlineSize : Math.round(e.contentRect.width * devicePixelRatio);
-      const h = box ? box.blockSize : Math.round(e.contentRect.height * devicePixelRatio);
+      // From the width and the demo's aspect, not from the layout, whose fractional heights
+      // snap to different pixel counts at different places on the page.
+      const h = Math.max(1, Math.round(w / c.aspect));
       if (w === c.width && h === c.height) continue;
       c.width = w;
       c.height = h;

@@ -11,6 +11,7 @@
 // A label whose point is behind the camera or outside the viewing volume is hidden.
 import './labels.css';
 import { Vec3, Vec4 } from '../math';
+import { host } from './host';
 import type { Transform } from './transform';
 
 export interface LabelOptions {
@@ -50,7 +51,9 @@ export class Labels {
     const x = clip.x / clip.w, y = clip.y / clip.w, z = clip.z / clip.w;   // NDC
     if (Math.abs(x) > 1 || Math.abs(y) > 1 || Math.abs(z) > 1) return false;
     const [vx, vy, vw, vh] = gl.getParameter(gl.VIEWPORT) as Int32Array;
-    const W = gl.drawingBufferWidth, H = gl.drawingBufferHeight;
+    // The demo's canvas size: the shared drawing buffer is larger than one demo.
+    const size = host.currentSize();
+    const W = size?.width ?? gl.drawingBufferWidth, H = size?.height ?? gl.drawingBufferHeight;
     // Viewport transformation in device pixels, then as a fraction of the canvas (y downwards in CSS).
     const px = vx! + ((x + 1) / 2) * vw!;
     const py = vy! + ((y + 1) / 2) * vh!;

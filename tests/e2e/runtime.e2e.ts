@@ -6,7 +6,7 @@ import { canvasOf, expect, openPage, test, waitReady } from './fixtures';
 const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
 
 /** Per canvas: a hash of its pixels and the number of distinct colours (1 = blank or uniform). */
-async function pictures(page: Page): Promise<{ demo: string; hash: number; colours: number }[]> {
+async function pictures(page: Page): Promise<{ demo: string; hash: number; colours: number; sample: number[] }[]> {
   return page.locator('figure[data-demo]').evaluateAll((figures) => figures.map((f) => {
     const canvas = f.querySelector('canvas')!;
     const c = document.createElement('canvas');
@@ -22,7 +22,7 @@ async function pictures(page: Page): Promise<{ demo: string; hash: number; colou
       hash = (Math.imul(hash, 31) + rgba) | 0;
       if (colours.size < 50) colours.add(rgba);
     }
-    return { demo: (f as HTMLElement).dataset.demo!, hash, colours: colours.size };
+    return { demo: (f as HTMLElement).dataset.demo!, hash, colours: colours.size, sample: [...colours].slice(0, 3), size: [canvas.width, canvas.height, canvas.clientWidth] };
   }));
 }
 
@@ -39,13 +39,14 @@ test('40 demos on one page: one WebGL context, none blank, none lost, equal demo
   const shots = await pictures(page);
   expect(await page.evaluate(() => [window.__gl!.contexts, window.__gl!.lost])).toEqual([1, false]);
   for (const s of shots) {
-    if (s.demo === 'ch1/my-first-gl') expect(s.colours, s.demo).toBe(1);      // the uniform clear colour...
+    if (s.demo === 'ch1/my-first-gl') expect(s.colours, JSON.stringify(s)).toBe(1);      // the uniform clear colour...
     else expect(s.colours, s.demo).toBeGreaterThan(10);                        // ...the others draw
     expect(s.hash, `${s.demo} is not all zero`).not.toBe(0);
   }
   // No demo leaks GL state into the next: all ten copies of a demo look exactly alike.
   for (const name of FOUR.split(',')) {
-    expect(new Set(shots.filter((s) => s.demo === name).map((s) => s.hash)).size, name).toBe(1);
+    const copies = shots.filter((s) => s.demo === name);
+    expect(new Set(copies.map((s) => s.hash)).size, JSON.stringify(copies)).toBe(1);
   }
   expect(await page.locator('[data-error]').count()).toBe(0);
 });
