@@ -1,6 +1,9 @@
 // Demos that test the runtime itself, shown only by the gallery (demos.html?demo=test/...).
+import { Vec3 } from '../math';
 import { Demo, type DemoModule } from './demo';
 import { initShaders, MyShaders } from './shaders';
+import { Transform } from './transform';
+import { VertexArray } from './vertex-array';
 
 /** A vertex shader with an error on line 6: the demo frame must show the compiler's message. */
 export const BROKEN_VERTEX_SHADER = `#version 300 es
@@ -24,6 +27,51 @@ const brokenShader: DemoModule = {
   },
 };
 
+/**
+ * The three standard shader pairs side by side on the same coarse lit quad (two triangles,
+ * specular highlight between the vertices): pass-through, Phong (1), Gouraud (2). Gouraud
+ * loses the highlight that Phong shows (2.4.4).
+ */
+const shaderPairs: DemoModule = {
+  mount(figure) {
+    const demo = new Demo(figure, { aspect: 3 });
+    const pairs = [
+      [MyShaders.vShader0, MyShaders.fShader0],
+      [MyShaders.vShader1, MyShaders.fShader1],
+      [MyShaders.vShader2, MyShaders.fShader2],
+    ] as const;
+    let parts: { vArray: VertexArray; transform: Transform }[] = [];
+    return demo.start({
+      init(gl) {
+        parts = pairs.map(([vs, fs]) => {
+          const program = initShaders(gl, vs, fs);
+          return { vArray: new VertexArray(gl, program, 6), transform: new Transform(gl, program) };
+        });
+      },
+      display(gl, frame) {
+        gl.clearColor(0.1, 0.1, 0.1, 1);
+        gl.clear(gl.COLOR_BUFFER_BIT);
+        const w = Math.floor(frame.width / 3);
+        parts.forEach(({ vArray, transform }, i) => {
+          gl.viewport(i * w, 0, w, frame.height);
+          transform.ortho(gl, -1.2, 1.2, -1.2, 1.2, -10, 10);
+          transform.lookAt(gl, new Vec3(0, 0, 3), new Vec3(0, 0, 0), new Vec3(0, 1, 0));
+          transform.setLightPosition(gl, 0, 0, 2);
+          transform.setShadingLevel(gl, 1);
+          transform.setShadingParam2(gl, 0.6, 40);
+          vArray.rewindBuffer(gl);
+          vArray.setColor(0.2, 0.4, 0.9);
+          vArray.setNormal(0, 0, 1);
+          for (const [x, y] of [[-1, -1], [1, -1], [1, 1], [-1, -1], [1, 1], [-1, 1]] as const) vArray.putVertex(x * 0.9, y * 0.9, 0);
+          vArray.copyBuffer(gl);
+          vArray.drawArrays(gl, gl.TRIANGLES);
+        });
+      },
+    });
+  },
+};
+
 export const selfTestDemos: Record<string, () => Promise<DemoModule>> = {
   'test/broken-shader': () => Promise.resolve(brokenShader),
+  'test/shader-pairs': () => Promise.resolve(shaderPairs),
 };

@@ -1,7 +1,7 @@
 // The GL runtime: one shared context for many demos, state isolation, context loss, shader
 // errors, unknown demos, idle pages, disposal.
 import { type Page } from '@playwright/test';
-import { canvasOf, expect, openPage, test, waitReady } from './fixtures';
+import { canvasOf, expect, openDemo, openPage, pixelAt, test, waitReady } from './fixtures';
 
 const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
 
@@ -152,4 +152,18 @@ test('figures are not remounted and every demo gets its own program', async ({ p
   expect(r.programs).toBe(3);        // my-first-gl draws nothing; the other three own one program each
   expect(r.vertexArrays).toBe(3);
   expect(await page.locator('.demo-body').count()).toBe(4);
+});
+
+test('the standard shader pairs: pass-through, Phong and Gouraud on the same lit quad', async ({ page }) => {
+  const figure = await openDemo(page, 'test/shader-pairs');
+  const canvas = canvasOf(figure);
+  const { width, height } = await canvas.evaluate((c: HTMLCanvasElement) => ({ width: c.width, height: c.height }));
+  const third = Math.floor(width / 3);
+  const centre = (i: number) => pixelAt(figure, i * third + (third >> 1), height >> 1);
+  const [plain, phong, gouraud] = [await centre(0), await centre(1), await centre(2)];
+  expect(plain).toEqual([51, 102, 230, 255]);                 // the vertex colour, unlit
+  // Phong: the highlight in the middle of the quad, between the vertices: brighter than Gouraud.
+  expect(phong[0]).toBeGreaterThan(gouraud[0] + 40);
+  expect(phong[2]).toBeGreaterThan(200);
+  await expect(canvas).toHaveScreenshot('shader-pairs.png');
 });
