@@ -5,7 +5,7 @@ import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives',
 ];
 
 /** The canvas as PNG, without the text labels over it. */
@@ -149,4 +149,58 @@ test('azimuth-elevation: the camera position is r·(cos el sin az, sin el, cos e
     await page.mouse.up();
   });
   await expect(sliderOf(figure, 'Azimut').number).toHaveValue('100');
+});
+
+test('lighting: each parameter, the light position (keys, drag) and the on/off switch change the picture', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/lighting');
+  // Azimuth 40°, elevation 35° on the sphere of radius 4: 4·(cos35 sin40, sin35, cos35 cos40).
+  await expect(readout(figure, 'Lichtquelle \\(Welt-System\\)')).toHaveText('(2,11; 2,29; 2,51)');
+  const seen = [await picture(page, figure)];
+  const changed = async () => {
+    const now = await picture(page, figure);
+    for (const before of seen) expect(now.equals(before)).toBe(false);
+    seen.push(now);
+  };
+  for (const [label, value] of [['ambient', '0,6'], ['diffuse', '0,9'], ['specExp', '3'], ['specular', '0']] as const) {
+    await setSlider(figure, label, value);
+    await changed();
+  }
+  await canvasOf(figure).click();
+  await redrawn(figure, () => page.keyboard.press('ArrowRight'));
+  await expect(sliderOf(figure, 'Licht: Azimut').number).toHaveValue('41');
+  await changed();
+  const box = (await canvasOf(figure).boundingBox())!;
+  await redrawn(figure, async () => {
+    await page.mouse.move(box.x + 300, box.y + 200);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 300, box.y + 240, { steps: 2 });
+    await page.mouse.up();
+  });
+  await expect(sliderOf(figure, 'Licht: Elevation').number).toHaveValue('55');
+  await changed();
+  await redrawn(figure, () => figure.getByLabel('Beleuchtung').uncheck());
+  await changed();
+  await expect(figure.locator('.demo-status')).toContainText('ohne Beleuchtung');
+});
+
+test('primitives: the seven primitive types draw seven different pictures; the table holds the interleaved floats', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/primitives');
+  expect(await labelTexts(figure)).toEqual(['0', '1', '2', '3', '4', '5']);
+  // 12 floats per vertex: position, colour, normal, texture coordinates; vertex 1 at (−0.75, 0.6, 0).
+  const row1 = await figure.locator('.vertex-table tbody tr').nth(1).locator('td').allTextContents();
+  expect(row1.slice(0, 12).map(parseGerman)).toEqual([-0.75, 0.6, 0, 1, 0.65, 0.1, 1, 0, 0, 1, 0, 0]);
+  expect(row1[12]).toBe('12–23');
+  const pictures: Buffer[] = [];
+  const expected: Record<string, string> = {
+    POINTS: '0, 1, 2, 3, 4, 5', LINES: '0-1, 2-3, 4-5', LINE_STRIP: '0-1, 1-2, 2-3, 3-4, 4-5', LINE_LOOP: '0-1, 1-2, 2-3, 3-4, 4-5, 5-0',
+    TRIANGLES: '0-1-2, 3-4-5', TRIANGLE_STRIP: '0-1-2, 2-1-3, 2-3-4, 4-3-5', TRIANGLE_FAN: '0-1-2, 0-2-3, 0-3-4, 0-4-5',
+  };
+  for (const [mode, groups] of Object.entries(expected)) {
+    const select = figure.locator('select');
+    if ((await select.inputValue()) !== mode) await redrawn(figure, () => select.selectOption(mode));
+    await expect(readout(figure, 'Grundfiguren')).toHaveText(groups);
+    const now = await picture(page, figure);
+    for (const before of pictures) expect(now.equals(before), mode).toBe(false);
+    pictures.push(now);
+  }
 });
