@@ -5,7 +5,7 @@ import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline',
 ];
 
 /** The canvas as PNG, without the text labels over it. */
@@ -203,4 +203,53 @@ test('primitives: the seven primitive types draw seven different pictures; the t
     for (const before of pictures) expect(now.equals(before), mode).toBe(false);
     pictures.push(now);
   }
+});
+
+/** RGBA of the pixel (col, line from the bottom) in a PNG of the canvas. */
+async function pixelAt(page: Page, png: Buffer, col: number, line: number): Promise<number[]> {
+  // An <img> from a data: URL (the site's CSP allows data: images, not fetching them).
+  return page.evaluate(async ({ b64, col, line }) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height).getContext('2d')!;
+    c.drawImage(img, 0, 0);
+    return [...c.getImageData(col, img.height - 1 - line, 1, 1).data];
+  }, { b64: png.toString('base64'), col, line });
+}
+
+test('pipeline: the steps reveal the stages; the computed pixel is where the GPU drew the vertex; viewport and clipping', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/pipeline');
+  const stage = (n: number) => figure.locator('.demo-text').nth(n - 1).locator('output');
+  await expect(stage(1)).toHaveText('(1,000; 1,200; 0,500; 1,000)');
+  await expect(stage(3)).toHaveText('…');
+  const first = await picture(page, figure);
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Nächster Schritt ▶' }).click());
+  await expect(stage(2)).not.toHaveText('…');
+  await expect(stage(3)).toHaveText('…');
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Alle Schritte' }).click());
+  await expect(stage(7)).toHaveText(/^Pixel \(col \d+, line \d+\) von unten links$/);
+  const all = await picture(page, figure);
+  expect(all.equals(first)).toBe(false);                   // the crosshair of step 6 appeared
+
+  // NDC x, y in [-1, 1] and the viewport formula x_w = x0 + w/2 (x_n + 1), checked from the readouts.
+  const ndc = (await stage(5).textContent())!.slice(1, -1).split('; ').map(parseGerman);
+  const [, x0, y0, w, h] = /\((\d+); (\d+)\), (\d+) × (\d+)/.exec((await stage(6).textContent())!)!.map(Number);
+  const [col, line] = /col (\d+), line (\d+)/.exec((await stage(7).textContent())!)!.slice(1).map(Number);
+  expect(Math.abs(col! - (x0! + (w! / 2) * (ndc[0]! + 1)))).toBeLessThan(1.01);
+  expect(Math.abs(line! - (y0! + (h! / 2) * (ndc[1]! + 1)))).toBeLessThan(1.01);
+  // The GPU drew the pink marker of A exactly there.
+  const [r, g, b] = await pixelAt(page, all, col!, line!);
+  expect(r).toBeGreaterThan(180);
+  expect(g).toBeLessThan(140);
+  expect(b).toBeGreaterThan(120);
+
+  await setSlider(figure, 'Viewport-Breite', '50');
+  await expect(stage(6)).toContainText('× ');
+  expect((await picture(page, figure)).equals(all)).toBe(false);
+  expect(await stage(6).textContent()).not.toContain(`${w} ×`);
+  await setSlider(figure, 'A: y', '3');
+  await setSlider(figure, 'A: x', '3');
+  await expect(stage(4)).toHaveText('ausserhalb, A wird abgeschnitten');
+  await expect(stage(7)).toHaveText('entfällt: A liegt ausserhalb des Sichtbereichs');
 });
