@@ -5,7 +5,7 @@ import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order',
 ];
 
 /** The canvas as PNG, without the text labels over it. */
@@ -252,4 +252,26 @@ test('pipeline: the steps reveal the stages; the computed pixel is where the GPU
   await setSlider(figure, 'A: x', '3');
   await expect(stage(4)).toHaveText('ausserhalb, A wird abgeschnitten');
   await expect(stage(7)).toHaveText('entfällt: A liegt ausserhalb des Sichtbereichs');
+});
+
+test('transform-order: left M = R·T, right M = T·R (1.8.4); phi and d change both pictures', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/transform-order');
+  const c = Math.cos((40 * Math.PI) / 180), s = Math.sin((40 * Math.PI) / 180);
+  // R·T moves the origin to R·(d, 0) = (d cos φ, d sin φ); T·R keeps it at A = (d, 0).
+  const left = await readMatrix(figure, 'links: M = R · T');
+  expect([left[0]![3], left[1]![3]]).toEqual([Number((1.2 * c).toFixed(2)), Number((1.2 * s).toFixed(2))]);
+  const right = await readMatrix(figure, 'rechts: M = T · R');
+  expect([right[0]![3], right[1]![3]]).toEqual([1.2, 0]);
+  expect(right[0]![0]).toBe(Number(c.toFixed(2)));
+  expect(await labelTexts(figure)).toContain('A');
+  const before = await half(page, figure, 'left');
+  const beforeRight = await half(page, figure, 'right');
+  await setSlider(figure, 'Drehwinkel φ', '0');                // without rotation the order does not matter
+  expect(await readMatrix(figure, 'links: M = R · T')).toEqual(await readMatrix(figure, 'rechts: M = T · R'));
+  expect((await half(page, figure, 'left')).equals(before)).toBe(false);
+  expect((await half(page, figure, 'right')).equals(beforeRight)).toBe(false);
+  await setSlider(figure, 'Verschiebung d', '-1');
+  await setSlider(figure, 'Drehwinkel φ', '90');
+  expect((await readMatrix(figure, 'links: M = R · T')).map((r) => r[3])).toEqual([0, -1, 0, 1]);
+  expect((await readMatrix(figure, 'rechts: M = T · R')).map((r) => r[3])).toEqual([-1, 0, 0, 1]);
 });
