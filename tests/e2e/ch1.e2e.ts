@@ -5,7 +5,7 @@ import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud',
 ];
 
 /** The canvas as PNG, without the text labels over it. */
@@ -274,4 +274,34 @@ test('transform-order: left M = R·T, right M = T·R (1.8.4); phi and d change b
   await setSlider(figure, 'Drehwinkel φ', '90');
   expect((await readMatrix(figure, 'links: M = R · T')).map((r) => r[3])).toEqual([0, -1, 0, 1]);
   expect((await readMatrix(figure, 'rechts: M = T · R')).map((r) => r[3])).toEqual([-1, 0, 0, 1]);
+});
+
+/** Pixels of the white specular highlight on the blue sphere: red > 100 (the lit blue alone stays below 50). */
+async function brightPixels(page: Page, png: Buffer): Promise<number> {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height).getContext('2d')!;
+    c.drawImage(img, 0, 0);
+    const m = 4;   // not the frame's border at the edges
+    const d = c.getImageData(m, m, img.width - 2 * m, img.height - 2 * m).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i]! > 100) n++;
+    return n;
+  }, png.toString('base64'));
+}
+
+test('phong-gouraud: the highlight between the vertices shows with Phong and is lost with Gouraud, until the mesh is fine', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/phong-gouraud');
+  await expect(readout(figure, 'Vertices pro Kugel')).toHaveText('420');   // 6 · 10 · 7
+  expect(await brightPixels(page, await half(page, figure, 'left'))).toBeGreaterThan(20);
+  expect(await brightPixels(page, await half(page, figure, 'right'))).toBe(0);
+  await setSlider(figure, 'Unterteilung (Sektoren)', '48');
+  await expect(readout(figure, 'Vertices pro Kugel')).toHaveText('9216');   // 6 · 48 · 32
+  expect(await brightPixels(page, await half(page, figure, 'right'))).toBeGreaterThan(0);
+  const before = await picture(page, figure);
+  await canvasOf(figure).click();
+  await redrawn(figure, () => page.keyboard.press('ArrowLeft'));
+  expect((await picture(page, figure)).equals(before)).toBe(false);
 });
