@@ -5,7 +5,7 @@ import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud', 'homogeneous',
 ];
 
 /** The canvas as PNG, without the text labels over it. */
@@ -304,4 +304,21 @@ test('phong-gouraud: the highlight between the vertices shows with Phong and is 
   await canvasOf(figure).click();
   await redrawn(figure, () => page.keyboard.press('ArrowLeft'));
   expect((await picture(page, figure)).equals(before)).toBe(false);
+});
+
+test('homogeneous: the translation moves the point (w = 1) and leaves the normal (w = 0) as it is; with w = 1 it would move it', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/homogeneous');
+  expect((await readMatrix(figure, 'T')).map((r) => r[3])).toEqual([2, 1, -1, 1]);
+  await expect(readout(figure, 'Punkt')).toHaveText('T · (−1,0; 0,5; 1,0; 1,0) = (−1,0 + 1,0·2,0; 0,5 + 1,0·1,0; 1,0 + 1,0·(−1,0); 1,0) = (1,0; 1,5; 0,0; 1,0)');
+  await expect(readout(figure, 'Normale')).toHaveText('T · (0,6; 0,8; 0,0; 0,0) = (0,6 + 0,0·2,0; 0,8 + 0,0·1,0; 0,0 + 0,0·(−1,0); 0,0) = (0,6; 0,8; 0,0; 0,0)');
+  expect(await labelTexts(figure)).toEqual(expect.arrayContaining(['P', "P'", 'n', "n'"]));
+  const before = await picture(page, figure);
+  await setSlider(figure, 'a₃', '2');
+  await expect(readout(figure, 'Punkt')).toContainText('= (1,0; 1,5; 3,0; 1,0)');
+  await expect(readout(figure, 'Normale')).toContainText('= (0,6; 0,8; 0,0; 0,0)');
+  const moved = await picture(page, figure);
+  expect(moved.equals(before)).toBe(false);
+  await redrawn(figure, () => figure.getByLabel('Normale fälschlich mit w = 1').check());
+  await expect(readout(figure, 'Normale')).toContainText('= (2,6; 1,8; 2,0; 1,0)');
+  expect((await picture(page, figure)).equals(moved)).toBe(false);
 });
