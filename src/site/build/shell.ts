@@ -57,6 +57,15 @@ export function renderPage(shell: Shell, page: string, site: Site): string {
 
 const startDescription = 'Interaktive Ausgabe der Vorlesung „Mathematische Grundlagen der 3D Graphik“: jede Abbildung ist ein lebendes WebGL-Bild.';
 
+/**
+ * Declared in every page, so the policy holds on any static server: scripts only from the site
+ * itself (no inline script, no eval); inline styles stay allowed for KaTeX's style attributes.
+ */
+export const contentSecurityPolicy = [
+  "default-src 'self'", "script-src 'self'", "style-src 'self' 'unsafe-inline'", "img-src 'self' data: blob:",
+  "font-src 'self' data:", "connect-src 'self'", "worker-src 'self' blob:", "object-src 'none'", "base-uri 'self'", "form-action 'self'",
+].join('; ');
+
 interface DocumentParts {
   readonly title: string;
   readonly description: string;
@@ -82,6 +91,7 @@ function document(p: DocumentParts): string {
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <meta name="color-scheme" content="light dark">
+<meta http-equiv="Content-Security-Policy" content="${contentSecurityPolicy}">
 <meta name="description" content="${escapeHtml(p.description)}">
 <title>${escapeHtml(p.title)}</title>
 </head>

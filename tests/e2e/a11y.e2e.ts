@@ -1,0 +1,94 @@
+// Accessibility over EVERY page: axe-core (figures included), keyboard reachability with a
+// visible focus ring, accessible names and live descriptions of the canvases, reduced motion.
+import AxeBuilder from '@axe-core/playwright';
+import { expect, test, waitReady } from './fixtures';
+import { readingPages, sitePages } from './site-pages';
+
+// A page holds up to ~25 figures, each drawn in SwiftShader: give each page test room.
+test.describe.configure({ timeout: 240_000 });
+
+for (const path of sitePages()) {
+  test(`${path}: axe finds no serious or critical violation`, async ({ page }) => {
+    await page.goto(`${path}?test`);
+    await waitReady(page);
+    const axe = await new AxeBuilder({ page }).analyze();
+    const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    expect(serious.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
+  });
+}
+
+for (const path of readingPages()) {
+  test.describe(path, () => {
+    test('every control is reached by Tab and shows a visible focus ring', async ({ page }) => {
+      await page.goto(`${path}?test`);
+      await waitReady(page);
+      const controls = page.locator('figure[data-demo] :is(input, button, select, textarea, [tabindex="0"]):visible');
+      const expected = await controls.count();
+      const reached = new Set<string>();
+      let unringed: string[] = [];
+      await page.locator('body').focus();
+      for (let i = 0; i < 4000 && reached.size < expected; i++) {
+        await page.keyboard.press('Tab');
+        const info = await page.evaluate(() => {
+          const el = document.activeElement as HTMLElement | null;
+          if (!el || el === document.body || !el.closest('figure[data-demo]')) return null;
+          el.dataset.a11yId ??= String(Math.random());
+          const s = getComputedStyle(el);
+          const ring = (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) > 0) || s.boxShadow !== 'none';
+          return { id: el.dataset.a11yId, ring, what: `${el.tagName.toLowerCase()} ${el.getAttribute('aria-label') ?? el.textContent?.trim().slice(0, 30) ?? ''}` };
+        });
+        if (!info) continue;
+        if (reached.has(info.id)) continue;
+        reached.add(info.id);
+        if (!info.ring) unringed.push(info.what);
+      }
+      expect(reached.size).toBe(expected);
+      expect(unringed).toEqual([]);
+      unringed = [];
+    });
+
+    test('every canvas has an accessible name and a live description that follows the controls', async ({ page }) => {
+      await page.goto(`${path}?test`);
+      await waitReady(page);
+      for (const figure of await page.locator('figure[data-demo]').all()) {
+        const name = await figure.getAttribute('data-demo');
+        const canvas = figure.locator('canvas.demo-canvas');
+        expect((await canvas.getAttribute('aria-label'))?.trim(), `${name}: aria-label`).toBeTruthy();
+        const describedBy = await canvas.getAttribute('aria-describedby');
+        expect(describedBy, `${name}: aria-describedby`).toBeTruthy();
+        const status = page.locator(`[id="${describedBy}"]`);
+        await expect(status).toHaveAttribute('aria-live', /polite|assertive/);
+        await figure.scrollIntoViewIfNeeded();
+        await expect(status, `${name}: description`).not.toBeEmpty();
+        const slider = figure.locator('input[type="range"]').first();
+        if (await slider.count() === 0) continue;
+        const before = await status.textContent();
+        const { min, max, value } = await slider.evaluate((s: HTMLInputElement) => ({ min: Number(s.min), max: Number(s.max), value: Number(s.value) }));
+        const target = value < (min + max) / 2 ? max : min;
+        await slider.evaluate((s: HTMLInputElement, v) => {
+          s.value = String(v);
+          s.dispatchEvent(new Event('input', { bubbles: true }));
+          s.dispatchEvent(new Event('change', { bubbles: true }));
+        }, target);
+        await expect.poll(() => status.textContent(), { message: `${name}: description follows its first slider` }).not.toBe(before);
+      }
+    });
+
+    test('with prefers-reduced-motion no animation starts by itself', async ({ browser }) => {
+      const context = await browser.newContext({ reducedMotion: 'reduce' });
+      const page = await context.newPage();
+      await page.goto(path);
+      for (const figure of await page.locator('figure[data-demo]').all()) {
+        await figure.scrollIntoViewIfNeeded();
+        await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 20_000 });
+        const play = figure.locator('.demo-play');
+        if (await play.count()) await expect(play).toHaveAttribute('aria-pressed', 'false');
+      }
+      const counts = () => page.locator('figure[data-demo]').evaluateAll((fs) => fs.map((f) => f.getAttribute('data-frames')));
+      const before = await counts();
+      await page.waitForTimeout(1000);
+      expect(await counts()).toEqual(before);
+      await context.close();
+    });
+  });
+}

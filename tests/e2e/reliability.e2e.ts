@@ -1,0 +1,154 @@
+// Reliability over EVERY page of the built site, served under a sub-path (/lehrbuch/) with a
+// strict Content-Security-Policy: hygiene, every canvas draws, context loss and a GPU-process
+// crash are survived, number fields refuse garbage, mount/dispose leaks nothing.
+import { type Locator, type Page } from '@playwright/test';
+import { expect, test, waitReady } from './fixtures';
+import { readingPages, sitePages } from './site-pages';
+
+// A page holds up to ~25 figures, each drawn in SwiftShader: give each page test room.
+test.describe.configure({ timeout: 240_000 });
+
+/** Scrolls every figure of the page into view, one after the other, until each has drawn. */
+async function showEveryFigure(page: Page): Promise<Locator[]> {
+  const figures = await page.locator('figure[data-demo]').all();
+  for (const figure of figures) {
+    await figure.scrollIntoViewIfNeeded();
+    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 20_000 });
+  }
+  return figures;
+}
+
+/** Figures whose picture is one colour by design: the notes' empty window (1.8, MyFirstGL). */
+const UNIFORM_BY_DESIGN = new Set(['ch1/my-first-gl']);
+
+/**
+ * True when the demo's canvas shows a frame: opaque pixels, and more than one colour unless the
+ * figure is one colour by design (read back through a 2D canvas).
+ */
+async function drawsSomething(figure: Locator): Promise<boolean> {
+  const uniform = UNIFORM_BY_DESIGN.has((await figure.getAttribute('data-demo')) ?? '');
+  return figure.locator('canvas.demo-canvas').evaluate((canvas: HTMLCanvasElement, uniformOk) => {
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const ctx = copy.getContext('2d')!;
+    ctx.drawImage(canvas, 0, 0);
+    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
+    if (data[3] === 0) return false;
+    if (uniformOk) return true;
+    for (let i = 4; i < data.length; i += 4) {
+      if (data[i] !== data[0] || data[i + 1] !== data[1] || data[i + 2] !== data[2]) return true;
+    }
+    return false;
+  }, uniform);
+}
+
+const frameCount = async (figure: Locator) => Number(await figure.getAttribute('data-frames'));
+
+for (const path of sitePages()) {
+  test.describe(path, () => {
+    test('no console error or warning, no failed or foreign request, no CSP violation, under a sub-path', async ({ page, baseURL }) => {
+      expect(new URL(baseURL!).pathname).toBe('/lehrbuch/');
+      const problems: string[] = [];
+      page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`); });
+      page.on('requestfailed', (r) => problems.push(`failed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
+      page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });
+      await page.addInitScript(() => {
+        document.addEventListener('securitypolicyviolation', (e) => {
+          console.error(`CSP violation: ${e.violatedDirective} ${e.blockedURI}`);
+        });
+      });
+      await page.goto(path);
+      // The page itself declares the policy, so it holds on any static server too.
+      const csp = await page.locator('meta[http-equiv="Content-Security-Policy"]').getAttribute('content');
+      expect(csp).toContain("script-src 'self'");
+      expect(csp).not.toContain('unsafe-eval');
+      expect(await page.locator('script:not([src])').count(), 'inline scripts').toBe(0);
+      await showEveryFigure(page);
+      await page.waitForLoadState('networkidle');
+      expect(problems).toEqual([]);
+    });
+  });
+}
+
+for (const path of readingPages()) {
+  test.describe(path, () => {
+    test('every canvas draws something in test mode', async ({ page }) => {
+      await page.goto(`${path}?test`);
+      await waitReady(page);
+      for (const figure of await showEveryFigure(page)) {
+        await expect(figure).not.toHaveAttribute('data-error');
+        expect(await drawsSomething(figure), await figure.getAttribute('data-demo') ?? '').toBe(true);
+      }
+    });
+
+    test('context loss and restore, then a GPU-process crash: every demo draws again', async ({ page, browser }) => {
+      await page.goto(`${path}?test`);
+      await waitReady(page);
+      const figures = await showEveryFigure(page);
+      if (figures.length === 0) return;
+      await page.evaluate(() => window.scrollTo(0, 0));
+
+      const before = await Promise.all(figures.map(frameCount));
+      await page.evaluate(() => window.__gl!.loseContext());
+      await page.evaluate(() => window.__gl!.restoreContext());
+      for (const [i, figure] of figures.entries()) {
+        await figure.scrollIntoViewIfNeeded();
+        await expect.poll(() => frameCount(figure), { timeout: 20_000 }).toBeGreaterThan(before[i]!);
+        expect(await drawsSomething(figure)).toBe(true);
+      }
+
+      const afterLoss = await Promise.all(figures.map(frameCount));
+      const cdp = await browser.newBrowserCDPSession();
+      await cdp.send('Browser.crashGpuProcess' as never);
+      await expect.poll(() => page.evaluate(() => window.__gl!.lost), { timeout: 20_000 }).toBe(false);
+      for (const [i, figure] of figures.entries()) {
+        await figure.scrollIntoViewIfNeeded();
+        await expect.poll(() => frameCount(figure), { timeout: 20_000 }).toBeGreaterThan(afterLoss[i]!);
+        expect(await drawsSomething(figure)).toBe(true);
+      }
+      expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);
+    });
+
+    test('number fields refuse abc, 1e999, -, empty and out-of-range values; no NaN anywhere', async ({ page }) => {
+      await page.goto(`${path}?test`);
+      await waitReady(page);
+      const fields = await page.locator('figure[data-demo] input.demo-number:visible:enabled').all();
+      for (const field of fields) {
+        for (const value of ['abc', '1e999', '-', '', '-1e9', '1e9']) {
+          await field.fill(value);
+          await field.press('Enter');
+          const shown = await field.inputValue();
+          expect(Number.isFinite(Number(shown.replace('−', '-').replace(',', '.'))), `field shows "${shown}" after "${value}"`).toBe(true);
+        }
+      }
+      for (const figure of await showEveryFigure(page)) {
+        await expect(figure).not.toHaveAttribute('data-error');
+        const text = await figure.locator('.demo-readouts, .demo-status').allTextContents();
+        expect(text.join(' '), await figure.getAttribute('data-demo') ?? '').not.toMatch(/NaN|Infinity|∞|undefined/);
+      }
+    });
+  });
+}
+
+test('mounting and disposing every demo 200 times in all leaves the GL objects where they started', async ({ page }) => {
+  test.setTimeout(180_000);
+  await page.goto('demos.html?test');
+  const names = await page.locator('.gallery-list a').allTextContents();
+  expect(names.length).toBeGreaterThan(0);
+  await page.goto(`demos.html?demo=${encodeURIComponent(names[0]!)}&test`);
+  await waitReady(page);
+  const result = await page.evaluate(async (all) => {
+    // One round first, so caches that live as long as the page (compiled shaders) exist already.
+    for (const name of all) (await window.__mountDemo!(name))();
+    const before = window.__gl!.resources();
+    for (let i = 0; i < 200; i++) {
+      const dispose = await window.__mountDemo!(all[i % all.length]!);
+      await window.__gl!.nextPass();
+      dispose();
+    }
+    await window.__gl!.nextPass();
+    return { before, after: window.__gl!.resources() };
+  }, names);
+  expect(result.after).toEqual(result.before);
+});

@@ -1,0 +1,18 @@
+// The pages of the built site (dist/), for the suites that must cover every page.
+import { existsSync, readdirSync } from 'node:fs';
+
+/** Every HTML page of dist/: the top-level pages, then kapitel/1.html … in order. */
+export function sitePages(): string[] {
+  if (!existsSync('dist/index.html')) throw new Error('dist/ is missing: build the site first (npm run test:e2e does)');
+  const top = readdirSync('dist').filter((f) => f.endsWith('.html')).sort();
+  const chapters = existsSync('dist/kapitel')
+    ? readdirSync('dist/kapitel').filter((f) => f.endsWith('.html')).map((f) => `kapitel/${f}`)
+      .sort((a, b) => a.localeCompare(b, 'de', { numeric: true }))
+    : [];
+  return [...top, ...chapters];
+}
+
+/** Pages that carry figures (reading pages); the gallery shows figures only on request. */
+export function readingPages(): string[] {
+  return sitePages().filter((p) => p !== 'demos.html');
+}
