@@ -123,6 +123,12 @@ test('chapter 1: figures are numbered, deep-linkable and carry their Code', asyn
     const source = readFileSync(`src/chapters/${demo}.demo.ts`, 'utf8');
     expect(await fig.locator('details.code code').textContent()).toBe(source.trimEnd());
   }
+  // a deep link to a figure scrolls it into view
+  const last = ids[ids.length - 1];
+  if (last) {
+    await page.goto(`kapitel/1.html#${last}`);
+    await expect(page.locator(`figure#${last} figcaption`)).toBeInViewport();
+  }
   // no figure without its demo: every data-demo on the page exists as a module
   for (const demo of await figures.evaluateAll((fs) => fs.map((f) => f.getAttribute('data-demo')))) {
     expect(existsSync(`src/chapters/${demo}.demo.ts`), String(demo)).toBe(true);
