@@ -1,0 +1,75 @@
+// The cross product (2.3): c = a x b is perpendicular to a and b, |c| = |a| |b| sin(phi) is the area
+// of their parallelogram, and a, b, c form a right-handed system (screw rule). Swapping the factors
+// gives b x a = -(a x b). Initial state: the notes' (1, -2, 3) x (3, -2, 4) = (-2, 5, 4).
+import { Vec3 } from '../../math';
+import { Demo, type Dispose, formatNumber } from '../../gl';
+import { COLORS, formatVec, Scene } from './scene';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const scene = new Scene(demo, { mode: '3d', extent: 7, center: new Vec3(1, 0.5, 3.5), azimuth: 50, elevation: 35, snap: 0.5, limit: 7 });
+  const a = scene.handle('a', new Vec3(1, -2, 3));
+  const b = scene.handle('b', new Vec3(3, -2, 4));
+  let swapped = false;
+  const swap = demo.button({
+    label: 'Faktoren tauschen',
+    onClick: () => {
+      swapped = !swapped;
+      swap.setAttribute('aria-pressed', String(swapped));
+    },
+  });
+  swap.setAttribute('aria-pressed', 'false');
+  demo.onReset(() => {
+    swapped = false;
+    swap.setAttribute('aria-pressed', 'false');
+  });
+
+  // The first and second factor as the product is written now.
+  const first = () => (swapped ? b.value : a.value);
+  const second = () => (swapped ? a.value : b.value);
+  const c = () => first().cross(second());
+  const name = () => (swapped ? 'b × a' : 'a × b');
+  const sinPhi = () => {
+    const la = a.value.length(), lb = b.value.length();
+    return la === 0 || lb === 0 ? 0 : Math.sin((a.value.angle(b.value) * Math.PI) / 180);
+  };
+  demo.readout({ label: 'a', value: () => formatVec(a.value, 1) });
+  demo.readout({ label: 'b', value: () => formatVec(b.value, 1) });
+  demo.readout({ label: 'c', value: () => `${name()} = ${formatVec(c(), 2)}` });
+  demo.readout({
+    label: 'Fläche |c| = |a| |b| sin φ',
+    value: () => `${formatNumber(c().length(), 3)} = ${formatNumber(a.value.length(), 3)} · ${formatNumber(b.value.length(), 3)} · ${formatNumber(sinPhi(), 3)}`,
+  });
+  demo.readout({ label: 'c · a, c · b', value: () => `${formatNumber(c().dot(a.value), 4)}, ${formatNumber(c().dot(b.value), 4)}` });
+  demo.describe(() => `a = ${formatVec(a.value, 1)}, b = ${formatVec(b.value, 1)}, ${name()} = ${formatVec(c(), 2)}, `
+    + `Fläche des Parallelogramms ${formatNumber(c().length(), 2)}`);
+
+  return demo.start({
+    init(gl) {
+      scene.init(gl);
+    },
+    display(gl, frame) {
+      scene.begin(gl, frame.width, frame.height);
+      scene.axes(gl, 5);
+      const A = a.value, B = b.value, C = c();
+      const collinear = C.length() < 1e-9;
+      scene.dashed(gl, A, A.add(B), COLORS.b);
+      scene.dashed(gl, B, A.add(B), COLORS.a);
+      // The turn from the first factor to the second, the shorter way (screw rule).
+      if (!collinear) {
+        const r = 0.45 * Math.min(first().length(), second().length());
+        scene.arc(gl, Vec3.ZERO, first(), second(), r, COLORS.white, { head: true, widthPx: 2 });
+        // c is scaled down for the picture when it is long; its true length is in the readout.
+        const shown = C.length() > 6 ? C.normalize().scale(6) : C;
+        scene.arrow(gl, Vec3.ZERO, shown, COLORS.c, 4);
+        scene.label('c', shown, swapped ? '<i>b</i> × <i>a</i>' : '<i>a</i> × <i>b</i>', COLORS.c);
+      }
+      scene.arrow(gl, Vec3.ZERO, A, COLORS.a, 3);
+      scene.arrow(gl, Vec3.ZERO, B, COLORS.b, 3);
+      scene.handleMarks(gl);
+      scene.label('a', A, '<i>a</i>', COLORS.a);
+      scene.label('b', B, '<i>b</i>', COLORS.b);
+      scene.polygon(gl, [Vec3.ZERO, A, A.add(B), B], [...COLORS.c, 0.18]);
+    },
+  });
+}

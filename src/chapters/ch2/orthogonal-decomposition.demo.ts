@@ -1,0 +1,57 @@
+// Orthogonal decomposition (2.2.3): a = a1 + a2 with a1 = (a.b / b.b) b along b and a2 = a - a1
+// perpendicular to b (2.11). Initial state: the notes' a = (5, 1, -3), b = (2, 3, 1), t = 10/14.
+import { orthogonalDecomposition, Vec3 } from '../../math';
+import { Demo, type Dispose, formatNumber } from '../../gl';
+import { COLORS, formatVec, Scene } from './scene';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const scene = new Scene(demo, { mode: '3d', extent: 6, center: new Vec3(1.5, 0.5, 0), azimuth: 25, elevation: 20, snap: 0.5, limit: 6 });
+  const a = scene.handle('a', new Vec3(5, 1, -3));
+  const b = scene.handle('b', new Vec3(2, 3, 1));
+
+  const parts = () => (b.value.length() === 0 ? null : orthogonalDecomposition(a.value, b.value));   // (2.11)
+  const none = 'nicht definiert: b ist der Nullvektor';
+  demo.readout({ label: 'a', value: () => formatVec(a.value, 1) });
+  demo.readout({ label: 'b', value: () => formatVec(b.value, 1) });
+  demo.readout({
+    label: 't = a·b / b·b',
+    value: () => (parts() ? `${formatNumber(a.value.dot(b.value), 2)} / ${formatNumber(b.value.dot(b.value), 2)} = ${formatNumber(parts()!.t, 4)}` : none),
+  });
+  demo.readout({ label: 'a₁ = t b', value: () => (parts() ? formatVec(parts()!.parallel, 3) : none) });
+  demo.readout({ label: 'a₂ = a − a₁', value: () => (parts() ? formatVec(parts()!.perpendicular, 3) : none) });
+  demo.readout({ label: 'Kontrolle a₂ · b', value: () => (parts() ? formatNumber(parts()!.perpendicular.dot(b.value), 6) : none) });
+  demo.describe(() => (parts()
+    ? `a = ${formatVec(a.value, 1)} zerlegt bezüglich b = ${formatVec(b.value, 1)}: a₁ = ${formatVec(parts()!.parallel, 2)}, a₂ = ${formatVec(parts()!.perpendicular, 2)}`
+    : none));
+
+  return demo.start({
+    init(gl) {
+      scene.init(gl);
+    },
+    display(gl, frame) {
+      scene.begin(gl, frame.width, frame.height);
+      scene.axes(gl, 5);
+      const A = a.value, B = b.value, p = parts();
+      if (p) {
+        const u = B.normalize();
+        scene.line(gl, u.scale(-8), u.scale(8), COLORS.grey);      // the line of b
+        scene.dashed(gl, A, p.parallel, COLORS.grey);
+        if (p.perpendicular.length() > 1e-6 && p.parallel.length() > 1e-6) {
+          // Right-angle mark at the tip of a1.
+          const s = 0.4, v = p.perpendicular.normalize().scale(s), w = p.parallel.normalize().scale(-s);
+          scene.polyBand(gl, [p.parallel.add(w), p.parallel.add(w).add(v), p.parallel.add(v)], COLORS.white, 1.5);
+        }
+        scene.arrow(gl, Vec3.ZERO, p.parallel, COLORS.d, 5);
+        scene.arrow(gl, p.parallel, A, COLORS.green, 4);
+        scene.label('a1', p.parallel.scale(0.5), '<i>a</i><sub>1</sub>', COLORS.d);
+        scene.label('a2', p.parallel.add(A).scale(0.5), '<i>a</i><sub>2</sub>', COLORS.green);
+      }
+      scene.arrow(gl, Vec3.ZERO, A, COLORS.a, 3);
+      scene.arrow(gl, Vec3.ZERO, B, COLORS.b, 3);
+      scene.handleMarks(gl);
+      scene.label('a', A, '<i>a</i>', COLORS.a);
+      scene.label('b', B, '<i>b</i>', COLORS.b);
+    },
+  });
+}

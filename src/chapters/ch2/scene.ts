@@ -1,0 +1,492 @@
+// The vector figures of chapter 2 share one set-up: an orthographic camera on the xy-plane (2D)
+// or orbiting the origin (3D), points the reader drags with the mouse, and a few drawing
+// primitives made of triangles (arrows, dots, bands, translucent polygons) so that they stay
+// visible where WebGL lines are only one pixel wide. Everything is drawn with vShader1/fShader1
+// through VertexArray and Transform, as in the notes' programs.
+import { Mat4, Vec3, Vec4 } from '../../math';
+import { type Demo, formatNumber, initShaders, MyShaders, type Slider, Transform, VertexArray } from '../../gl';
+
+/** An RGB colour (0..1) with optional opacity. */
+export type Color = readonly [number, number, number, number?];
+
+/** The colours of the chapter: a red, b blue, results yellow/orange, helpers grey. */
+export const COLORS = {
+  a: [0.95, 0.3, 0.25],
+  b: [0.3, 0.55, 1],
+  c: [1, 0.85, 0.2],
+  d: [1, 0.55, 0.1],
+  e: [0.3, 0.85, 0.95],
+  green: [0.35, 0.85, 0.35],
+  magenta: [0.95, 0.4, 0.9],
+  white: [0.95, 0.95, 0.95],
+  grey: [0.55, 0.55, 0.6],
+  grid: [0.2, 0.2, 0.24],
+} as const satisfies Record<string, Color>;
+
+export interface SceneOptions {
+  /** '2d': the xy-plane seen from the front; '3d': a camera orbiting the origin. */
+  mode: '2d' | '3d';
+  /** Half the width of the visible region, in world units. */
+  extent: number;
+  /** Point in the middle of the picture; default the origin. */
+  center?: Vec3;
+  /** Initial azimuth / elevation of the 3D camera in degrees. */
+  azimuth?: number;
+  elevation?: number;
+  /** Handles snap to multiples of this (world units); default 0.1. */
+  snap?: number;
+  /** Handles stay within [-limit, limit] in every coordinate; default extent. */
+  limit?: number;
+}
+
+/** A point the reader can drag. */
+export class Handle {
+  private current: Vec3;
+
+  constructor(readonly name: string, private readonly initial: Vec3, private readonly changed: () => void) {
+    this.current = initial;
+  }
+
+  get value(): Vec3 {
+    return this.current;
+  }
+
+  set value(v: Vec3) {
+    if (v.equals(this.current, 0)) return;
+    this.current = v;
+    this.changed();
+  }
+
+  reset(): void {
+    this.current = this.initial;
+  }
+}
+
+const SNAP_PX = 18;   // a press within this many CSS pixels of a handle grabs it
+
+/**
+ * The drawing surface of one chapter-2 figure. Create it in mount, call `init` in the
+ * listener's init and `begin` at the start of display; then draw.
+ */
+export class Scene {
+  readonly handles: Handle[] = [];
+  /** Called with the pointer position (CSS pixels on the canvas) while it moves over the canvas without dragging; null when it leaves. */
+  onHover: ((p: { x: number; y: number } | null) => void) | null = null;
+  readonly azimuth: Slider | null = null;
+  readonly elevation: Slider | null = null;
+  program!: WebGLProgram;
+  vArray!: VertexArray;
+  transform!: Transform;
+  private width = 1;
+  private height = 1;
+  private V = Mat4.identity();
+  private P = Mat4.identity();
+  private readonly labels = new Map<string, HTMLElement>();
+  private usedLabels = new Set<string>();
+  private readonly layer: HTMLElement;
+  private readonly snap: number;
+  private readonly limit: number;
+
+  constructor(private readonly demo: Demo, private readonly options: SceneOptions) {
+    this.snap = options.snap ?? 0.1;
+    this.limit = options.limit ?? options.extent;
+    if (options.mode === '3d') {
+      this.azimuth = demo.slider({ label: 'Azimut', min: -180, max: 180, value: options.azimuth ?? 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
+      this.elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: options.elevation ?? 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+    }
+    this.layer = document.createElement('div');
+    this.layer.className = 'ch2-labels';
+    this.layer.setAttribute('aria-hidden', 'true');
+    Object.assign(this.layer.style, { position: 'absolute', inset: '0', pointerEvents: 'none', overflow: 'hidden' });
+    demo.canvas.parentElement!.append(this.layer);
+    demo.onReset(() => this.handles.forEach((h) => h.reset()));
+    this.listen();
+  }
+
+  /** A draggable point, initially at `at`. */
+  handle(name: string, at: Vec3): Handle {
+    const h = new Handle(name, at, () => this.demo.redraw());
+    this.handles.push(h);
+    this.demo.canvas.classList.add('demo-draggable');
+    return h;
+  }
+
+  /** Listener init: program, VertexArray and Transform. */
+  init(gl: WebGL2RenderingContext, maxVerts = 8192): void {
+    const program = (this.program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1));
+    this.vArray = new VertexArray(gl, program, maxVerts);
+    this.transform = new Transform(gl, program);
+  }
+
+  /** Start of display: clear, set V and P for the current size and camera. */
+  begin(gl: WebGL2RenderingContext, width: number, height: number): void {
+    this.width = width;
+    this.height = height;
+    const e = this.options.extent;
+    const h = (e * height) / width;
+    const c = this.options.center ?? Vec3.ZERO;
+    this.V = this.options.mode === '3d'
+      ? Mat4.lookAt2(50, this.azimuth!.value, this.elevation!.value).postMultiply(Mat4.translate(c.negate()))
+      : Mat4.translate(c.negate());
+    this.P = Mat4.ortho(-e, e, -h, h, -100, 100);
+    this.transform.setV(gl, this.V);
+    this.transform.setP(gl, this.P);
+    this.transform.resetM(gl);
+    this.transform.setShadingLevel(gl, 0);
+    gl.clearColor(0.05, 0.05, 0.07, 1);
+    gl.enable(gl.DEPTH_TEST);
+    gl.enable(gl.BLEND);
+    gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    for (const name of this.usedLabels) this.labels.get(name)!.hidden = true;
+    this.usedLabels = new Set();
+  }
+
+  getV(): Mat4 {
+    return this.V;
+  }
+
+  getP(): Mat4 {
+    return this.P;
+  }
+
+  /** World units per CSS pixel (drawing sizes that should look the same at every width). */
+  get unit(): number {
+    return (2 * this.options.extent) / Math.max(1, this.demo.canvas.clientWidth || this.width);
+  }
+
+  /** Right, up and towards-the-viewer directions of the camera in world coordinates (rows of V). */
+  cameraAxes(): { right: Vec3; up: Vec3; back: Vec3 } {
+    const row = (r: number) => new Vec3(this.V.get(r, 0), this.V.get(r, 1), this.V.get(r, 2));
+    return { right: row(0), up: row(1), back: row(2) };
+  }
+
+  /** Position of a world point on the canvas in CSS pixels. */
+  project(p: Vec3): { x: number; y: number } {
+    const clip = this.P.postMultiply(this.V).transform(new Vec4(p.x, p.y, p.z, 1));
+    const rect = this.demo.canvas;
+    return { x: ((clip.x / clip.w + 1) / 2) * rect.clientWidth, y: ((1 - clip.y / clip.w) / 2) * rect.clientHeight };
+  }
+
+  // ---------------------------------------------------------------- drawing
+
+  private color(c: Color, alpha?: number): void {
+    this.vArray.setColor(c[0], c[1], c[2], alpha ?? c[3] ?? 1);
+  }
+
+  /** Triangles from a flat list of corners (3 per triangle), unlit. */
+  triangles(gl: WebGL2RenderingContext, corners: Vec3[], color: Color): void {
+    const va = this.vArray;
+    va.rewindBuffer(gl);
+    this.color(color);
+    for (const p of corners) va.putVertex(p.x, p.y, p.z);
+    va.copyBuffer(gl);
+    const translucent = (color[3] ?? 1) < 1;
+    if (translucent) gl.depthMask(false);   // see-through surfaces do not hide what lies behind
+    va.drawArrays(gl, gl.TRIANGLES);
+    if (translucent) gl.depthMask(true);
+  }
+
+  /** A thin line (one pixel). */
+  line(gl: WebGL2RenderingContext, a: Vec3, b: Vec3, color: Color): void {
+    const va = this.vArray;
+    va.rewindBuffer(gl);
+    this.color(color);
+    va.putVertex(a.x, a.y, a.z);
+    va.putVertex(b.x, b.y, b.z);
+    va.copyBuffer(gl);
+    va.drawArrays(gl, gl.LINES);
+  }
+
+  /** A dashed thin line. */
+  dashed(gl: WebGL2RenderingContext, a: Vec3, b: Vec3, color: Color): void {
+    const d = b.subtract(a);
+    const n = Math.max(1, Math.round(d.length() / (8 * this.unit)));
+    const va = this.vArray;
+    va.rewindBuffer(gl);
+    this.color(color);
+    for (let i = 0; i < n; i += 2) {
+      const p = a.add(d.scale(i / n));
+      const q = a.add(d.scale(Math.min(1, (i + 1) / n)));
+      va.putVertex(p.x, p.y, p.z);
+      va.putVertex(q.x, q.y, q.z);
+    }
+    va.copyBuffer(gl);
+    va.drawArrays(gl, gl.LINES);
+  }
+
+  /** A band of `widthPx` CSS pixels from a to b, facing the camera. */
+  band(gl: WebGL2RenderingContext, a: Vec3, b: Vec3, color: Color, widthPx = 3): void {
+    this.polyBand(gl, [a, b], color, widthPx);
+  }
+
+  /** A polyline drawn as a band facing the camera. */
+  polyBand(gl: WebGL2RenderingContext, points: Vec3[], color: Color, widthPx = 3): void {
+    const { back, right } = this.cameraAxes();
+    const w = (widthPx / 2) * this.unit;
+    const corners: Vec3[] = [];
+    for (let i = 0; i + 1 < points.length; i++) {
+      const p = points[i]!, q = points[i + 1]!;
+      let side = q.subtract(p).cross(back);
+      if (side.length() < 1e-9) side = right;
+      const s = side.normalize().scale(w);
+      corners.push(p.add(s), p.subtract(s), q.add(s), q.add(s), p.subtract(s), q.subtract(s));
+    }
+    if (corners.length > 0) this.triangles(gl, corners, color);
+  }
+
+  /** An arrow from `from` to `to`: a band with a triangular head, facing the camera. */
+  arrow(gl: WebGL2RenderingContext, from: Vec3, to: Vec3, color: Color, widthPx = 3): void {
+    const d = to.subtract(from);
+    const len = d.length();
+    if (len < 1e-9) {
+      this.dot(gl, from, color, widthPx);
+      return;
+    }
+    const { back, right } = this.cameraAxes();
+    const headLen = Math.min(len * 0.45, 14 * this.unit);
+    const dir = d.scale(1 / len);
+    let side = dir.cross(back);
+    if (side.length() < 1e-6) side = right;    // seen end-on
+    side = side.normalize();
+    const base = to.subtract(dir.scale(headLen));
+    this.band(gl, from, base, color, widthPx);
+    const hw = headLen * 0.42;
+    this.triangles(gl, [to, base.add(side.scale(hw)), base.subtract(side.scale(hw))], color);
+  }
+
+  /** A round dot of `radiusPx` CSS pixels facing the camera. */
+  dot(gl: WebGL2RenderingContext, p: Vec3, color: Color, radiusPx = 5): void {
+    const { right, up } = this.cameraAxes();
+    const r = radiusPx * this.unit;
+    const corners: Vec3[] = [];
+    const n = 20;
+    for (let i = 0; i < n; i++) {
+      const a0 = (2 * Math.PI * i) / n, a1 = (2 * Math.PI * (i + 1)) / n;
+      corners.push(p,
+        p.add(right.scale(r * Math.cos(a0))).add(up.scale(r * Math.sin(a0))),
+        p.add(right.scale(r * Math.cos(a1))).add(up.scale(r * Math.sin(a1))));
+    }
+    this.triangles(gl, corners, color);
+  }
+
+  /** A ring of `radiusPx` CSS pixels around p facing the camera: the mark of a draggable point. */
+  ring(gl: WebGL2RenderingContext, p: Vec3, color: Color = COLORS.white, radiusPx = 8): void {
+    const { right, up } = this.cameraAxes();
+    const r = radiusPx * this.unit;
+    const pts: Vec3[] = [];
+    for (let i = 0; i <= 32; i++) {
+      const t = (2 * Math.PI * i) / 32;
+      pts.push(p.add(right.scale(r * Math.cos(t))).add(up.scale(r * Math.sin(t))));
+    }
+    this.polyBand(gl, pts, color, 1.5);
+  }
+
+  /** Rings around every handle. */
+  handleMarks(gl: WebGL2RenderingContext): void {
+    for (const h of this.handles) this.ring(gl, h.value, [1, 1, 1, 0.7]);
+  }
+
+  /** A lit box with its faces in six colours (front/back red, left/right green, top/bottom blue), centred at c. */
+  box(gl: WebGL2RenderingContext, c: Vec3, size: number): void {
+    const h = size / 2, va = this.vArray;
+    const faces: [Vec3, Vec3, Vec3, Color][] = [   // normal, two edge directions, colour
+      [Vec3.E3, Vec3.E1, Vec3.E2, [0.9, 0.35, 0.3]], [Vec3.E3.negate(), Vec3.E2, Vec3.E1, [0.55, 0.2, 0.18]],
+      [Vec3.E1, Vec3.E2, Vec3.E3, [0.35, 0.8, 0.35]], [Vec3.E1.negate(), Vec3.E3, Vec3.E2, [0.2, 0.5, 0.2]],
+      [Vec3.E2, Vec3.E3, Vec3.E1, [0.35, 0.55, 0.95]], [Vec3.E2.negate(), Vec3.E1, Vec3.E3, [0.2, 0.3, 0.6]],
+    ];
+    this.transform.setShadingLevel(gl, 1);
+    va.rewindBuffer(gl);
+    for (const [n, u, v, color] of faces) {
+      this.color(color);
+      va.setNormal(n.x, n.y, n.z);
+      const m = c.add(n.scale(h));
+      const q = [m.subtract(u.scale(h)).subtract(v.scale(h)), m.add(u.scale(h)).subtract(v.scale(h)), m.add(u.scale(h)).add(v.scale(h)), m.subtract(u.scale(h)).add(v.scale(h))];
+      for (const i of [0, 1, 2, 0, 2, 3]) va.putVertex(q[i]!.x, q[i]!.y, q[i]!.z);
+    }
+    va.copyBuffer(gl);
+    va.drawArrays(gl, gl.TRIANGLES);
+    this.transform.setShadingLevel(gl, 0);
+  }
+
+  /** A convex polygon, filled (translucent when color has an opacity below 1). */
+  polygon(gl: WebGL2RenderingContext, corners: Vec3[], color: Color): void {
+    const tri: Vec3[] = [];
+    for (let i = 1; i + 1 < corners.length; i++) tri.push(corners[0]!, corners[i]!, corners[i + 1]!);
+    this.triangles(gl, tri, color);
+  }
+
+  /**
+   * The arc of radius r at `center` from direction u towards direction v (the shorter way, in
+   * the plane of u and v), as a band; with `head` an arrowhead at its end.
+   */
+  arc(gl: WebGL2RenderingContext, center: Vec3, u: Vec3, v: Vec3, r: number, color: Color, options: { widthPx?: number; head?: boolean; fill?: Color } = {}): void {
+    const pts = arcPoints(center, u, v, r);
+    if (pts.length < 2) return;
+    if (options.fill) {
+      const tri: Vec3[] = [];
+      for (let i = 0; i + 1 < pts.length; i++) tri.push(center, pts[i]!, pts[i + 1]!);
+      this.triangles(gl, tri, options.fill);
+    }
+    if (options.head && pts.length > 3) {
+      this.polyBand(gl, pts.slice(0, -2), color, options.widthPx ?? 2);
+      this.arrow(gl, pts[pts.length - 4]!, pts[pts.length - 1]!, color, options.widthPx ?? 2);
+    } else {
+      this.polyBand(gl, pts, color, options.widthPx ?? 2);
+    }
+  }
+
+  /** The coordinate axes (2D: x and y with a faint unit grid; 3D: x1, x2, x3 with labels). */
+  axes(gl: WebGL2RenderingContext, length: number, options: { grid?: boolean; labels?: boolean } = {}): void {
+    const L = length;
+    if (options.grid ?? this.options.mode === '2d') {
+      const va = this.vArray;
+      va.rewindBuffer(gl);
+      this.color(COLORS.grid);
+      for (let i = -Math.floor(L); i <= Math.floor(L); i++) {
+        if (i === 0) continue;
+        va.putVertex(i, -L, 0); va.putVertex(i, L, 0);
+        va.putVertex(-L, i, 0); va.putVertex(L, i, 0);
+      }
+      va.copyBuffer(gl);
+      va.drawArrays(gl, gl.LINES);
+    }
+    const tip = L;
+    const at = 0.94 * L;
+    this.line(gl, new Vec3(this.options.mode === '2d' ? -L : 0, 0, 0), new Vec3(tip, 0, 0), COLORS.grey);
+    this.line(gl, new Vec3(0, this.options.mode === '2d' ? -L : 0, 0), new Vec3(0, tip, 0), COLORS.grey);
+    if (this.options.mode === '3d') this.line(gl, Vec3.ZERO, new Vec3(0, 0, tip), COLORS.grey);
+    if (options.labels ?? true) {
+      this.label('axis-x', new Vec3(at, 0, 0), '<i>x</i><sub>1</sub>', COLORS.grey);
+      this.label('axis-y', new Vec3(0, at, 0), '<i>x</i><sub>2</sub>', COLORS.grey);
+      if (this.options.mode === '3d') this.label('axis-z', new Vec3(0, 0, at), '<i>x</i><sub>3</sub>', COLORS.grey);
+    }
+  }
+
+  /** A text label at a world point, offset a little to the upper right. `html` is trusted markup of the demo. */
+  label(key: string, at: Vec3, html: string, color: Color = COLORS.white): void {
+    let el = this.labels.get(key);
+    if (!el) {
+      el = document.createElement('span');
+      Object.assign(el.style, {
+        position: 'absolute', transform: 'translate(4px, -100%)', font: '600 15px/1 serif', whiteSpace: 'nowrap',
+        textShadow: '0 0 3px #000, 0 0 2px #000',
+      });
+      this.layer.append(el);
+      this.labels.set(key, el);
+    }
+    if (el.innerHTML !== html) el.innerHTML = html;
+    el.style.color = `rgb(${color.slice(0, 3).map((c) => Math.round((c ?? 0) * 255)).join(',')})`;
+    const p = this.project(at);
+    el.style.left = `${p.x.toFixed(1)}px`;
+    el.style.top = `${p.y.toFixed(1)}px`;
+    el.hidden = false;
+    this.usedLabels.add(key);
+  }
+
+  // ---------------------------------------------------------------- pointer
+
+  private listen(): void {
+    const canvas = this.demo.canvas;
+    let grabbed: Handle | null = null;
+    let last: { x: number; y: number } | null = null;
+    let start: Vec3 | null = null;
+    let moved = { x: 0, y: 0 };
+    const local = (e: PointerEvent) => {
+      const r = canvas.getBoundingClientRect();
+      return { x: e.clientX - r.left, y: e.clientY - r.top };
+    };
+    canvas.addEventListener('pointerdown', (e) => {
+      const p = local(e);
+      grabbed = this.pick(p);
+      if (!grabbed && !this.azimuth) return;
+      last = p;
+      start = grabbed?.value ?? null;
+      moved = { x: 0, y: 0 };
+      canvas.setPointerCapture(e.pointerId);
+      canvas.focus({ preventScroll: true });
+      e.preventDefault();
+    });
+    canvas.addEventListener('pointermove', (e) => {
+      const p = local(e);
+      if (!last) {
+        canvas.style.cursor = this.pick(p) ? 'move' : '';
+        this.onHover?.(p);
+        return;
+      }
+      const dx = p.x - last.x, dy = p.y - last.y;
+      last = p;
+      if (grabbed && start) {
+        moved = { x: moved.x + dx, y: moved.y + dy };
+        grabbed.value = this.constrain(start.add(this.screenToWorld(moved.x, moved.y)));
+      } else if (this.azimuth && this.elevation) {
+        this.azimuth.value -= dx * 0.5;
+        this.elevation.value += dy * 0.5;
+      }
+    });
+    const end = () => {
+      grabbed = null;
+      last = null;
+    };
+    canvas.addEventListener('pointerleave', () => this.onHover?.(null));
+    canvas.addEventListener('pointerup', end);
+    canvas.addEventListener('pointercancel', end);
+  }
+
+  /** The handle nearest to a canvas position (CSS pixels), if close enough. */
+  pick(p: { x: number; y: number }): Handle | null {
+    let best: Handle | null = null;
+    let bestDist = SNAP_PX;
+    for (const h of this.handles) {
+      const q = this.project(h.value);
+      const d = Math.hypot(q.x - p.x, q.y - p.y);
+      if (d < bestDist) {
+        best = h;
+        bestDist = d;
+      }
+    }
+    return best;
+  }
+
+  /** A drag by (dx, dy) CSS pixels as a world vector parallel to the screen. */
+  private screenToWorld(dx: number, dy: number): Vec3 {
+    const { right, up } = this.cameraAxes();
+    return right.scale(dx * this.unit).add(up.scale(-dy * this.unit));
+  }
+
+  private constrain(v: Vec3): Vec3 {
+    const s = this.snap, L = this.limit;
+    const f = (x: number) => Math.min(L, Math.max(-L, Math.round(x / s) * s));
+    return new Vec3(f(v.x), f(v.y), this.options.mode === '2d' ? 0 : f(v.z));
+  }
+}
+
+/** Points of the arc of radius r about `center` from direction u to direction v (shorter way). */
+export function arcPoints(center: Vec3, u: Vec3, v: Vec3, r: number, segments = 48): Vec3[] {
+  if (u.length() < 1e-12 || v.length() < 1e-12) return [];
+  const e1 = u.normalize();
+  const w = v.subtract(e1.scale(v.dot(e1)));
+  const angle = Math.acos(Math.min(1, Math.max(-1, e1.dot(v.normalize()))));
+  if (angle < 1e-9) return [];
+  // Antiparallel vectors: any perpendicular works; take one in the xy-plane if possible.
+  const e2 = w.length() > 1e-9 * v.length() ? w.normalize() : perpendicular(e1);
+  const n = Math.max(2, Math.ceil((segments * angle) / Math.PI));
+  const pts: Vec3[] = [];
+  for (let i = 0; i <= n; i++) {
+    const t = (angle * i) / n;
+    pts.push(center.add(e1.scale(r * Math.cos(t))).add(e2.scale(r * Math.sin(t))));
+  }
+  return pts;
+}
+
+/** A unit vector perpendicular to the unit vector u. */
+export function perpendicular(u: Vec3): Vec3 {
+  const trial = Math.abs(u.z) < 0.9 ? Vec3.E3 : Vec3.E1;
+  return trial.cross(u).normalize();
+}
+
+/** "(x; y; z)" with German decimals, for readouts. */
+export function formatVec(v: Vec3, decimals = 2, dims: 2 | 3 = 3): string {
+  const parts = [v.x, v.y, v.z].slice(0, dims).map((c) => formatNumber(c, decimals));
+  return `(${parts.join('; ')})`;
+}
