@@ -60,6 +60,7 @@ export class Demo implements Client {
   height = 0;
   visible = false;
   seen = false;
+  near = false;
   dirty = true;
   failed = false;
   initialized = false;
@@ -128,6 +129,14 @@ export class Demo implements Client {
       action();
       this.redraw();
     });
+  }
+
+  /**
+   * The positioned box around the canvas (CSS position: relative, same size as the canvas):
+   * the place for HTML overlays such as the 3D text labels of labels.ts.
+   */
+  get overlay(): HTMLElement {
+    return this.stage;
   }
 
   // ---------------------------------------------------------------- controls
@@ -259,7 +268,7 @@ export class Demo implements Client {
 
   private showPlaying(): void {
     if (!this.playButton) return;
-    this.playButton.textContent = this.isPlaying ? '⏸ Anhalten' : '▶ Abspielen';
+    this.playButton.textContent = this.isPlaying ? '‖ Anhalten' : '▶ Abspielen';
     this.playButton.setAttribute('aria-pressed', String(this.isPlaying));
   }
 
