@@ -105,18 +105,18 @@ export function mount(figure: HTMLElement): Dispose {
       scene.polyBand(gl, [...base, base[0]!], [0.6, 0.5, 0.3], 1.5);
       if (!solved) {
         scene.dashed(gl, Vec3.ZERO, top, COLORS.white);
-        scene.label('h', top.scale(0.5), 'h = 146 m');
-        scene.label('a', base[3]!.add(base[0]!).scale(0.5), 'a = 230 m');
+        scene.label(gl, top.scale(0.5), 'h = 146 m');
+        scene.label(gl, base[3]!.add(base[0]!).scale(0.5), 'a = 230 m');
         return;
       }
       scene.arrow(gl, top, s(A), COLORS.a, 4);
       scene.arrow(gl, top, s(B), COLORS.b, 4);
       scene.arc(gl, top, SA, SB, 0.45, COLORS.c, { fill: [...COLORS.c, 0.35] });
       scene.dashed(gl, Vec3.ZERO, top, COLORS.grey);
-      scene.label('S', top, 'S');
-      scene.label('A', s(A), 'A', COLORS.a);
-      scene.label('B', s(B), 'B', COLORS.b);
-      scene.label('phi', top.add(SA.normalize().add(SB.normalize()).normalize().scale(0.6)), `φ = ${formatNumber(SA.angle(SB), 1)}°`, COLORS.c);
+      scene.label(gl, top, 'S');
+      scene.label(gl, s(A), 'A', COLORS.a);
+      scene.label(gl, s(B), 'B', COLORS.b);
+      scene.label(gl, top.add(SA.normalize().add(SB.normalize()).normalize().scale(0.6)), `φ = ${formatNumber(SA.angle(SB), 1)}°`, COLORS.c);
     },
   });
 }

@@ -62,13 +62,13 @@ export function mount(figure: HTMLElement): Dispose {
         // c is scaled down for the picture when it is long; its true length is in the readout.
         const shown = C.length() > 6 ? C.normalize().scale(6) : C;
         scene.arrow(gl, Vec3.ZERO, shown, COLORS.c, 4);
-        scene.label('c', shown, swapped ? '<i>b</i> × <i>a</i>' : '<i>a</i> × <i>b</i>', COLORS.c);
+        scene.label(gl, shown, swapped ? 'b × a' : 'a × b', COLORS.c);
       }
       scene.arrow(gl, Vec3.ZERO, A, COLORS.a, 3);
       scene.arrow(gl, Vec3.ZERO, B, COLORS.b, 3);
       scene.handleMarks(gl);
-      scene.label('a', A, '<i>a</i>', COLORS.a);
-      scene.label('b', B, '<i>b</i>', COLORS.b);
+      scene.label(gl, A, 'a', COLORS.a);
+      scene.label(gl, B, 'b', COLORS.b);
       scene.polygon(gl, [Vec3.ZERO, A, A.add(B), B], [...COLORS.c, 0.18]);
     },
   });

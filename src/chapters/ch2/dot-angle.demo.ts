@@ -54,13 +54,13 @@ export function mount(figure: HTMLElement): Dispose {
         }
         const mid = A.normalize().add(B.normalize());
         const at = mid.length() > 1e-6 ? mid.normalize().scale(1.25) : new Vec3(0, 1.25, 0);
-        scene.label('phi', at, `φ = ${formatNumber(phi(), 1)}°`, color);
+        scene.label(gl, at, `φ = ${formatNumber(phi(), 1)}°`, color);
       }
       scene.arrow(gl, Vec3.ZERO, A, COLORS.a);
       scene.arrow(gl, Vec3.ZERO, B, COLORS.b);
       scene.handleMarks(gl);
-      scene.label('a', A, '<i>a</i>', COLORS.a);
-      scene.label('b', B, '<i>b</i>', COLORS.b);
+      scene.label(gl, A, 'a', COLORS.a);
+      scene.label(gl, B, 'b', COLORS.b);
     },
   });
 }

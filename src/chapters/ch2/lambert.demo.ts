@@ -44,19 +44,19 @@ export function mount(figure: HTMLElement): Dispose {
         scene.polygon(gl, [p, q, q.add(far), p.add(far)], [1, 0.95, 0.5, 0.22]);
         const g = 0.15 + 0.85 * I();
         scene.band(gl, p, q, [g, g, g * 0.8], 7);      // the lit strip, as bright as I
-        scene.label('w', q, `Breite ${formatNumber(2 * halfStrip, 2)}`, COLORS.c);
+        scene.label(gl, q, `Breite ${formatNumber(2 * halfStrip, 2)}`, COLORS.c);
       } else {
         const far = L.scale(4);
         scene.dashed(gl, D, D.add(far), [1, 0.95, 0.5, 0.7]);
-        scene.label('dark', new Vec3(-5.5, 2.4, 0), 'α > 90°: kein Licht', COLORS.a);
+        scene.label(gl, new Vec3(-5.5, 2.4, 0), 'α > 90°: kein Licht', COLORS.a);
       }
       scene.band(gl, new Vec3(-5.8, D.y, 0), new Vec3(-0.2, D.y, 0), COLORS.grey, 2);
       scene.arrow(gl, D, D.add(n.scale(2.2)), COLORS.white, 3);
       scene.arrow(gl, D, D.add(L.scale(2.2)), COLORS.c, 3);
       scene.arc(gl, D, n, L, 1.1, COLORS.c);
-      scene.label('n', D.add(n.scale(2.2)), '<i>n</i>');
-      scene.label('l', D.add(L.scale(2.2)), 'ℓ', COLORS.c);
-      scene.label('alpha', D.add(n.add(L).normalize().scale(1.3)), 'α', COLORS.c);
+      scene.label(gl, D.add(n.scale(2.2)), 'n');
+      scene.label(gl, D.add(L.scale(2.2)), 'ℓ', COLORS.c);
+      scene.label(gl, D.add(n.add(L).normalize().scale(1.3)), 'α', COLORS.c);
 
       // The diagram: I = a cos(alpha) for alpha in 0..90, then 0.
       scene.arrow(gl, plotPoint(0, 0), plotPoint(PLOT.maxDeg + 8, 0), COLORS.grey, 1.5);
@@ -66,10 +66,10 @@ export function mount(figure: HTMLElement): Dispose {
       for (let deg = 0; deg <= PLOT.maxDeg; deg += 2.5) curve.push(plotPoint(deg, Math.max(0, a.value * Math.cos(toRadians(deg)))));
       scene.polyBand(gl, curve, COLORS.c, 2.5);
       scene.dot(gl, plotPoint(alpha.value, I()), COLORS.a, 6);
-      scene.label('axis-alpha', plotPoint(PLOT.maxDeg + 6, 0), 'α');
-      scene.label('axis-90', plotPoint(88, 0), '90°', COLORS.grey);
-      scene.label('axis-I', plotPoint(0, 1.05), '<i>I</i>');
-      scene.label('axis-a', plotPoint(0, a.value), formatNumber(a.value, 2), COLORS.grey);
+      scene.label(gl, plotPoint(PLOT.maxDeg + 6, 0), 'α');
+      scene.label(gl, plotPoint(88, 0), '90°', COLORS.grey);
+      scene.label(gl, plotPoint(0, 1.05), 'I');
+      scene.label(gl, plotPoint(0, a.value), formatNumber(a.value, 2), COLORS.grey);
     },
   });
 }

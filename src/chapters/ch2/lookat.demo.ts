@@ -45,7 +45,7 @@ export function mount(figure: HTMLElement): Dispose {
   });
   inset.textContent = 'Bild der Kamera';
   inset.setAttribute('aria-hidden', 'true');
-  demo.canvas.parentElement!.append(inset);
+  demo.overlay.append(inset);
 
   function world(gl: WebGL2RenderingContext): void {
     scene.box(gl, new Vec3(0, 0.5, 0), 1);
@@ -62,25 +62,25 @@ export function mount(figure: HTMLElement): Dispose {
       scene.begin(gl, frame.width, frame.height);
       scene.transform.setLightPosition(gl, 5, 8, 6);
       world(gl);
-      scene.label('x', new Vec3(4, 0, 0), '<i>x</i><sub>1</sub>', COLORS.a);
-      scene.label('y', new Vec3(0, 4, 0), '<i>x</i><sub>2</sub>', COLORS.green);
-      scene.label('z', new Vec3(0, 0, 4), '<i>x</i><sub>3</sub>', COLORS.b);
+      scene.label(gl, new Vec3(4, 0, 0), 'x₁', COLORS.a);
+      scene.label(gl, new Vec3(0, 4, 0), 'x₂', COLORS.green);
+      scene.label(gl, new Vec3(0, 0, 4), 'x₃', COLORS.b);
       const a = A.value, b = B.value, e = basis();
       scene.dashed(gl, a, b, COLORS.grey);
       scene.arrow(gl, a, a.add(up().scale(1.5)), COLORS.white, 2);
-      scene.label('up', a.add(up().scale(1.5)), 'up');
+      scene.label(gl, a.add(up().scale(1.5)), 'up');
       if (e) {
         scene.arrow(gl, a, a.add(e.e1.scale(1.5)), COLORS.a, 4);
         scene.arrow(gl, a, a.add(e.e2.scale(1.5)), COLORS.green, 4);
         scene.arrow(gl, a, a.add(e.e3.scale(1.5)), COLORS.b, 4);
-        scene.label('e1', a.add(e.e1.scale(1.5)), '<i>e</i><sub>1</sub>′', COLORS.a);
-        scene.label('e2', a.add(e.e2.scale(1.5)), '<i>e</i><sub>2</sub>′', COLORS.green);
-        scene.label('e3', a.add(e.e3.scale(1.5)), '<i>e</i><sub>3</sub>′', COLORS.b);
+        scene.label(gl, a.add(e.e1.scale(1.5)), 'e₁′', COLORS.a);
+        scene.label(gl, a.add(e.e2.scale(1.5)), 'e₂′', COLORS.green);
+        scene.label(gl, a.add(e.e3.scale(1.5)), 'e₃′', COLORS.b);
       }
       scene.dot(gl, b, COLORS.white, 5);
       scene.handleMarks(gl);
-      scene.label('A', a, 'A (Auge)');
-      scene.label('B', b, 'B (Ziel)');
+      scene.label(gl, a, 'A (Auge)');
+      scene.label(gl, b, 'B (Ziel)');
 
       // The inset: the same world seen by the camera (A, B, up), with a perspective projection.
       const w = Math.round(frame.width * 0.4), h = Math.round(frame.height * 0.4);

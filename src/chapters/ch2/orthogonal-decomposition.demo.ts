@@ -44,14 +44,14 @@ export function mount(figure: HTMLElement): Dispose {
         }
         scene.arrow(gl, Vec3.ZERO, p.parallel, COLORS.d, 5);
         scene.arrow(gl, p.parallel, A, COLORS.green, 4);
-        scene.label('a1', p.parallel.scale(0.5), '<i>a</i><sub>1</sub>', COLORS.d);
-        scene.label('a2', p.parallel.add(A).scale(0.5), '<i>a</i><sub>2</sub>', COLORS.green);
+        scene.label(gl, p.parallel.scale(0.5), 'a₁', COLORS.d);
+        scene.label(gl, p.parallel.add(A).scale(0.5), 'a₂', COLORS.green);
       }
       scene.arrow(gl, Vec3.ZERO, A, COLORS.a, 3);
       scene.arrow(gl, Vec3.ZERO, B, COLORS.b, 3);
       scene.handleMarks(gl);
-      scene.label('a', A, '<i>a</i>', COLORS.a);
-      scene.label('b', B, '<i>b</i>', COLORS.b);
+      scene.label(gl, A, 'a', COLORS.a);
+      scene.label(gl, B, 'b', COLORS.b);
     },
   });
 }

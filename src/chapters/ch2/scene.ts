@@ -5,6 +5,8 @@
 // through VertexArray and Transform, as in the notes' programs.
 import { Mat4, Vec3, Vec4 } from '../../math';
 import { type Demo, formatNumber, initShaders, MyShaders, type Slider, Transform, VertexArray } from '../../gl';
+import { Labels } from '../../gl/labels';
+import { arcPoints } from '../../gl/shapes';
 
 /** An RGB colour (0..1) with optional opacity. */
 export type Color = readonly [number, number, number, number?];
@@ -81,9 +83,7 @@ export class Scene {
   private height = 1;
   private V = Mat4.identity();
   private P = Mat4.identity();
-  private readonly labels = new Map<string, HTMLElement>();
-  private usedLabels = new Set<string>();
-  private readonly layer: HTMLElement;
+  private readonly labels: Labels;
   private readonly snap: number;
   private readonly limit: number;
 
@@ -94,11 +94,7 @@ export class Scene {
       this.azimuth = demo.slider({ label: 'Azimut', min: -180, max: 180, value: options.azimuth ?? 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
       this.elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: options.elevation ?? 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
     }
-    this.layer = document.createElement('div');
-    this.layer.className = 'ch2-labels';
-    this.layer.setAttribute('aria-hidden', 'true');
-    Object.assign(this.layer.style, { position: 'absolute', inset: '0', pointerEvents: 'none', overflow: 'hidden' });
-    demo.canvas.parentElement!.append(this.layer);
+    this.labels = new Labels(demo.overlay);
     demo.onReset(() => this.handles.forEach((h) => h.reset()));
     this.listen();
   }
@@ -138,8 +134,7 @@ export class Scene {
     gl.enable(gl.BLEND);
     gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
     gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-    for (const name of this.usedLabels) this.labels.get(name)!.hidden = true;
-    this.usedLabels = new Set();
+    this.labels.clear();
   }
 
   getV(): Mat4 {
@@ -321,8 +316,8 @@ export class Scene {
    * the plane of u and v), as a band; with `head` an arrowhead at its end.
    */
   arc(gl: WebGL2RenderingContext, center: Vec3, u: Vec3, v: Vec3, r: number, color: Color, options: { widthPx?: number; head?: boolean; fill?: Color } = {}): void {
-    const pts = arcPoints(center, u, v, r);
-    if (pts.length < 2) return;
+    if (u.length() < 1e-12 || v.length() < 1e-12 || u.angle(v) < 1e-6) return;
+    const pts = arcPoints(center, u, v, r, Math.max(4, Math.ceil(u.angle(v) / 4)));
     if (options.fill) {
       const tri: Vec3[] = [];
       for (let i = 0; i + 1 < pts.length; i++) tri.push(center, pts[i]!, pts[i + 1]!);
@@ -357,31 +352,15 @@ export class Scene {
     this.line(gl, new Vec3(0, this.options.mode === '2d' ? -L : 0, 0), new Vec3(0, tip, 0), COLORS.grey);
     if (this.options.mode === '3d') this.line(gl, Vec3.ZERO, new Vec3(0, 0, tip), COLORS.grey);
     if (options.labels ?? true) {
-      this.label('axis-x', new Vec3(at, 0, 0), '<i>x</i><sub>1</sub>', COLORS.grey);
-      this.label('axis-y', new Vec3(0, at, 0), '<i>x</i><sub>2</sub>', COLORS.grey);
-      if (this.options.mode === '3d') this.label('axis-z', new Vec3(0, 0, at), '<i>x</i><sub>3</sub>', COLORS.grey);
+      this.label(gl, new Vec3(at, 0, 0), 'x₁', COLORS.grey);
+      this.label(gl, new Vec3(0, at, 0), 'x₂', COLORS.grey);
+      if (this.options.mode === '3d') this.label(gl, new Vec3(0, 0, at), 'x₃', COLORS.grey);
     }
   }
 
-  /** A text label at a world point, offset a little to the upper right. `html` is trusted markup of the demo. */
-  label(key: string, at: Vec3, html: string, color: Color = COLORS.white): void {
-    let el = this.labels.get(key);
-    if (!el) {
-      el = document.createElement('span');
-      Object.assign(el.style, {
-        position: 'absolute', transform: 'translate(4px, -100%)', font: '600 15px/1 serif', whiteSpace: 'nowrap',
-        textShadow: '0 0 3px #000, 0 0 2px #000',
-      });
-      this.layer.append(el);
-      this.labels.set(key, el);
-    }
-    if (el.innerHTML !== html) el.innerHTML = html;
-    el.style.color = `rgb(${color.slice(0, 3).map((c) => Math.round((c ?? 0) * 255)).join(',')})`;
-    const p = this.project(at);
-    el.style.left = `${p.x.toFixed(1)}px`;
-    el.style.top = `${p.y.toFixed(1)}px`;
-    el.hidden = false;
-    this.usedLabels.add(key);
+  /** A text label at a world point (gl/labels.ts), above right of it. */
+  label(gl: WebGL2RenderingContext, at: Vec3, text: string, color: Color = COLORS.white): void {
+    this.labels.put(gl, this.transform, text, at, { color: new Vec3(color[0], color[1], color[2]) });
   }
 
   // ---------------------------------------------------------------- pointer
@@ -459,30 +438,6 @@ export class Scene {
     const f = (x: number) => Math.min(L, Math.max(-L, Math.round(x / s) * s));
     return new Vec3(f(v.x), f(v.y), this.options.mode === '2d' ? 0 : f(v.z));
   }
-}
-
-/** Points of the arc of radius r about `center` from direction u to direction v (shorter way). */
-export function arcPoints(center: Vec3, u: Vec3, v: Vec3, r: number, segments = 48): Vec3[] {
-  if (u.length() < 1e-12 || v.length() < 1e-12) return [];
-  const e1 = u.normalize();
-  const w = v.subtract(e1.scale(v.dot(e1)));
-  const angle = Math.acos(Math.min(1, Math.max(-1, e1.dot(v.normalize()))));
-  if (angle < 1e-9) return [];
-  // Antiparallel vectors: any perpendicular works; take one in the xy-plane if possible.
-  const e2 = w.length() > 1e-9 * v.length() ? w.normalize() : perpendicular(e1);
-  const n = Math.max(2, Math.ceil((segments * angle) / Math.PI));
-  const pts: Vec3[] = [];
-  for (let i = 0; i <= n; i++) {
-    const t = (angle * i) / n;
-    pts.push(center.add(e1.scale(r * Math.cos(t))).add(e2.scale(r * Math.sin(t))));
-  }
-  return pts;
-}
-
-/** A unit vector perpendicular to the unit vector u. */
-export function perpendicular(u: Vec3): Vec3 {
-  const trial = Math.abs(u.z) < 0.9 ? Vec3.E3 : Vec3.E1;
-  return trial.cross(u).normalize();
 }
 
 /** "(x; y; z)" with German decimals, for readouts. */

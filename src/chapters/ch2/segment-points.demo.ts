@@ -46,10 +46,10 @@ export function mount(figure: HTMLElement): Dispose {
       scene.dot(gl, M, COLORS.green, 5);
       scene.dot(gl, X(), COLORS.c, 6);
       scene.handleMarks(gl);
-      scene.label('A', a, 'A', COLORS.a);
-      scene.label('B', b, 'B', COLORS.b);
-      scene.label('M', M, 'M', COLORS.green);
-      scene.label('X', X(), 'X', COLORS.c);
+      scene.label(gl, a, 'A', COLORS.a);
+      scene.label(gl, b, 'B', COLORS.b);
+      scene.label(gl, M, 'M', COLORS.green);
+      scene.label(gl, X(), 'X', COLORS.c);
     },
   });
 }

@@ -67,21 +67,21 @@ export function mount(figure: HTMLElement): Dispose {
       scene.arrow(gl, D, D.add(R.scale(LEN)), COLORS.d);
       scene.arrow(gl, D, D.add(E.scale(LEN)), COLORS.e);
       if (H) scene.arrow(gl, D, D.add(H.scale(LEN * 0.8)), COLORS.magenta);
-      scene.label('n', D.add(n.scale(LEN)), '<i>n</i>');
-      scene.label('l', D.add(L.scale(LEN)), 'ℓ', COLORS.c);
-      scene.label('r', D.add(R.scale(LEN)), '<i>r</i>', COLORS.d);
-      scene.label('e', D.add(E.scale(LEN)), '<i>e</i>', COLORS.e);
-      if (H) scene.label('h', D.add(H.scale(LEN * 0.8)), '<i>h</i>', COLORS.magenta);
-      scene.label('eps', D.add(E.add(R).length() > 1e-6 ? E.add(R).normalize().scale(1.0) : E), 'ε', COLORS.e);
-      if (H) scene.label('beta', D.add(n.add(H).normalize().scale(1.5)), 'β', COLORS.magenta);
+      scene.label(gl, D.add(n.scale(LEN)), 'n');
+      scene.label(gl, D.add(L.scale(LEN)), 'ℓ', COLORS.c);
+      scene.label(gl, D.add(R.scale(LEN)), 'r', COLORS.d);
+      scene.label(gl, D.add(E.scale(LEN)), 'e', COLORS.e);
+      if (H) scene.label(gl, D.add(H.scale(LEN * 0.8)), 'h', COLORS.magenta);
+      scene.label(gl, D.add(E.add(R).length() > 1e-6 ? E.add(R).normalize().scale(1.0) : E), 'ε', COLORS.e);
+      if (H) scene.label(gl, D.add(n.add(H).normalize().scale(1.5)), 'β', COLORS.magenta);
 
       // The brightness bar at the bottom: I relative to its maximum b.
       const x0 = -4.6, y0 = -3.4, w = 3;
       const g = I() / b;
       scene.polygon(gl, [new Vec3(x0, y0, 0), new Vec3(x0 + w * g, y0, 0), new Vec3(x0 + w * g, y0 + 0.35, 0), new Vec3(x0, y0 + 0.35, 0)], [g, g, g]);
       scene.polyBand(gl, [new Vec3(x0, y0, 0), new Vec3(x0 + w, y0, 0), new Vec3(x0 + w, y0 + 0.35, 0), new Vec3(x0, y0 + 0.35, 0), new Vec3(x0, y0, 0)], COLORS.grey, 1.5);
-      scene.label('bar', new Vec3(x0 + w + 0.1, y0, 0), `<i>I</i> = ${formatNumber(I(), 3)}`);
-      if (!sameSide()) scene.label('fail', new Vec3(-4.8, 3.4, 0), '(ℓ·n)(e·n) &lt; 0: keine spiegelnde Reflexion', COLORS.a);
+      scene.label(gl, new Vec3(x0 + w + 0.1, y0, 0), `I = ${formatNumber(I(), 3)}`);
+      if (!sameSide()) scene.label(gl, new Vec3(-4.8, 3.4, 0), '(ℓ·n)(e·n) < 0: keine spiegelnde Reflexion', COLORS.a);
     },
   });
 }

@@ -70,9 +70,9 @@ export function mount(figure: HTMLElement): Dispose {
       }
       // The translucent planes last, so the points behind them still show.
       for (const p of PLANES) scene.polygon(gl, planeCorners[p.plane], [p.color[0], p.color[1], p.color[2], 0.13]);
-      scene.label('A', A(), 'A');
-      scene.label('B', B(), 'B');
-      for (const p of found) if (p.hit) scene.label(p.plane, p.hit.point, `S<sub>${p.plane.slice(1, 2)}${p.plane.slice(3)}</sub>`, p.color);
+      scene.label(gl, A(), 'A');
+      scene.label(gl, B(), 'B');
+      for (const p of found) if (p.hit) scene.label(gl, p.hit.point, `S (${p.condition})`, p.color);
     },
   });
 }

@@ -56,17 +56,17 @@ export function mount(figure: HTMLElement): Dispose {
         transform.setShadingLevel(gl, 0);
         const S = centroid();
         scene.arrow(gl, S, S.add(n.normalize().scale(1.5)), COLORS.c, 4);
-        scene.label('n', S.add(n.normalize().scale(1.5)), '<i>n</i>', COLORS.c);
+        scene.label(gl, S.add(n.normalize().scale(1.5)), 'n', COLORS.c);
         scene.dashed(gl, S, LIGHT, [1, 1, 0.6, 0.6]);
       }
       scene.band(gl, A.value, B.value, COLORS.a, 2);
       scene.band(gl, A.value, C.value, COLORS.b, 2);
       scene.dot(gl, LIGHT, [1, 1, 0.6], 7);
-      scene.label('L', LIGHT, 'Licht', [1, 1, 0.6]);
+      scene.label(gl, LIGHT, 'Licht', [1, 1, 0.6]);
       scene.handleMarks(gl);
-      scene.label('A', A.value, 'A');
-      scene.label('B', B.value, 'B');
-      scene.label('C', C.value, 'C');
+      scene.label(gl, A.value, 'A');
+      scene.label(gl, B.value, 'B');
+      scene.label(gl, C.value, 'C');
     },
   });
 }

@@ -52,29 +52,29 @@ export function mount(figure: HTMLElement): Dispose {
           scene.dashed(gl, A, A.add(B), COLORS.b);
           scene.dashed(gl, B, A.add(B), COLORS.a);
           scene.arrow(gl, O, A.add(B), COLORS.c);
-          scene.label('r', A.add(B), '<i>a</i> + <i>b</i>', COLORS.c);
+          scene.label(gl, A.add(B), 'a + b', COLORS.c);
           break;
         case 'tip-to-tail':
           scene.arrow(gl, A, A.add(B), COLORS.b);    // b hung onto the tip of a
           scene.dashed(gl, O, B, COLORS.b);
           scene.arrow(gl, O, A.add(B), COLORS.c);
-          scene.label('r', A.add(B), '<i>a</i> + <i>b</i>', COLORS.c);
+          scene.label(gl, A.add(B), 'a + b', COLORS.c);
           break;
         case 'difference':
           scene.arrow(gl, A, B, COLORS.c);           // from the tip of a to the tip of b
           scene.dashed(gl, O, B.subtract(A), COLORS.c);
-          scene.label('r', A.add(B).scale(0.5), '<i>b</i> − <i>a</i>', COLORS.c);
+          scene.label(gl, A.add(B).scale(0.5), 'b − a', COLORS.c);
           break;
         case 'multiple':
           scene.arrow(gl, O, A.scale(t.value), COLORS.c, 5);
-          scene.label('r', A.scale(t.value), `${formatNumber(t.value, 1)} <i>a</i>`, COLORS.c);
+          scene.label(gl, A.scale(t.value), `${formatNumber(t.value, 1)} a`, COLORS.c);
           break;
       }
       scene.arrow(gl, O, A, COLORS.a);
       scene.arrow(gl, O, B, COLORS.b);
       scene.handleMarks(gl);
-      scene.label('a', A, '<i>a</i>', COLORS.a);
-      scene.label('b', B, '<i>b</i>', COLORS.b);
+      scene.label(gl, A, 'a', COLORS.a);
+      scene.label(gl, B, 'b', COLORS.b);
     },
   });
 }
