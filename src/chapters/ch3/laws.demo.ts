@@ -1,0 +1,77 @@
+// The laws of the matrix product (3.3), checked on the reader's own 2 x 2 matrices: AB next to
+// BA (no commutative law), (AB)^τ = B^τ A^τ (3.4), and powers A^n. The picture shows what AB
+// and BA do to the letter F.
+import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { COLORS, drawPoints, embed2, gridLines, LETTER_F, LETTER_F_TRIANGLES, planeView } from '../ch4/draw';
+import { MatrixEditor, MatrixView, note, slot } from '../ch4/panel';
+import { equal, multiply, power, transpose } from './matrix';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const editA = new MatrixEditor('A', [[1, 1], [0, 1]], () => demo.redraw());   // a shear
+  const editB = new MatrixEditor('B', [[0, -1], [1, 0]], () => demo.redraw());  // a quarter turn
+  const n = demo.slider({ label: 'Exponent n', min: 0, max: 6, value: 2 });
+  demo.onReset(() => {
+    editA.reset();
+    editB.reset();
+  });
+  const editors = document.createElement('div');
+  editors.className = 'ch-row';
+  editors.append(editA.element, editB.element);
+  slot(figure, 'controls').prepend(editors);
+
+  const AB = () => multiply(editA.value, editB.value);
+  const BA = () => multiply(editB.value, editA.value);
+  const views = {
+    AB: new MatrixView('A·B'), BA: new MatrixView('B·A'),
+    ABt: new MatrixView('(A·B)ᵀ'), BtAt: new MatrixView('Bᵀ·Aᵀ'), An: new MatrixView('Aⁿ'),
+  };
+  const rows = [[views.AB, views.BA], [views.ABt, views.BtAt], [views.An]].map((vs) => {
+    const row = document.createElement('div');
+    row.className = 'ch-row';
+    row.append(...vs.map((v) => v.element));
+    return row;
+  });
+  const verdict = note();
+  slot(figure, 'readouts').append(...rows, verdict);
+  demo.describe(() => `A·B und B·A sind ${equal(AB(), BA()) ? 'gleich' : 'verschieden'}; (A·B)ᵀ gleich Bᵀ·Aᵀ; Potenz n = ${n.value}`);
+
+  function showLaws() {
+    views.AB.set(AB());
+    views.BA.set(BA());
+    views.ABt.set(transpose(AB()));
+    views.BtAt.set(multiply(transpose(editB.value), transpose(editA.value)));   // (3.4)
+    views.An.set(power(editA.value, n.value));
+    const commute = equal(AB(), BA());
+    const law = equal(transpose(AB()), multiply(transpose(editB.value), transpose(editA.value)));
+    verdict.textContent = `A·B ${commute ? '=' : '≠'} B·A${commute ? ' (ein Ausnahmefall)' : ''}.  `
+      + `(A·B)ᵀ ${law ? '=' : '≠'} Bᵀ·Aᵀ: ${law ? 'stimmt' : 'stimmt nicht'}.  Aⁿ mit n = ${n.value}.`;
+  }
+
+  let vArray: VertexArray;
+  let transform: Transform;
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 512);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      showLaws();
+      const v = planeView(frame.width, frame.height, 2.2);
+      transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
+      gl.clearColor(0, 0, 0, 1);
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+      drawPoints(gl, vArray, gl.LINES, gridLines(embed2([[1, 0], [0, 1]]), 4), COLORS.grid);
+      drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F, COLORS.original);
+      for (const [M, color] of [[AB(), COLORS.image], [BA(), COLORS.accent]] as const) {
+        const T = embed2(M);
+        drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => T.transform(p)), color, 0.55);
+        drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => T.transform(p)), color);
+      }
+    },
+  });
+}

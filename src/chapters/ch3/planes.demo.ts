@@ -1,0 +1,104 @@
+// A 3 x 3 system A x = b (3.3, 3.4) as three planes: row i of A with b_i is the plane
+// a_i1 x1 + a_i2 x2 + a_i3 x3 = b_i. If A is invertible they meet in the one point x = A^-1 b
+// (3.8); if A is singular they do not meet in one point.
+import { Mat3, Vec3 } from '../../math';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { COLORS, drawArrow, drawDot, drawLine, drawOutline, drawPolygon, type RGB } from '../ch4/draw';
+import { MatrixEditor, MatrixView, note, slot } from '../ch4/panel';
+import { planeInCube, planeLineInCube, solve } from './planes';
+
+// The coefficient matrix of 3.3 with a right-hand side chosen so that x = (1, 2, -1).
+const A0 = [[3, 2, 1], [2, 4, 1], [7, 2, 4]];
+const b0 = [[6], [9], [7]];
+// Third row = first + second, but b3 != b1 + b2: no common point.
+const A_SINGULAR = [[1, 0, 1], [0, 1, 1], [1, 1, 2]];
+const b_SINGULAR = [[1], [1], [3]];
+const PLANE_COLORS: RGB[] = [[1, 0.3, 0.3], [0.3, 0.9, 0.3], [0.4, 0.6, 1]];
+const H = 3;   // the planes are drawn inside the cube [-H, H]^3
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const editA = new MatrixEditor('A', A0, () => demo.redraw());
+  const editb = new MatrixEditor('b', b0, () => demo.redraw());
+  const editors = document.createElement('div');
+  editors.className = 'ch-row';
+  editors.append(editA.element, editb.element);
+  slot(figure, 'controls').prepend(editors);
+  demo.button({ label: 'singuläres Beispiel', onClick: () => { editA.value = A_SINGULAR; editb.value = b_SINGULAR; } });
+  const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 35, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
+  const elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  demo.dragOrbit({ azimuth: azimut, elevation });
+  demo.onReset(() => {
+    editA.reset();
+    editb.reset();
+  });
+
+  const system = () => {
+    const [r0, r1, r2] = editA.value as [number[], number[], number[]];
+    const A = Mat3.fromRows(...r0, ...r1, ...r2);
+    const b = new Vec3(editb.value[0]![0]!, editb.value[1]![0]!, editb.value[2]![0]!);
+    return { A, b, solution: solve(A, b) };
+  };
+  const inverseView = new MatrixView('A⁻¹', 3);
+  const verdict = note();
+  slot(figure, 'readouts').append(inverseView.element, verdict);
+  demo.readout({ label: 'det A', value: () => formatNumber(system().A.determinant(), 3) });
+  demo.describe(() => {
+    const s = system().solution;
+    return s.kind === 'unique'
+      ? `Drei Ebenen schneiden sich im Punkt x = (${[s.x.x, s.x.y, s.x.z].map((c) => formatNumber(c, 2)).join('; ')})`
+      : 'Die Matrix A ist singulär: die drei Ebenen schneiden sich nicht in einem Punkt';
+  });
+
+  let vArray: VertexArray;
+  let transform: Transform;
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 512);
+      transform = new Transform(gl, program);
+    },
+    reshape(gl, width, height) {
+      const a = height / width;
+      transform.ortho(gl, -5.5, 5.5, -5.5 * a, 5.5 * a, -20, 20);
+    },
+    display(gl) {
+      const { A, b, solution } = system();
+      if (solution.kind === 'unique') {
+        inverseView.set([0, 1, 2].map((i) => [0, 1, 2].map((j) => solution.inverse.get(i, j))));
+        verdict.className = 'ch-note';
+        verdict.textContent = `Lösung x = A⁻¹ b = (${[solution.x.x, solution.x.y, solution.x.z].map((c) => formatNumber(c, 3)).join('; ')})`;
+      } else {
+        inverseView.clear('existiert nicht');
+        verdict.className = 'ch-note ch-error';
+        verdict.textContent = 'A ist singulär (det A = 0): es gibt keine Inverse, und die drei Ebenen schneiden sich nicht in genau einem Punkt.';
+      }
+      gl.clearColor(0, 0, 0, 1);
+      gl.enable(gl.DEPTH_TEST);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      transform.lookAt2(gl, 10, azimut.value, elevation.value);
+      for (const [e, color] of [[new Vec3(4, 0, 0), COLORS.e1], [new Vec3(0, 4, 0), COLORS.e2], [new Vec3(0, 0, 4), COLORS.e3]] as const) {
+        drawArrow(gl, vArray, new Vec3(0, 0, 0), e, color.map((c) => 0.6 * c) as unknown as RGB);
+      }
+      const rows = [0, 1, 2].map((i) => new Vec3(A.get(i, 0), A.get(i, 1), A.get(i, 2)));
+      const rhs = [b.x, b.y, b.z];
+      // Where two planes meet: for a regular A the three lines run through the solution.
+      for (const [i, j] of [[0, 1], [1, 2], [2, 0]] as const) {
+        const seg = planeLineInCube(rows[i]!, rhs[i]!, rows[j]!, rhs[j]!, H);
+        if (seg) drawLine(gl, vArray, seg[0], seg[1], COLORS.accent);
+      }
+      if (solution.kind === 'unique') drawDot(gl, vArray, solution.x, COLORS.point, 0.2);
+      // Translucent planes last, without writing depth, so that each shows through the others.
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+      gl.depthMask(false);
+      for (let i = 0; i < 3; i++) {
+        const polygon = planeInCube(rows[i]!, rhs[i]!, H);
+        drawPolygon(gl, vArray, polygon, PLANE_COLORS[i]!, 0.3);
+        drawOutline(gl, vArray, polygon, PLANE_COLORS[i]!);
+      }
+      gl.depthMask(true);
+    },
+  });
+}
