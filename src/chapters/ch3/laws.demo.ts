@@ -65,7 +65,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
-      drawPoints(gl, vArray, gl.LINES, gridLines(embed2([[1, 0], [0, 1]]), 4), COLORS.grid);
+      drawPoints(gl, vArray, gl.LINES, gridLines(embed2([[1, 0], [0, 1]]), 4), COLORS.gridImage);
       drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F, COLORS.original);
       for (const [M, color] of [[AB(), COLORS.image], [BA(), COLORS.accent]] as const) {
         const T = embed2(M);

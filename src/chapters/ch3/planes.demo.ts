@@ -3,7 +3,7 @@
 // (3.8); if A is singular they do not meet in one point.
 import { Mat3, Vec3 } from '../../math';
 import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { COLORS, drawArrow, drawDot, drawLine, drawOutline, drawPolygon, type RGB } from '../ch4/draw';
+import { COLORS, drawArrow, drawDot, drawLine, drawOutline, drawPolygon, type RGB, shade } from '../ch4/draw';
 import { MatrixEditor, MatrixView, note, slot } from '../ch4/panel';
 import { planeInCube, planeLineInCube, solve } from './planes';
 
@@ -79,7 +79,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       transform.lookAt2(gl, 10, azimut.value, elevation.value);
       for (const [e, color] of [[new Vec3(4, 0, 0), COLORS.e1], [new Vec3(0, 4, 0), COLORS.e2], [new Vec3(0, 0, 4), COLORS.e3]] as const) {
-        drawArrow(gl, vArray, new Vec3(0, 0, 0), e, color.map((c) => 0.6 * c) as unknown as RGB);
+        drawArrow(gl, vArray, new Vec3(0, 0, 0), e, shade(color, 0.6));
       }
       const rows = [0, 1, 2].map((i) => new Vec3(A.get(i, 0), A.get(i, 1), A.get(i, 2)));
       const rhs = [b.x, b.y, b.z];

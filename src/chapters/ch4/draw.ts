@@ -9,9 +9,14 @@ export type RGB = readonly [number, number, number];
 /** The colours of the chapter: images of e1, e2, e3 red, green, blue as in the axes of chapter 1. */
 export const COLORS = {
   e1: [1, 0.3, 0.3], e2: [0.3, 0.9, 0.3], e3: [0.4, 0.6, 1],
-  grid: [0.28, 0.28, 0.28], image: [0.45, 0.7, 1], original: [0.6, 0.6, 0.6],
+  grid: [0.16, 0.16, 0.16], gridImage: [0.42, 0.42, 0.42], image: [0.45, 0.7, 1], original: [0.6, 0.6, 0.6],
   point: [1, 1, 1], accent: [1, 0.7, 0.2], violet: [0.85, 0.5, 1], axis: [0.7, 0.7, 0.7],
 } as const satisfies Record<string, RGB>;
+
+/** `color` darkened (k < 1) or brightened (k > 1). */
+export function shade(color: RGB, k: number): RGB {
+  return [Math.min(1, color[0] * k), Math.min(1, color[1] * k), Math.min(1, color[2] * k)];
+}
 
 /** Puts `points` into the array and draws them as `mode` in one colour (alpha < 1: blend). */
 export function drawPoints(gl: WebGL2RenderingContext, va: VertexArray, mode: GLenum, points: readonly Vec3[], color: RGB, alpha = 1): void {

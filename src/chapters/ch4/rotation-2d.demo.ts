@@ -1,0 +1,52 @@
+// The rotation of the plane by phi about the origin (4.2, example 1): R(phi) of (4.5), whose
+// columns are the rotated basis vectors e1' = (cos phi, sin phi), e2' = (-sin phi, cos phi).
+import { Mat3, Vec3 } from '../../math';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { block2, circlePoints, COLORS, drawArrow, drawPoints, gridLines, LETTER_F, LETTER_F_TRIANGLES, planeView, shade } from './draw';
+import { MatrixView, slot } from './panel';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
+  const R = () => Mat3.rotateZ(phi.value);   // (4.5) as the upper left block
+  const view = new MatrixView('R(φ)', 4);
+  slot(figure, 'readouts').prepend(view.element);
+  const pt = (v: Vec3) => `(${formatNumber(v.x, 4)}; ${formatNumber(v.y, 4)})`;
+  demo.readout({ label: "e₁' = 1. Spalte", value: () => pt(R().column(0)) });
+  demo.readout({ label: "e₂' = 2. Spalte", value: () => pt(R().column(1)) });
+  demo.describe(() => `Drehung der Ebene um ${formatNumber(phi.value, 0)}°, gegen den Uhrzeigersinn für positive Winkel`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  const O = new Vec3(0, 0, 0);
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 512);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      const M = R();
+      view.set(block2(M));
+      const v = planeView(frame.width, frame.height, 1.8);
+      transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
+      gl.clearColor(0, 0, 0, 1);
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+      drawPoints(gl, vArray, gl.LINES, gridLines(Mat3.identity(), 3), COLORS.grid);
+      drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(O, new Vec3(1, 0, 0), new Vec3(0, 1, 0)), COLORS.gridImage);   // the unit circle
+      drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F, COLORS.original);
+      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), COLORS.image, 0.55);
+      drawArrow(gl, vArray, O, new Vec3(1, 0, 0), shade(COLORS.e1, 0.45), 0.1);
+      drawArrow(gl, vArray, O, new Vec3(0, 1, 0), shade(COLORS.e2, 0.45), 0.1);
+      // The angle phi as an arc of radius 0.35 from e1 to e1'.
+      const arc = circlePoints(O, new Vec3(0.35, 0, 0), new Vec3(0, 0.35, 0), 0, phi.value, 40);
+      drawPoints(gl, vArray, gl.LINE_STRIP, arc, COLORS.accent);
+      if (Math.abs(phi.value) > 8) drawArrow(gl, vArray, arc[arc.length - 3]!, arc[arc.length - 1]!, COLORS.accent, 0.07);
+      drawArrow(gl, vArray, O, M.column(0), COLORS.e1, 0.1);
+      drawArrow(gl, vArray, O, M.column(1), COLORS.e2, 0.1);
+    },
+  });
+}

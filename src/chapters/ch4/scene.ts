@@ -1,0 +1,41 @@
+// The 3D stage shared by the chapter 4 figures: a camera orbiting by azimuth / elevation
+// (sliders, arrow keys, drag), an orthographic view of [-r, r], the coordinate axes as arrows,
+// and directions given by two angles.
+import { toRadians, Vec3 } from '../../math';
+import type { Demo, Slider, Transform, VertexArray } from '../../gl';
+import { COLORS, drawArrow, shade } from './draw';
+
+/** Azimuth and elevation sliders that orbit the camera, with keys and drag. */
+export function orbit(demo: Demo, azimuthDeg = 30, elevationDeg = 20): { azimut: Slider; elevation: Slider } {
+  const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: azimuthDeg, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
+  const elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: elevationDeg, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  demo.dragOrbit({ azimuth: azimut, elevation });
+  return { azimut, elevation };
+}
+
+/** Clears, sets P (orthographic, [-r, r] across the shorter side) and V (lookAt2), and draws the axes. */
+export function beginScene(gl: WebGL2RenderingContext, t: Transform, va: VertexArray, view: { azimut: Slider; elevation: Slider }, r: number, width: number, height: number, axisLength = r * 0.85): void {
+  const ax = width >= height ? width / height : 1;
+  const ay = width >= height ? 1 : height / width;
+  t.ortho(gl, -r * ax, r * ax, -r * ay, r * ay, -4 * r, 4 * r);
+  gl.clearColor(0, 0, 0, 1);
+  gl.enable(gl.DEPTH_TEST);
+  gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+  t.lookAt2(gl, 2 * r, view.azimut.value, view.elevation.value);
+  const O = new Vec3(0, 0, 0);
+  drawArrow(gl, va, O, new Vec3(axisLength, 0, 0), shade(COLORS.e1, 0.5), 0.1 * r / 2);
+  drawArrow(gl, va, O, new Vec3(0, axisLength, 0), shade(COLORS.e2, 0.5), 0.1 * r / 2);
+  drawArrow(gl, va, O, new Vec3(0, 0, axisLength), shade(COLORS.e3, 0.5), 0.1 * r / 2);
+}
+
+/** The unit vector with azimuth (from the z-axis towards the x-axis) and elevation (above the xz-plane) in degrees. */
+export function direction(azimuthDeg: number, elevationDeg: number): Vec3 {
+  const az = toRadians(azimuthDeg);
+  const el = toRadians(elevationDeg);
+  return new Vec3(Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az));
+}
+
+/** "(x; y; z)" with German decimals. */
+export function vecText(v: Vec3, decimals = 3, format: (x: number, d: number) => string): string {
+  return `(${[v.x, v.y, v.z].map((c) => format(c, decimals)).join('; ')})`;
+}
