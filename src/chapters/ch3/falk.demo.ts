@@ -151,10 +151,11 @@ export function mount(figure: HTMLElement): Dispose {
   });
 }
 
-/** Red for positive, blue for negative values, brighter the larger |t| (t in [-1, 1]). */
+/** Grey for 0, towards red for positive and blue for negative values (t in [-1, 1]). */
 function valueColor(t: number): RGB {
-  const a = 0.18 + 0.82 * Math.abs(t);
-  return t >= 0 ? [a, 0.25 * a, 0.2 * a] : [0.2 * a, 0.35 * a, a];
+  const a = Math.abs(t);
+  const target: RGB = t >= 0 ? [1, 0.25, 0.2] : [0.2, 0.35, 1];
+  return [0, 1, 2].map((k) => 0.22 * (1 - a) + target[k]! * a) as unknown as RGB;
 }
 
 function decimals(x: number): number {

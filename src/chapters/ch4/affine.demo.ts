@@ -1,0 +1,86 @@
+// Affine maps with homogeneous coordinates (4.8). Translation: T(v) moves a point (w = 1) but
+// not a normal (w = 0), since the translation column meets w. Rotation about an axis through p
+// that misses the origin: first T(-p), then the rotation about the parallel axis through the
+// origin, then T(p); the whole map is T(p) R T(-p) (the first map on the right).
+import { Mat4, rotationAboutPoint, Vec3, Vec4 } from '../../math';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { COLORS, drawArrow, drawDashed, drawDot, drawPoints, LETTER_F, LETTER_F_TRIANGLES, shade } from './draw';
+import { note, slot } from './panel';
+import { beginScene, orbit } from './scene';
+
+const STEPS = ['Ausgangslage', '1. T(−p): die Achse geht durch den Nullpunkt', '2. Drehung um die Achse durch den Nullpunkt', '3. T(p): die Achse zurück an ihren Ort'];
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const mode = demo.radio({ label: 'Beispiel', options: { translation: 'Translation von Punkt und Normale', achse: 'Drehung um eine Achse durch p' }, value: 'translation', onChange: () => show() });
+  const v1 = demo.slider({ label: 'v₁', min: -2, max: 2, step: 0.1, value: 1.2 });
+  const v2 = demo.slider({ label: 'v₂', min: -2, max: 2, step: 0.1, value: 0.8 });
+  const v3 = demo.slider({ label: 'v₃', min: -2, max: 2, step: 0.1, value: -0.5 });
+  const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 90, unit: '°' });
+  const step = demo.slider({ label: 'Schritt', min: 0, max: 3, value: 3 });
+  const view = orbit(demo, 30, 25);
+  function show() {
+    for (const s of [v1, v2, v3]) s.element.style.display = mode.value === 'translation' ? '' : 'none';
+    for (const s of [phi, step]) s.element.style.display = mode.value === 'achse' ? '' : 'none';
+  }
+  show();
+
+  const p = new Vec3(1.2, 0, 0.6);              // the axis passes through p ...
+  const axis = new Vec3(0, 1, 0);               // ... parallel to the y-axis
+  const point = new Vec4(-0.8, 0.4, 0.4, 1);    // a point: w = 1
+  const normal = new Vec4(0, 0.8, 0.6, 0);      // a normal: w = 0
+  const T = () => Mat4.translate(v1.value, v2.value, v3.value);
+  // The steps of the rotation about the axis through p; each new step multiplies from the left.
+  const parts = () => [Mat4.translate(p.negate()), Mat4.rotate(phi.value, axis), Mat4.translate(p)];
+  const stepMatrix = () => parts().slice(0, step.value).reduce((M, S) => M.preMultiply(S), Mat4.identity());
+  const current = () => (mode.value === 'translation' ? T() : stepMatrix());
+  demo.matrix({ label: 'A', decimals: 2, value: current });
+  demo.matrix({ label: 'T(p)·R·T(−p)', decimals: 2, value: () => rotationAboutPoint(phi.value, axis, p) });
+  const text = note();
+  slot(figure, 'readouts').prepend(text);
+  const f4 = (v: Vec4) => `(${[v.x, v.y, v.z, v.w].map((c) => formatNumber(c, 2)).join('; ')})`;
+  demo.describe(() => (mode.value === 'translation'
+    ? `Translation um (${[v1.value, v2.value, v3.value].map((c) => formatNumber(c, 1)).join('; ')}): der Punkt wird verschoben, die Normale nicht`
+    : `Drehung um die Achse durch p um ${formatNumber(phi.value, 0)}°, ${STEPS[step.value]}`));
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  const O = new Vec3(0, 0, 0);
+  const xyz = (v: Vec4) => new Vec3(v.x, v.y, v.z);
+  // The letter F standing upright next to the axis, in the plane z = 0.6.
+  const place = (q: Vec3) => new Vec3(0.3 + 0.8 * q.x, 0.8 * q.y - 0.4, 0.6);
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 512);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      beginScene(gl, transform, vArray, view, 2.4, frame.width, frame.height, 1.8);
+      const A = current();
+      if (mode.value === 'translation') {
+        const moved = A.transform(point);
+        const n = A.transform(normal);
+        text.textContent = `A·(x, 1) = ${f4(moved)}: der Punkt wandert um v.  A·(n, 0) = ${f4(n)}: die Normale bleibt, wie sie ist.`;
+        drawDot(gl, vArray, xyz(point), shade(COLORS.point, 0.5), 0.06);
+        drawArrow(gl, vArray, xyz(point), xyz(point).add(xyz(normal)), shade(COLORS.accent, 0.5), 0.1);
+        drawDashed(gl, vArray, xyz(point), xyz(moved), COLORS.gridImage);
+        drawArrow(gl, vArray, O, new Vec3(v1.value, v2.value, v3.value), COLORS.violet, 0.1);   // v
+        drawDot(gl, vArray, xyz(moved), COLORS.point, 0.07);
+        drawArrow(gl, vArray, xyz(moved), xyz(moved).add(xyz(n)), COLORS.accent, 0.12);
+        return;
+      }
+      text.textContent = `Schritt ${step.value}: ${STEPS[step.value]}`;
+      // Where the axis is after the steps done so far (it moves with T(-p) and back with T(p)).
+      const through = step.value === 1 || step.value === 2 ? O : p;
+      drawDashed(gl, vArray, through.add(axis.scale(-1.8)), through.add(axis.scale(1.8)), COLORS.accent);
+      drawDot(gl, vArray, p, COLORS.accent, 0.05);
+      drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map(place), COLORS.original);
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((q) => A.transform(place(q))), COLORS.image, 0.7);
+      drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((q) => A.transform(place(q))), COLORS.image);
+    },
+  });
+}

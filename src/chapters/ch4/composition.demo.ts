@@ -1,0 +1,68 @@
+// Composition of linear maps (4.3): "first A, then B" is z = B (A x) = (B A) x (4.7), the first
+// map on the right. Left: first A, then B (B·A); right: first B, then A (A·B).
+import { Mat3, Vec3 } from '../../math';
+import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { equal, multiply } from '../ch3/matrix';
+import { COLORS, drawPoints, embed2, gridLines, LETTER_F, LETTER_F_TRIANGLES, planeView, type RGB } from './draw';
+import { type MapName, NAMED_MAPS } from './maps2d';
+import { MatrixView, note, slot } from './panel';
+
+const OPTIONS = Object.fromEntries(Object.entries(NAMED_MAPS).map(([k, v]) => [k, v.label])) as Record<MapName, string>;
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 2 });
+  const pickA = demo.select<MapName>({ label: 'Abbildung A', options: OPTIONS, value: 'drehung' });
+  const pickB = demo.select<MapName>({ label: 'Abbildung B', options: OPTIONS, value: 'streckung' });
+  const A = () => NAMED_MAPS[pickA.value].matrix;
+  const B = () => NAMED_MAPS[pickB.value].matrix;
+  const views = { A: new MatrixView('A'), B: new MatrixView('B'), BA: new MatrixView('B·A'), AB: new MatrixView('A·B') };
+  const row = document.createElement('div');
+  row.className = 'ch-row';
+  row.append(...Object.values(views).map((v) => v.element));
+  const verdict = note();
+  slot(figure, 'readouts').append(row, verdict);
+  demo.describe(() => `Links erst ${NAMED_MAPS[pickA.value].label}, dann ${NAMED_MAPS[pickB.value].label}; rechts umgekehrt; die Ergebnisse sind ${equal(multiply(B(), A()), multiply(A(), B())) ? 'gleich' : 'verschieden'}`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+
+  /** One half of the canvas: the letter F, its image after the first map, and after both. */
+  function half(gl: WebGL2RenderingContext, x0: number, w: number, h: number, first: Mat3, both: Mat3, color: RGB) {
+    gl.viewport(x0, 0, w, h);
+    const v = planeView(w, h, 2.2);
+    transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
+    drawPoints(gl, vArray, gl.LINES, gridLines(Mat3.identity(), 3), COLORS.grid);
+    drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F, COLORS.original);
+    drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => first.transform(p)), COLORS.gridImage);   // after the first step
+    drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => both.transform(p)), color, 0.6);
+    drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => both.transform(p)), color);
+  }
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 512);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      const BA = multiply(B(), A());   // first A, then B (4.7)
+      const AB = multiply(A(), B());   // first B, then A
+      views.A.set(A());
+      views.B.set(B());
+      views.BA.set(BA);
+      views.AB.set(AB);
+      verdict.textContent = `Links: erst A, dann B ergibt B·A. Rechts: erst B, dann A ergibt A·B. `
+        + (equal(BA, AB) ? 'Hier sind beide gleich – ein Ausnahmefall.' : 'Die Reihenfolge zählt: B·A ≠ A·B.');
+      gl.clearColor(0, 0, 0, 1);
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+      const w = Math.floor(frame.width / 2);
+      half(gl, 0, w, frame.height, embed2(A()), embed2(BA), COLORS.image);
+      half(gl, w, frame.width - w, frame.height, embed2(B()), embed2(AB), COLORS.accent);
+      gl.viewport(0, 0, frame.width, frame.height);
+      transform.ortho(gl, -1, 1, -1, 1, -1, 1);
+      drawPoints(gl, vArray, gl.LINES, [new Vec3(0, -1, 0), new Vec3(0, 1, 0)], COLORS.gridImage);   // the divider
+    },
+  });
+}

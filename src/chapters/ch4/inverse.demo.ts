@@ -1,0 +1,81 @@
+// Inverse map (4.4): y = A x (4.8) is undone by x = A^-1 y. For a rotation the inverse is the
+// rotation by -phi and equals the transpose, R^-1 = R^τ (4.13); a scaling by 0 has no inverse.
+import { Mat3, Vec3 } from '../../math';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { equal, transpose } from '../ch3/matrix';
+import { block2, COLORS, drawDashed, drawPoints, embed2, gridLines, LETTER_F, LETTER_F_TRIANGLES, planeView } from './draw';
+import { rotation, scaling, shear } from './maps2d';
+import { MatrixView, note, slot } from './panel';
+
+type Kind = 'drehung' | 'streckung' | 'scherung';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const kind = demo.radio<Kind>({ label: 'Abbildung A', options: { drehung: 'Drehung', streckung: 'Streckung in x', scherung: 'Scherung' }, value: 'drehung', onChange: () => showSliders() });
+  const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 40, unit: '°' });
+  const k = demo.slider({ label: 'Faktor', min: -2, max: 2, step: 0.1, value: 1.5 });
+  const s = demo.slider({ label: 'Scherung', min: -2, max: 2, step: 0.1, value: 0.8 });
+  function showSliders() {
+    phi.element.style.display = kind.value === 'drehung' ? '' : 'none';
+    k.element.style.display = kind.value === 'streckung' ? '' : 'none';
+    s.element.style.display = kind.value === 'scherung' ? '' : 'none';
+  }
+  showSliders();
+  const A = () => (kind.value === 'drehung' ? rotation(phi.value) : kind.value === 'streckung' ? scaling(k.value, 1) : shear(s.value));
+  const inverse = (): number[][] | null => {
+    const M = embed2(A());
+    return Math.abs(M.determinant()) < 1e-12 ? null : block2(M.inverse());
+  };
+  const views = { A: new MatrixView('A', 3), inv: new MatrixView('A⁻¹', 3), t: new MatrixView('Aᵀ', 3) };
+  const row = document.createElement('div');
+  row.className = 'ch-row';
+  row.append(views.A.element, views.inv.element, views.t.element);
+  const verdict = note();
+  slot(figure, 'readouts').append(row, verdict);
+  demo.describe(() => (inverse() ? `Abbildung ${kind.value} und ihre Umkehrabbildung bringen den Buchstaben F zurück` : 'Streckung mit Faktor 0: keine Umkehrabbildung'));
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  const corner = new Vec3(0.8, 1, 0);   // the corner whose way there and back is drawn
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 512);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      const inv = inverse();
+      views.A.set(A());
+      views.t.set(transpose(A()));
+      if (inv) {
+        views.inv.set(inv);
+        const same = equal(inv, transpose(A()), 1e-9);
+        verdict.className = 'ch-note';
+        verdict.textContent = kind.value === 'drehung'
+          ? `A⁻¹ = R(${formatNumber(-phi.value, 0)}°) = Aᵀ: ${same ? 'stimmt, Zahl für Zahl' : 'stimmt nicht'} (4.13).`
+          : `A⁻¹ ${same ? '=' : '≠'} Aᵀ: nur bei Drehungen (und Spiegelungen) ist die Inverse die Transponierte.`;
+      } else {
+        views.inv.clear('existiert nicht');
+        verdict.className = 'ch-note ch-error';
+        verdict.textContent = 'Mit Faktor 0 fällt die Ebene auf eine Gerade: A ist singulär, es gibt keine Umkehrabbildung.';
+      }
+      const v = planeView(frame.width, frame.height, 2.2);
+      transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
+      gl.clearColor(0, 0, 0, 1);
+      gl.clear(gl.COLOR_BUFFER_BIT);
+      gl.enable(gl.BLEND);
+      gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+      const M = embed2(A());
+      drawPoints(gl, vArray, gl.LINES, gridLines(Mat3.identity(), 3), COLORS.grid);
+      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES, COLORS.original, 0.35);
+      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), COLORS.image, 0.6);
+      drawDashed(gl, vArray, corner, M.transform(corner), COLORS.image, 0.06);
+      if (inv) {
+        // A^-1 applied to the image: back on the original.
+        const N = embed2(inv);
+        drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => N.transform(M.transform(p))), COLORS.accent);
+      }
+    },
+  });
+}

@@ -1,0 +1,58 @@
+// Rotation about an arbitrary axis through the origin (4.5): the axis a by two angles, the
+// angle phi, a point x and its parts x0 = (x · a) a, u = x - x0, v = a x x; x' = x0 + cos phi u
+// + sin phi v lies on the circle about the axis. x' is computed by (4.9) and by the matrix
+// (4.11); the trace gives the angle back (4.12).
+import { Mat3, Vec3 } from '../../math';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { circlePoints, COLORS, drawArrow, drawDashed, drawDot, drawPoints } from './draw';
+import { angleFromTrace, decompose, rodrigues } from './rodrigues';
+import { beginScene, direction, orbit, vecText } from './scene';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const aAz = demo.slider({ label: 'Achse: Azimut', min: -180, max: 180, value: 45, unit: '°' });
+  const aEl = demo.slider({ label: 'Achse: Elevation', min: -90, max: 90, value: 35, unit: '°' });
+  const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 100, unit: '°' });
+  const x1 = demo.slider({ label: 'x₁', min: -2, max: 2, step: 0.1, value: 1.6 });
+  const x2 = demo.slider({ label: 'x₂', min: -2, max: 2, step: 0.1, value: 0.2 });
+  const x3 = demo.slider({ label: 'x₃', min: -2, max: 2, step: 0.1, value: -0.4 });
+  const view = orbit(demo, 20, 15);
+  const a = () => direction(aAz.value, aEl.value);
+  const x = () => new Vec3(x1.value, x2.value, x3.value);
+  const R = () => Mat3.rotate(phi.value, a());   // (4.11)
+  const f = (v: Vec3) => vecText(v, 3, formatNumber);
+  demo.matrix({ label: 'R(φ, a)', size: 3, decimals: 4, value: R });
+  demo.readout({ label: 'a', value: () => f(a()) });
+  demo.readout({ label: "x' nach (4.9)", value: () => f(rodrigues(x(), a(), phi.value)) });
+  demo.readout({ label: "x' = R · x", value: () => f(R().transform(x())) });
+  demo.readout({ label: 'Spur R = 1 + 2 cos φ', value: () => `${formatNumber(R().trace(), 4)}, also |φ| = ${formatNumber(angleFromTrace(R()), 1)}°` });
+  demo.describe(() => `Drehung von x um die Achse ${f(a())} um ${formatNumber(phi.value, 0)}°; Bild x' = ${f(R().transform(x()))}`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  const O = new Vec3(0, 0, 0);
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 512);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      beginScene(gl, transform, vArray, view, 2.4, frame.width, frame.height, 1.6);
+      const { x0, u, v } = decompose(x(), a());
+      const xr = rodrigues(x(), a(), phi.value);
+      drawDashed(gl, vArray, a().scale(-2.3), a().scale(2.3), COLORS.accent);   // the axis
+      drawArrow(gl, vArray, O, a(), COLORS.accent, 0.12);
+      drawArrow(gl, vArray, O, x0, COLORS.original, 0.1);
+      drawArrow(gl, vArray, x0, x0.add(u), COLORS.e1, 0.1);
+      drawArrow(gl, vArray, x0, x0.add(v), COLORS.e2, 0.1);
+      drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(x0, u, v), COLORS.gridImage);   // the circle of x
+      drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(x0, u, v, 0, phi.value, 48), COLORS.violet);
+      drawArrow(gl, vArray, O, x(), COLORS.point, 0.12);
+      drawArrow(gl, vArray, O, xr, COLORS.violet, 0.12);
+      drawDashed(gl, vArray, x0, xr, COLORS.violet, 0.06);   // u' = cos phi u + sin phi v
+      drawDot(gl, vArray, x0, COLORS.original, 0.04);
+    },
+  });
+}
