@@ -1,0 +1,129 @@
+// Absolute and relative motions of a coordinate system (5.3, Satz 5.3.1). The reader moves an
+// Objekt-System step by step. Absolute steps multiply its Lage-Matrix from the left, M = S·M (5.2):
+// axes and distances are those of the Welt-System. Relative steps multiply from the right,
+// M = M·S (5.3): axes and distances are the system's own. The same steps taken the other way are
+// drawn as a ghost, so the difference is in the picture, not only in the matrices.
+import { Vec3 } from '../../math';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, testMode, Transform, VertexArray } from '../../gl';
+import { type Axis, compose, type Mode, productLabel, type Step, stepLabel, stepMatrix } from './motions';
+import { beginView, drawBox, drawGrid, drawSegments, drawTripod } from './scene';
+
+const STEP_MS = 700;   // duration of one animated step
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 16 / 10 });
+  const mode = demo.radio<Mode>({
+    label: 'Schritte ausführen', value: 'absolut',
+    options: { absolut: 'absolut (M = R·M, Linksmultiplikation)', relativ: 'relativ (M = M·R, Rechtsmultiplikation)' },
+  });
+  const angle = demo.slider({ label: 'Drehwinkel', min: -180, max: 180, step: 15, value: 90, unit: '°' });
+  const dist = demo.slider({ label: 'Strecke', min: -3, max: 3, step: 0.5, value: 2 });
+  const azimut = demo.slider({ label: 'Azimut (Ansicht)', min: -180, max: 180, value: 35, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
+  const elevation = demo.slider({ label: 'Elevation (Ansicht)', min: -10, max: 90, value: 25, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  demo.dragOrbit({ azimuth: azimut, elevation });
+
+  const initial: Step[] = [
+    { kind: 'rotate', axis: 'z', amount: 90 },
+    { kind: 'translate', axis: 'x', amount: 2 },
+  ];
+  let steps: Step[] = [...initial];
+  // An animation in progress: step `index` runs from `start`, and then the following ones.
+  let anim: { index: number; start: number } | null = null;
+
+  const animate = (index: number) => {
+    anim = testMode || matchMedia('(prefers-reduced-motion: reduce)').matches ? null : { index, start: performance.now() };
+  };
+  const add = (kind: Step['kind'], axis: Axis) => {
+    steps.push({ kind, axis, amount: kind === 'rotate' ? angle.value : dist.value });
+    animate(steps.length - 1);
+  };
+  for (const axis of ['x', 'y', 'z'] as const) demo.button({ label: `Drehung um ${axis}`, onClick: () => add('rotate', axis) });
+  for (const axis of ['x', 'y', 'z'] as const) demo.button({ label: `Translation in ${axis}`, onClick: () => add('translate', axis) });
+  demo.button({ label: '↶ Rückgängig', onClick: () => { steps.pop(); anim = null; } });
+  demo.button({ label: 'Alle Schritte löschen', onClick: () => { steps = []; anim = null; } });
+  demo.button({ label: '▶ Nochmals abspielen', onClick: () => steps.length > 0 && animate(0) });
+  demo.onReset(() => { steps = [...initial]; anim = null; });
+
+  const other = (): Mode => (mode.value === 'absolut' ? 'relativ' : 'absolut');
+  let partial: { index: number; t: number } | undefined;
+  const M = () => compose(steps, mode.value, partial);
+  const ghost = () => compose(steps, other(), partial);
+  const point = (p: Vec3) => `(${[p.x, p.y, p.z].map((c) => formatNumber(c, 2)).join('; ')})`;
+
+  demo.readout({ label: 'Schritte', value: () => (steps.length ? steps.map((s, i) => `${i + 1}. ${stepLabel(s)}`).join('   ') : 'keine') });
+  demo.readout({ label: 'Lage-Matrix (hell gezeichnet)', value: () => productLabel(steps, mode.value) });
+  demo.matrix({ label: 'M', value: M });
+  demo.readout({ label: 'Dieselben Schritte andersherum (Geist)', value: () => productLabel(steps, other()) });
+  demo.matrix({ label: 'M (Geist)', value: ghost });
+  demo.readout({ label: 'Ursprung von S′ hell / Geist', value: () => `${point(M().transform(Vec3.ZERO))} / ${point(ghost().transform(Vec3.ZERO))}` });
+  demo.describe(() => `${steps.length} Schritte ${mode.value}: ${productLabel(steps, mode.value)}; Ursprung des Objekt-Systems bei ${point(M().transform(Vec3.ZERO))}, `
+    + `andersherum bei ${point(ghost().transform(Vec3.ZERO))}`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+
+  // The body of the Objekt-System: a flat block along its x-axis and a post along its y-axis,
+  // so that every rotation of the system shows.
+  function zeichneObjekt(gl: WebGL2RenderingContext, alpha: number) {
+    drawTripod(gl, vArray, 1.6, alpha);
+    transform.setShadingLevel(gl, 1);
+    drawBox(gl, vArray, new Vec3(0, 0, 0), new Vec3(1.2, 0.25, 0.5), [0.95, 0.6, 0.2, alpha]);
+    drawBox(gl, vArray, new Vec3(0, 0.25, 0), new Vec3(0.25, 0.9, 0.5), [0.85, 0.85, 0.9, alpha]);
+    transform.setShadingLevel(gl, 0);
+  }
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 2048);
+      transform = new Transform(gl, program);
+    },
+    reshape(gl, width, height) {
+      const a = height / width;
+      transform.perspective(gl, -0.5, 0.5, -0.5 * a, 0.5 * a, 1, 100);
+    },
+    display(gl, frame) {
+      partial = undefined;
+      if (anim) {
+        const t = (performance.now() - anim.start) / STEP_MS;
+        if (t >= 1 && anim.index < steps.length - 1) anim = { index: anim.index + 1, start: performance.now() };
+        else if (t >= 1) anim = null;
+        if (anim) {
+          partial = { index: anim.index, t: Math.min(1, Math.max(0, t)) };
+          requestAnimationFrame(() => demo.redraw());
+        }
+      }
+      beginView(gl, { x: 0, y: 0, width: frame.width, height: frame.height }, [0.08, 0.09, 0.12]);
+      gl.enable(gl.DEPTH_TEST);
+      transform.resetM(gl);
+      transform.lookAt2(gl, 11, azimut.value, elevation.value);
+      transform.setLightPosition(gl, 6, 10, 8);
+      drawGrid(gl, vArray, 5, 1, [0.25, 0.27, 0.32]);
+      drawTripod(gl, vArray, 4.5);   // the Welt-System
+
+      // The axis of the step being taken (or of the last one): through O for an absolute step,
+      // through the origin of S' along its own axis for a relative one.
+      const k = partial ? partial.index : steps.length - 1;
+      const last = steps[k];
+      if (last?.kind === 'rotate') {
+        const before = compose(steps, mode.value, { index: k, t: 0 });
+        const dir = stepMatrix({ kind: 'translate', axis: last.axis, amount: 1 }).transform(Vec3.ZERO);
+        const axisMatrix = mode.value === 'absolut' ? transform.getM() : before;
+        drawSegments(gl, vArray, [axisMatrix.transform(dir.scale(-6)), axisMatrix.transform(dir.scale(6))], [1, 0.9, 0.2]);
+      }
+
+      transform.setM(gl, M());
+      zeichneObjekt(gl, 1);
+
+      // The ghost: the same steps the other way, blended over the picture.
+      gl.enable(gl.BLEND);
+      gl.blendColor(0, 0, 0, 0.4);
+      gl.blendFunc(gl.CONSTANT_ALPHA, gl.ONE_MINUS_CONSTANT_ALPHA);
+      gl.depthMask(false);
+      transform.setM(gl, ghost());
+      zeichneObjekt(gl, 1);
+      gl.depthMask(true);
+      gl.disable(gl.BLEND);
+    },
+  });
+}
