@@ -103,3 +103,35 @@ export function beginView(gl: WebGL2RenderingContext, r: Rect, background: RGBA)
   gl.clearColor(background[0], background[1], background[2], 1);
   gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
 }
+
+/** A sphere of radius r about the origin (stacks x slices quads) with normals for lighting. */
+export function drawSphere(gl: WebGL2RenderingContext, va: VertexArray, r: number, color: RGBA, slices = 32, stacks = 16): void {
+  va.rewindBuffer(gl);
+  va.setColor(color[0], color[1], color[2], color[3] ?? 1);
+  const p = (i: number, j: number): [number, number, number] => {
+    const theta = (Math.PI * i) / stacks;        // from the north pole (y-axis) down
+    const phi = (2 * Math.PI * j) / slices;
+    return [Math.sin(theta) * Math.sin(phi), Math.cos(theta), Math.sin(theta) * Math.cos(phi)];
+  };
+  for (let i = 0; i < stacks; i++) {
+    for (let j = 0; j < slices; j++) {
+      for (const [a, b] of [[i, j], [i + 1, j], [i + 1, j + 1], [i, j], [i + 1, j + 1], [i, j + 1]] as const) {
+        const n = p(a, b);
+        va.setNormal(n[0], n[1], n[2]);
+        va.putVertex(r * n[0], r * n[1], r * n[2]);
+      }
+    }
+  }
+  va.copyBuffer(gl);
+  va.drawArrays(gl, gl.TRIANGLES);
+}
+
+/** A circle of radius r in the plane spanned by u and v about the centre c (gl.LINE_LOOP). */
+export function drawCircle(gl: WebGL2RenderingContext, va: VertexArray, c: Vec3, u: Vec3, v: Vec3, r: number, color: RGBA, segments = 64): void {
+  const pts: Vec3[] = [];
+  for (let k = 0; k < segments; k++) {
+    const a = (2 * Math.PI * k) / segments;
+    pts.push(c.add(u.scale(r * Math.cos(a))).add(v.scale(r * Math.sin(a))));
+  }
+  drawPolyline(gl, va, pts, color, true);
+}

@@ -1,0 +1,84 @@
+// A local system on the Earth (5.2, example 3). The place P is given by longitude and latitude
+// (Zürich by default); its Lage-Matrix is M = R2(alpha) · R1(90° - beta) · T(0, r_E, 0). The
+// satellite Astra stands above the equator; its absolute coordinates are taken into the local
+// system with x' = M⁻¹ · x (5.1), and azimuth and elevation are read off there.
+import { Mat4, Vec3 } from '../../math';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { lookAtSatellite, ortsMatrix, R_EARTH, satellitePosition } from './erde';
+import { beginView, drawBox, drawCircle, drawSegments, drawSphere, drawTripod } from './scene';
+
+const R_ASTRA = 42050;   // km from the centre of the Earth (height 35680 km)
+const KM = 1 / 1000;     // the picture is drawn in units of 1000 km
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 16 / 10 });
+  const alpha = demo.slider({ label: 'Länge α von P (Ost)', min: -180, max: 180, step: 0.01, value: 8.55, unit: '°' });
+  const beta = demo.slider({ label: 'Breite β von P (Nord)', min: -90, max: 90, step: 0.01, value: 47.38, unit: '°' });
+  const alphaA = demo.slider({ label: 'Länge α_A von Astra', min: -180, max: 180, step: 0.1, value: 19.2, unit: '°' });
+  const azimut = demo.slider({ label: 'Azimut (Ansicht)', min: -180, max: 180, value: 60, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
+  const elevation = demo.slider({ label: 'Elevation (Ansicht)', min: -89, max: 89, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  demo.dragOrbit({ azimuth: azimut, elevation });
+
+  const M = () => ortsMatrix(alpha.value, beta.value);
+  const astra = () => satellitePosition(alphaA.value, R_ASTRA);
+  const blick = () => lookAtSatellite(M(), astra());
+  const km = (p: Vec3) => `(${[p.x, p.y, p.z].map((c) => formatNumber(c, 0)).join('; ')}) km`;
+  demo.matrix({ label: 'M = R₂·R₁·T', value: M, decimals: 3 });
+  demo.readout({ label: 'Astra absolut x', value: () => km(astra()) });
+  demo.readout({ label: 'Astra lokal x′ = M⁻¹·x', value: () => km(blick().local) });
+  demo.readout({ label: 'Azimut φ (von Süden gegen Osten), tan φ = x′/z′', value: () => `${formatNumber(blick().azimuth, 2)}°` });
+  demo.readout({ label: 'Elevation θ, tan θ = y′/√(x′² + z′²)', value: () => `${formatNumber(blick().elevation, 2)}°` });
+  demo.readout({ label: 'Sichtbar', value: () => (blick().elevation > 0 ? 'ja, über dem Horizont' : 'nein, unter dem Horizont') });
+  demo.describe(() => `Ort auf ${formatNumber(alpha.value)}° Länge, ${formatNumber(beta.value)}° Breite; Astra auf ${formatNumber(alphaA.value, 1)}° Länge: `
+    + `Azimut ${formatNumber(blick().azimuth, 2)}°, Elevation ${formatNumber(blick().elevation, 2)}°`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 4096);
+      transform = new Transform(gl, program);
+    },
+    reshape(gl, width, height) {
+      const a = height / width;
+      transform.perspective(gl, -0.5, 0.5, -0.5 * a, 0.5 * a, 1, 400);
+    },
+    display(gl, frame) {
+      beginView(gl, { x: 0, y: 0, width: frame.width, height: frame.height }, [0.02, 0.03, 0.07]);
+      gl.enable(gl.DEPTH_TEST);
+      transform.resetM(gl);
+      transform.lookAt2(gl, 95, azimut.value, elevation.value);
+      transform.setLightPosition(gl, 60, 40, 80);
+      transform.scaleM(gl, KM, KM, KM);   // from here on: coordinates in km
+
+      // The Earth with equator, the meridian of longitude 0 and the meridian and parallel of P.
+      transform.setShadingLevel(gl, 1);
+      drawSphere(gl, vArray, R_EARTH * 0.995, [0.25, 0.45, 0.85]);
+      transform.setShadingLevel(gl, 0);
+      const O = Vec3.ZERO;
+      drawCircle(gl, vArray, O, Vec3.E1, Vec3.E3, R_EARTH, [0.9, 0.9, 0.9]);   // equator
+      const b = (beta.value * Math.PI) / 180;
+      drawCircle(gl, vArray, new Vec3(0, R_EARTH * Math.sin(b), 0), Vec3.E1, Vec3.E3, R_EARTH * Math.cos(b), [0.6, 0.75, 1]);
+      const a = (alpha.value * Math.PI) / 180;
+      drawCircle(gl, vArray, O, new Vec3(Math.sin(a), 0, Math.cos(a)), Vec3.E2, R_EARTH, [0.6, 0.75, 1]);
+      drawCircle(gl, vArray, O, Vec3.E3, Vec3.E2, R_EARTH, [0.5, 0.5, 0.55]);   // meridian of longitude 0 (+z)
+      drawSegments(gl, vArray, [new Vec3(0, -1.4 * R_EARTH, 0), new Vec3(0, 1.4 * R_EARTH, 0)], [0.8, 0.8, 0.8]);   // Earth's axis
+      drawCircle(gl, vArray, O, Vec3.E1, Vec3.E3, R_ASTRA, [0.35, 0.35, 0.4], 128);   // geostationary orbit
+
+      // Astra, and the line of sight from P to it.
+      const s = astra();
+      const p = M().transform(Vec3.ZERO);
+      drawBox(gl, vArray, s.add(new Vec3(-900, -900, -900)), s.add(new Vec3(900, 900, 900)), [1, 0.85, 0.2]);
+      drawSegments(gl, vArray, [p, s], [1, 0.85, 0.2]);
+
+      // The local system in P: x' east (red), y' up (green), z' south (blue), drawn 12 000 km long.
+      transform.pushM();
+      transform.multM(gl, M());
+      drawTripod(gl, vArray, 12000);
+      transform.popM(gl);
+      transform.setM(gl, Mat4.scale(KM, KM, KM));
+    },
+  });
+}
