@@ -3,10 +3,12 @@
 // axes and distances are those of the Welt-System. Relative steps multiply from the right,
 // M = M·S (5.3): axes and distances are the system's own. The same steps taken the other way are
 // drawn as a ghost, so the difference is in the picture, not only in the matrices.
-import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, testMode, Transform, VertexArray } from '../../gl';
+import { Mat4, Vec3 } from '../../math';
+import {
+  Demo, type Dispose, drawAxes, drawGrid, formatNumber, initShaders, Labels, MyShaders, testMode, Transform, VertexArray,
+} from '../../gl';
 import { type Axis, compose, type Mode, productLabel, type Step, stepLabel, stepMatrix } from './motions';
-import { beginView, drawBox, drawGrid, drawSegments, drawTripod } from './scene';
+import { beginView, box, segments } from './scene';
 
 const STEP_MS = 700;   // duration of one animated step
 
@@ -61,21 +63,22 @@ export function mount(figure: HTMLElement): Dispose {
 
   let vArray: VertexArray;
   let transform: Transform;
+  const labels = new Labels(demo.overlay);
 
   // The body of the Objekt-System: a flat block along its x-axis and a post along its y-axis,
   // so that every rotation of the system shows.
-  function zeichneObjekt(gl: WebGL2RenderingContext, alpha: number) {
-    drawTripod(gl, vArray, 1.6, alpha);
+  function zeichneObjekt(gl: WebGL2RenderingContext, names: boolean) {
     transform.setShadingLevel(gl, 1);
-    drawBox(gl, vArray, new Vec3(0, 0, 0), new Vec3(1.2, 0.25, 0.5), [0.95, 0.6, 0.2, alpha]);
-    drawBox(gl, vArray, new Vec3(0, 0.25, 0), new Vec3(0.25, 0.9, 0.5), [0.85, 0.85, 0.9, alpha]);
+    drawAxes(gl, vArray, { length: 1.5, ...(names ? { names: ['x′', 'y′', 'z′'], labels, transform } : {}) });
+    box(gl, vArray, new Vec3(0, 0, 0), new Vec3(1.2, 0.25, 0.5), [0.95, 0.6, 0.2]);
+    box(gl, vArray, new Vec3(0, 0.25, 0), new Vec3(0.25, 0.9, 0.5), [0.85, 0.85, 0.9]);
     transform.setShadingLevel(gl, 0);
   }
 
   return demo.start({
     init(gl) {
       const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
-      vArray = new VertexArray(gl, program, 2048);
+      vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
@@ -95,11 +98,16 @@ export function mount(figure: HTMLElement): Dispose {
       }
       beginView(gl, { x: 0, y: 0, width: frame.width, height: frame.height }, [0.08, 0.09, 0.12]);
       gl.enable(gl.DEPTH_TEST);
+      labels.clear();
       transform.resetM(gl);
-      transform.lookAt2(gl, 11, azimut.value, elevation.value);
+      transform.setV(gl, Mat4.lookAt2(12, azimut.value, elevation.value).postMultiply(Mat4.translate(0, -1.2, 0)));   // looking at (0, 1.2, 0)
       transform.setLightPosition(gl, 6, 10, 8);
-      drawGrid(gl, vArray, 5, 1, [0.25, 0.27, 0.32]);
-      drawTripod(gl, vArray, 4.5);   // the Welt-System
+      vArray.setColor(0.25, 0.27, 0.32);
+      drawGrid(gl, vArray, 'xz', 5, 1);
+      transform.setShadingLevel(gl, 1);
+      drawAxes(gl, vArray, { length: 3.5, headLength: 0.3, headRadius: 0.1, shaftRadius: 0.025, names: ['x', 'y', 'z'], labels, transform });   // the Welt-System
+      transform.setShadingLevel(gl, 0);
+      labels.put(gl, transform, 'O', Vec3.ZERO);
 
       // The axis of the step being taken (or of the last one): through O for an absolute step,
       // through the origin of S' along its own axis for a relative one.
@@ -109,11 +117,12 @@ export function mount(figure: HTMLElement): Dispose {
         const before = compose(steps, mode.value, { index: k, t: 0 });
         const dir = stepMatrix({ kind: 'translate', axis: last.axis, amount: 1 }).transform(Vec3.ZERO);
         const axisMatrix = mode.value === 'absolut' ? transform.getM() : before;
-        drawSegments(gl, vArray, [axisMatrix.transform(dir.scale(-6)), axisMatrix.transform(dir.scale(6))], [1, 0.9, 0.2]);
+        segments(gl, vArray, [axisMatrix.transform(dir.scale(-6)), axisMatrix.transform(dir.scale(6))], [1, 0.9, 0.2]);
       }
 
       transform.setM(gl, M());
-      zeichneObjekt(gl, 1);
+      zeichneObjekt(gl, true);
+      labels.put(gl, transform, 'S′', Vec3.ZERO, { color: new Vec3(1, 0.75, 0.4) });
 
       // The ghost: the same steps the other way, blended over the picture.
       gl.enable(gl.BLEND);
@@ -121,7 +130,8 @@ export function mount(figure: HTMLElement): Dispose {
       gl.blendFunc(gl.CONSTANT_ALPHA, gl.ONE_MINUS_CONSTANT_ALPHA);
       gl.depthMask(false);
       transform.setM(gl, ghost());
-      zeichneObjekt(gl, 1);
+      zeichneObjekt(gl, false);
+      labels.put(gl, transform, 'Geist', Vec3.ZERO, { color: new Vec3(0.6, 0.6, 0.6) });
       gl.depthMask(true);
       gl.disable(gl.BLEND);
     },

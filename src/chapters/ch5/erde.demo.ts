@@ -3,9 +3,11 @@
 // satellite Astra stands above the equator; its absolute coordinates are taken into the local
 // system with x' = M⁻¹ · x (5.1), and azimuth and elevation are read off there.
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  Demo, type Dispose, drawAxes, drawSphere, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
 import { lookAtSatellite, ortsMatrix, R_EARTH, satellitePosition } from './erde';
-import { beginView, drawBox, drawCircle, drawSegments, drawSphere, drawTripod } from './scene';
+import { beginView, circle, cube, segments } from './scene';
 
 const R_ASTRA = 42050;   // km from the centre of the Earth (height 35680 km)
 const KM = 1 / 1000;     // the picture is drawn in units of 1000 km
@@ -34,11 +36,12 @@ export function mount(figure: HTMLElement): Dispose {
 
   let vArray: VertexArray;
   let transform: Transform;
+  const labels = new Labels(demo.overlay);
 
   return demo.start({
     init(gl) {
       const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
-      vArray = new VertexArray(gl, program, 4096);
+      vArray = new VertexArray(gl, program, 8192);
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
@@ -48,6 +51,7 @@ export function mount(figure: HTMLElement): Dispose {
     display(gl, frame) {
       beginView(gl, { x: 0, y: 0, width: frame.width, height: frame.height }, [0.02, 0.03, 0.07]);
       gl.enable(gl.DEPTH_TEST);
+      labels.clear();
       transform.resetM(gl);
       transform.lookAt2(gl, 95, azimut.value, elevation.value);
       transform.setLightPosition(gl, 60, 40, 80);
@@ -55,28 +59,34 @@ export function mount(figure: HTMLElement): Dispose {
 
       // The Earth with equator, the meridian of longitude 0 and the meridian and parallel of P.
       transform.setShadingLevel(gl, 1);
-      drawSphere(gl, vArray, R_EARTH * 0.995, [0.25, 0.45, 0.85]);
+      vArray.setColor(0.25, 0.45, 0.85);
+      drawSphere(gl, vArray, Vec3.ZERO, R_EARTH * 0.995, 32, 16);
       transform.setShadingLevel(gl, 0);
       const O = Vec3.ZERO;
-      drawCircle(gl, vArray, O, Vec3.E1, Vec3.E3, R_EARTH, [0.9, 0.9, 0.9]);   // equator
+      circle(gl, vArray, O, Vec3.E1, Vec3.E3, R_EARTH, [0.9, 0.9, 0.9]);   // equator
       const b = (beta.value * Math.PI) / 180;
-      drawCircle(gl, vArray, new Vec3(0, R_EARTH * Math.sin(b), 0), Vec3.E1, Vec3.E3, R_EARTH * Math.cos(b), [0.6, 0.75, 1]);
+      circle(gl, vArray, new Vec3(0, R_EARTH * Math.sin(b), 0), Vec3.E1, Vec3.E3, R_EARTH * Math.cos(b), [0.6, 0.75, 1]);
       const a = (alpha.value * Math.PI) / 180;
-      drawCircle(gl, vArray, O, new Vec3(Math.sin(a), 0, Math.cos(a)), Vec3.E2, R_EARTH, [0.6, 0.75, 1]);
-      drawCircle(gl, vArray, O, Vec3.E3, Vec3.E2, R_EARTH, [0.5, 0.5, 0.55]);   // meridian of longitude 0 (+z)
-      drawSegments(gl, vArray, [new Vec3(0, -1.4 * R_EARTH, 0), new Vec3(0, 1.4 * R_EARTH, 0)], [0.8, 0.8, 0.8]);   // Earth's axis
-      drawCircle(gl, vArray, O, Vec3.E1, Vec3.E3, R_ASTRA, [0.35, 0.35, 0.4], 128);   // geostationary orbit
+      circle(gl, vArray, O, new Vec3(Math.sin(a), 0, Math.cos(a)), Vec3.E2, R_EARTH, [0.6, 0.75, 1]);
+      circle(gl, vArray, O, Vec3.E3, Vec3.E2, R_EARTH, [0.5, 0.5, 0.55]);   // meridian of longitude 0 (+z)
+      segments(gl, vArray, [new Vec3(0, -1.4 * R_EARTH, 0), new Vec3(0, 1.4 * R_EARTH, 0)], [0.8, 0.8, 0.8]);   // Earth's axis
+      circle(gl, vArray, O, Vec3.E1, Vec3.E3, R_ASTRA, [0.35, 0.35, 0.4], 128);   // geostationary orbit
 
       // Astra, and the line of sight from P to it.
       const s = astra();
       const p = M().transform(Vec3.ZERO);
-      drawBox(gl, vArray, s.add(new Vec3(-900, -900, -900)), s.add(new Vec3(900, 900, 900)), [1, 0.85, 0.2]);
-      drawSegments(gl, vArray, [p, s], [1, 0.85, 0.2]);
+      cube(gl, vArray, s, 900, [1, 0.85, 0.2]);
+      labels.put(gl, transform, 'Astra', s, { color: new Vec3(1, 0.85, 0.2) });
+      labels.put(gl, transform, 'P', p);
+      labels.put(gl, transform, 'N', new Vec3(0, 1.4 * R_EARTH, 0));
+      segments(gl, vArray, [p, s], [1, 0.85, 0.2]);
 
       // The local system in P: x' east (red), y' up (green), z' south (blue), drawn 12 000 km long.
       transform.pushM();
       transform.multM(gl, M());
-      drawTripod(gl, vArray, 12000);
+      transform.setShadingLevel(gl, 1);
+      drawAxes(gl, vArray, { length: 12000, names: ['x′ Ost', 'y′ oben', 'z′ Süd'], labels, transform });
+      transform.setShadingLevel(gl, 0);
       transform.popM(gl);
       transform.setM(gl, Mat4.scale(KM, KM, KM));
     },

@@ -4,8 +4,10 @@
 // Bottom right: the same scene in normalised device coordinates, where the frustum has become
 // the cube [-1, 1]³ (W = P·V applied to the scene, then looked at from outside).
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Transform, VertexArray } from '../../gl';
-import { beginView, cubeEdges, drawBox, drawSegments, drawTripod, type Rect } from '../ch5/scene';
+import {
+  Demo, type Dispose, drawAxes, drawWireBox, formatNumber, initShaders, Labels, Transform, VertexArray, viewingVolumeEdges,
+} from '../../gl';
+import { beginView, box, fit, type Rect, segments, title } from '../ch5/scene';
 import { ClipUniforms, fClip, vClip } from './clip-shader';
 import { classifyBox, type Lage, SCENE } from './frustum';
 
@@ -36,17 +38,18 @@ export function mount(figure: HTMLElement): Dispose {
   let vArray: VertexArray;
   let transform: Transform;
   let clip: ClipUniforms;
+  const labels = new Labels(demo.overlay);
 
   function zeichneSzene(gl: WebGL2RenderingContext) {
     transform.setShadingLevel(gl, 1);
-    for (const b of SCENE) drawBox(gl, vArray, b.min, b.max, b.color);
+    for (const b of SCENE) box(gl, vArray, b.min, b.max, b.color);
     transform.setShadingLevel(gl, 0);
   }
 
   return demo.start({
     init(gl) {
       const program = initShaders(gl, vClip, fClip);
-      vArray = new VertexArray(gl, program, 2048);
+      vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
       clip = new ClipUniforms(gl, program);
     },
@@ -65,6 +68,7 @@ export function mount(figure: HTMLElement): Dispose {
         return Mat4.perspective(-0.5, 0.5, -0.5 * a, 0.5 * a, 1, 200);
       };
       gl.enable(gl.DEPTH_TEST);
+      labels.clear();
       transform.resetM(gl);
 
       // 1. Outside view: the frustum, the camera in O, the scene with the parts outside faded.
@@ -72,25 +76,31 @@ export function mount(figure: HTMLElement): Dispose {
       transform.setV(gl, Mat4.lookAt2(16, azimut.value, elevation.value).postMultiply(Mat4.translate(0, 0, 6)));
       transform.setP(gl, persp(outside));
       clip.set(gl, { W: I, C, fade: false, background: BG });
-      drawTripod(gl, vArray, 1.5);   // the Kamera-System
-      const edges = cubeEdges(Pcam.inverse());
-      drawSegments(gl, vArray, edges, [1, 0.85, 0.2]);
+      transform.setShadingLevel(gl, 1);
+      drawAxes(gl, vArray, { length: 1.5, names: ['x', 'y', 'z'], labels, transform });   // the Kamera-System
+      transform.setShadingLevel(gl, 0);
+      const edges = viewingVolumeEdges(Pcam);
+      segments(gl, vArray, edges, [1, 0.85, 0.2]);
       // The rays from the eye through the corners of the window (near rectangle) to the far plane.
-      drawSegments(gl, vArray, [4, 5, 6, 7].flatMap((i) => [Vec3.ZERO, edges[2 * i]!]), [0.55, 0.5, 0.3]);
+      const farCorners = [-1, 1].flatMap((x) => [-1, 1].map((y) => Pcam.inverse().transform(new Vec3(x, y, 1))));
+      segments(gl, vArray, farCorners.flatMap((c) => [Vec3.ZERO, c]), [0.55, 0.5, 0.3]);
+      labels.put(gl, transform, 'Auge', Vec3.ZERO);
+      labels.put(gl, transform, 'near', Pcam.inverse().transform(new Vec3(1, 1, -1)), { color: new Vec3(1, 0.85, 0.2) });
+      labels.put(gl, transform, 'far', Pcam.inverse().transform(new Vec3(1, 1, 1)), { color: new Vec3(1, 0.85, 0.2) });
+      title(gl, labels, transform, 'von aussen');
       clip.set(gl, { W: I, C, fade: true, background: BG });
       zeichneSzene(gl);
 
       // 2. The camera's picture: P and V of the camera, the GPU clips. The viewport has the
       // proportions of the window rectangle (right - left) : (top - bottom), so nothing is distorted.
       beginView(gl, camera, [0.03, 0.03, 0.04]);
-      const aspect = (right.value - left.value) / (top.value - bottom.value);
-      const w = Math.min(camera.width, camera.height * aspect);
-      const h = w / aspect;
-      beginView(gl, { x: camera.x + (camera.width - w) / 2, y: camera.y + (camera.height - h) / 2, width: w, height: h }, BG);
+      beginView(gl, fit(camera, (right.value - left.value) / (top.value - bottom.value)), BG);
       transform.setV(gl, Mat4.identity());
       transform.setP(gl, Pcam);
       clip.set(gl, { W: I, C, fade: false, background: BG });
       zeichneSzene(gl);
+      gl.viewport(camera.x, camera.y, camera.width, camera.height);
+      title(gl, labels, transform, 'Bild der Kamera');
 
       // 3. NDC: the scene mapped with W = P (then divided by w); the frustum is now the cube.
       // The view mirrors z_n (S(1, 1, -1)) so that the far face lies behind, as in view 1.
@@ -100,7 +110,9 @@ export function mount(figure: HTMLElement): Dispose {
       clip.set(gl, { W: C, C, fade: true, background: BG });
       zeichneSzene(gl);
       clip.set(gl, { W: I, C: I, fade: false, background: BG });
-      drawSegments(gl, vArray, cubeEdges(Mat4.identity()), [1, 0.85, 0.2]);
+      vArray.setColor(1, 0.85, 0.2);
+      drawWireBox(gl, vArray, new Vec3(-1, -1, -1), new Vec3(1, 1, 1));
+      title(gl, labels, transform, 'NDC: der Würfel [−1, 1]³');
     },
   });
 }
