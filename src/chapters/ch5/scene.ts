@@ -2,7 +2,7 @@
 // solids and lines, circles, and the split of one canvas into several views (viewport + scissor,
 // 6.3) with a title in each.
 import { Mat4, Vec3 } from '../../math';
-import { drawBox, drawLines, type Labels, type Transform, type VertexArray } from '../../gl';
+import { drawAxes, drawBox, drawGrid, drawLines, drawViewingVolume, type Labels, type Transform, type VertexArray } from '../../gl';
 
 export type RGB = readonly [number, number, number];
 
@@ -77,4 +77,46 @@ export function title(gl: WebGL2RenderingContext, labels: Labels, transform: Tra
   transform.setM(gl, M);
   transform.setV(gl, V);
   transform.setP(gl, P);
+}
+
+/** Two views side by side: left (outside) and right (camera), gap pixels apart. */
+export function splitTwo(width: number, height: number, gap = 4): [Rect, Rect] {
+  const w = Math.floor((width - gap) / 2);
+  return [{ x: 0, y: 0, width: w, height }, { x: w + gap, y: 0, width: width - w - gap, height }];
+}
+
+/** A symmetric perspective projection for a view of the given rectangle (no distortion). */
+export function perspectiveFor(r: Rect, near = 0.5, far = 60, halfWidth = 0.3): Mat4 {
+  const a = r.height / r.width;
+  return Mat4.perspective(-halfWidth, halfWidth, -halfWidth * a, halfWidth * a, near, far);
+}
+
+/** The little town of the camera demos: a floor grid, the world axes and a few coloured houses. */
+export function drawTown(gl: WebGL2RenderingContext, va: VertexArray, transform: Transform, labels?: Labels): void {
+  transform.setShadingLevel(gl, 0);
+  va.setColor(0.25, 0.27, 0.32);
+  drawGrid(gl, va, 'xz', 6, 1);
+  transform.setShadingLevel(gl, 1);
+  drawAxes(gl, va, { length: 2.5, ...(labels ? { names: ['x', 'y', 'z'] as const, labels, transform } : {}) });
+  const houses: [number, number, number, number, RGB][] = [
+    [-3, -3, 1.2, 1.6, [0.9, 0.45, 0.3]], [2.5, -2, 1, 2.4, [0.35, 0.6, 0.95]],
+    [-2.5, 2, 1.4, 1, [0.4, 0.8, 0.45]], [3, 3, 0.8, 1.2, [0.85, 0.8, 0.35]], [0, -5, 2, 0.8, [0.7, 0.5, 0.85]],
+  ];
+  for (const [x, z, s, h, c] of houses) box(gl, va, new Vec3(x - s / 2, 0, z - s / 2), new Vec3(x + s / 2, h, z + s / 2), c);
+  transform.setShadingLevel(gl, 0);
+}
+
+/**
+ * A camera seen from outside: its axes x', y', z' and a short piece of its viewing volume,
+ * drawn in the Kamera-System given by its Lage-Matrix `camera` (= V⁻¹).
+ */
+export function drawCameraGlyph(gl: WebGL2RenderingContext, va: VertexArray, transform: Transform, camera: Mat4, labels?: Labels): void {
+  transform.pushM();
+  transform.multM(gl, camera);
+  transform.setShadingLevel(gl, 1);
+  drawAxes(gl, va, { length: 1.2, ...(labels ? { names: ['x′', 'y′', 'z′'] as const, labels, transform } : {}) });
+  transform.setShadingLevel(gl, 0);
+  va.setColor(1, 0.85, 0.2);
+  drawViewingVolume(gl, va, Mat4.perspective(-0.3, 0.3, -0.225, 0.225, 0.5, 2.5));
+  transform.popM(gl);
 }
