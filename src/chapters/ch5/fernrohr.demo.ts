@@ -1,0 +1,85 @@
+// The telescope (5.4.3, example 2): a camera on a stand, turnable about two axes. Raising it is a
+// relative rotation about its own x'-axis, V = R1(δ)⁻¹ · V. Panning is an absolute rotation about
+// the vertical through the stand, built as translate – rotate – translate back,
+// D = T(q) · R2(δ) · T(-q), and applied from the right, V = V · D⁻¹. For contrast the pan about
+// the y-axis through O, V = V · R2(δ)⁻¹, carries the telescope away from its stand.
+import { Mat4, Vec3 } from '../../math';
+import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { beginView, box, drawCameraGlyph, drawTown, perspectiveFor, splitTwo, title } from './scene';
+
+const Q = new Vec3(4, 1.5, 4);                // the telescope's pivot on top of the stand
+const START = Mat4.translate(Q.negate());     // looking along -z, axes parallel to the world's
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 2 });
+  let V = START;
+  let last = 'noch keiner';
+  const raise = (deg: number) => {
+    V = Mat4.rotateX(deg).inverse().postMultiply(V);                 // relative: V = R1(δ)⁻¹ · V
+    last = `Anheben: V = R₁(${deg}°)⁻¹ · V`;
+  };
+  const pan = (deg: number) => {
+    const D = Mat4.translate(Q).postMultiply(Mat4.rotateY(deg)).postMultiply(Mat4.translate(Q.negate()));
+    V = V.postMultiply(D.inverse());                                  // absolute: V = V · D⁻¹
+    last = `Schwenken: D = T(q)·R₂(${deg}°)·T(−q), V = V · D⁻¹`;
+  };
+  const panAboutO = (deg: number) => {
+    V = V.postMultiply(Mat4.rotateY(deg).inverse());
+    last = `Schwenken um O: V = V · R₂(${deg}°)⁻¹`;
+  };
+  demo.button({ label: 'Anheben +10°', onClick: () => raise(10) });
+  demo.button({ label: 'Senken −10°', onClick: () => raise(-10) });
+  demo.button({ label: 'Schwenken links +15°', onClick: () => pan(15) });
+  demo.button({ label: 'Schwenken rechts −15°', onClick: () => pan(-15) });
+  demo.button({ label: 'Schwenken um O +15°', onClick: () => panAboutO(15) });
+  demo.onReset(() => { V = START; last = 'noch keiner'; });
+  demo.keys({ ArrowUp: () => raise(10), ArrowDown: () => raise(-10), ArrowLeft: () => pan(15), ArrowRight: () => pan(-15) },
+    '↑/↓: anheben/senken, ←/→: schwenken');
+
+  const pivot = () => V.inverse().transform(Vec3.ZERO);
+  demo.readout({ label: 'Letzter Schritt', value: () => last });
+  demo.readout({ label: 'Fernrohr auf dem Stativ', value: () => (pivot().equals(Q, 1e-9) ? 'ja' : 'nein – es hat das Stativ verlassen') });
+  demo.matrix({ label: 'V', value: () => V });
+  demo.describe(() => `Fernrohr ${pivot().equals(Q, 1e-9) ? 'auf seinem Stativ' : 'neben seinem Stativ'}; ${last}`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  const labels = new Labels(demo.overlay);
+
+  function zeichneFernrohr(gl: WebGL2RenderingContext) {
+    transform.setShadingLevel(gl, 1);
+    box(gl, vArray, new Vec3(Q.x - 0.08, 0, Q.z - 0.08), new Vec3(Q.x + 0.08, Q.y - 0.1, Q.z + 0.08), [0.6, 0.6, 0.6]);   // stand
+    transform.pushM();
+    transform.multM(gl, V.inverse());   // the tube, in the Kamera-System
+    box(gl, vArray, new Vec3(-0.12, -0.12, -1.4), new Vec3(0.12, 0.12, 0.4), [0.9, 0.9, 0.95]);
+    transform.popM(gl);
+    transform.setShadingLevel(gl, 0);
+  }
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 4096);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      const [outside, camera] = splitTwo(frame.width, frame.height);
+      gl.enable(gl.DEPTH_TEST);
+      labels.clear();
+      for (const [view, rect] of [['outside', outside], ['camera', camera]] as const) {
+        beginView(gl, rect, [0.08, 0.09, 0.12]);
+        transform.resetM(gl);
+        transform.setP(gl, perspectiveFor(rect));
+        transform.setV(gl, view === 'outside' ? Mat4.lookAt2(20, 40, 30) : V);
+        transform.setLightPosition(gl, 4, 10, 6);
+        drawTown(gl, vArray, transform, view === 'outside' ? labels : undefined);
+        if (view === 'outside') {
+          zeichneFernrohr(gl);
+          drawCameraGlyph(gl, vArray, transform, V.inverse(), labels);
+          labels.put(gl, transform, 'Stativ', new Vec3(Q.x, 0, Q.z));
+        }
+        title(gl, labels, transform, view === 'outside' ? 'von aussen' : 'Blick durch das Fernrohr');
+      }
+    },
+  });
+}

@@ -1,0 +1,83 @@
+// Pitch, yaw and roll (5.4.2). An aeroplane with its Objekt-System: nose along -z, right wing
+// along +x, fin along +y. A pilot's rotations are relative, M = M · R (about the aeroplane's own
+// axes); for contrast the same inputs can be taken as absolute rotations, M = R · M, about the
+// fixed axes of the Welt-System (drawn through the aeroplane's position, the origin).
+import { Mat4, Vec3 } from '../../math';
+import { Demo, type Dispose, drawAxes, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { applyStep, type Axis, type Mode, stepLabel } from './motions';
+import { beginView, box, segments } from './scene';
+
+const STEP = 15;   // degrees per key press
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 16 / 10 });
+  const mode = demo.radio<Mode>({
+    label: 'Drehungen', value: 'relativ',
+    options: { relativ: 'relativ, wie ein Pilot (M = M·R)', absolut: 'absolut, um die Welt-Achsen (M = R·M)' },
+  });
+  let M = Mat4.identity();
+  let last = 'noch keine';
+  const turn = (name: string, axis: Axis, sign: 1 | -1) => {
+    const step = { kind: 'rotate', axis, amount: sign * STEP } as const;
+    M = applyStep(M, axis === 'x' ? Mat4.rotateX(step.amount) : axis === 'y' ? Mat4.rotateY(step.amount) : Mat4.rotateZ(step.amount), mode.value);
+    last = `${name}: ${mode.value === 'relativ' ? `M = M · ${stepLabel(step)}` : `M = ${stepLabel(step)} · M`}`;
+  };
+  const controls: [string, string, Axis, 1 | -1, string][] = [
+    ['Nicken (Nase hoch)', 'Nicken', 'x', 1, 'w'], ['Nicken (Nase runter)', 'Nicken', 'x', -1, 's'],
+    ['Gieren links', 'Gieren', 'y', 1, 'a'], ['Gieren rechts', 'Gieren', 'y', -1, 'd'],
+    ['Rollen links', 'Rollen', 'z', 1, 'q'], ['Rollen rechts', 'Rollen', 'z', -1, 'e'],
+  ];
+  for (const [label, name, axis, sign] of controls) demo.button({ label, onClick: () => turn(name, axis, sign) });
+  demo.keys(Object.fromEntries(controls.map(([, name, axis, sign, key]) => [key, () => turn(name, axis, sign)])), 'W/S nicken, A/D gieren, Q/E rollen');
+  demo.onReset(() => { M = Mat4.identity(); last = 'noch keine'; });
+
+  const nose = () => M.transformDirection(new Vec3(0, 0, -1));
+  demo.readout({ label: 'Letzte Drehung', value: () => last });
+  demo.matrix({ label: 'M', value: () => M });
+  demo.describe(() => {
+    const n = nose();
+    return `Flugzeug, Nase zeigt in Richtung (${[n.x, n.y, n.z].map((c) => formatNumber(c, 2)).join('; ')}); ${last}`;
+  });
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  const labels = new Labels(demo.overlay);
+
+  function zeichneFlugzeug(gl: WebGL2RenderingContext) {
+    transform.setShadingLevel(gl, 1);
+    box(gl, vArray, new Vec3(-0.25, -0.25, -2), new Vec3(0.25, 0.25, 1.6), [0.9, 0.9, 0.95]);      // fuselage
+    box(gl, vArray, new Vec3(-0.15, 0.25, -2), new Vec3(0.15, 0.3, -1.7), [0.3, 0.6, 1]);          // cockpit
+    box(gl, vArray, new Vec3(-2.4, -0.05, -0.6), new Vec3(0, 0.05, 0.4), [0.95, 0.4, 0.3]);        // left wing
+    box(gl, vArray, new Vec3(0, -0.05, -0.6), new Vec3(2.4, 0.05, 0.4), [0.3, 0.85, 0.4]);         // right wing (green, as at sea)
+    box(gl, vArray, new Vec3(-0.9, -0.03, 1.1), new Vec3(0.9, 0.03, 1.6), [0.8, 0.8, 0.85]);       // tailplane
+    box(gl, vArray, new Vec3(-0.04, 0.25, 1.1), new Vec3(0.04, 1.1, 1.6), [0.95, 0.75, 0.2]);      // fin
+    drawAxes(gl, vArray, { length: 2.6, headLength: 0.3, shaftRadius: 0.03, names: ['x′', 'y′', 'z′'], labels, transform });
+    transform.setShadingLevel(gl, 0);
+  }
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 4096);
+      transform = new Transform(gl, program);
+    },
+    reshape(gl, width, height) {
+      const a = height / width;
+      transform.perspective(gl, -0.5, 0.5, -0.5 * a, 0.5 * a, 1, 100);
+    },
+    display(gl, frame) {
+      beginView(gl, { x: 0, y: 0, width: frame.width, height: frame.height }, [0.08, 0.09, 0.12]);
+      gl.enable(gl.DEPTH_TEST);
+      labels.clear();
+      transform.resetM(gl);
+      transform.lookAt2(gl, 12, 35, 25);
+      transform.setLightPosition(gl, 4, 10, 6);
+      // The fixed world axes through the aeroplane's position.
+      for (const [d, c] of [[Vec3.E1, [0.6, 0.2, 0.2]], [Vec3.E2, [0.2, 0.55, 0.2]], [Vec3.E3, [0.2, 0.35, 0.7]]] as const) {
+        segments(gl, vArray, [d.scale(-4), d.scale(4)], c);
+      }
+      transform.setM(gl, M);
+      zeichneFlugzeug(gl);
+    },
+  });
+}

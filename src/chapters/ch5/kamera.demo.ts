@@ -1,0 +1,72 @@
+// Camera motions (5.4.3). The demo keeps only the View-Matrix V and changes it as the table
+// says: a relative motion S multiplies from the left, V = S⁻¹ · V; an absolute one from the
+// right, V = V · S⁻¹. The Lage-Matrix of the camera is M = V⁻¹. Left: the camera in the town,
+// right: its picture.
+import { Mat4 } from '../../math';
+import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { applyCameraStep, type Axis, type Mode, type Step, stepLabel, stepMatrix } from './motions';
+import { beginView, drawCameraGlyph, drawTown, perspectiveFor, splitTwo, title } from './scene';
+
+const START = Mat4.lookAt2(9, 20, 15);   // the camera's initial position
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 2 });
+  const mode = demo.radio<Mode>({
+    label: 'Bewegung', value: 'relativ',
+    options: { relativ: 'relativ zur Kamera (V = S⁻¹·V)', absolut: 'absolut im Welt-System (V = V·S⁻¹)' },
+  });
+  const axis = demo.radio<Axis>({ label: 'Achse', options: { x: 'x', y: 'y', z: 'z' }, value: 'y' });
+  let V = START;
+  let last: Step | null = null;
+  const move = (kind: Step['kind'], amount: number) => {
+    last = { kind, axis: axis.value, amount };
+    V = applyCameraStep(V, stepMatrix(last), mode.value);
+  };
+  demo.button({ label: 'Drehen +10°', onClick: () => move('rotate', 10) });
+  demo.button({ label: 'Drehen −10°', onClick: () => move('rotate', -10) });
+  demo.button({ label: 'Verschieben +1', onClick: () => move('translate', 1) });
+  demo.button({ label: 'Verschieben −1', onClick: () => move('translate', -1) });
+  demo.onReset(() => { V = START; last = null; });
+  demo.keys({
+    ArrowLeft: () => move('rotate', 10), ArrowRight: () => move('rotate', -10),
+    ArrowUp: () => move('translate', -1), ArrowDown: () => move('translate', 1),
+  }, '←/→: drehen, ↑/↓: verschieben (um die gewählte Achse)');
+
+  demo.readout({
+    label: 'Letzter Schritt',
+    value: () => (last ? `S = ${stepLabel(last)}, ${mode.value === 'relativ' ? 'V = S⁻¹ · V' : 'V = V · S⁻¹'}` : 'noch keiner'),
+  });
+  demo.matrix({ label: 'V', value: () => V });
+  demo.matrix({ label: 'M = V⁻¹', value: () => V.inverse() });
+  demo.describe(() => {
+    const eye = V.inverse().column(3);
+    return `Kamera bei (${[eye.x, eye.y, eye.z].map((c) => c.toFixed(1).replace('.', ',')).join('; ')})${last ? `, zuletzt ${stepLabel(last)} ${mode.value}` : ''}`;
+  });
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  const labels = new Labels(demo.overlay);
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 4096);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      const [outside, camera] = splitTwo(frame.width, frame.height);
+      gl.enable(gl.DEPTH_TEST);
+      labels.clear();
+      for (const [view, rect] of [['outside', outside], ['camera', camera]] as const) {
+        beginView(gl, rect, [0.08, 0.09, 0.12]);
+        transform.resetM(gl);
+        transform.setP(gl, perspectiveFor(rect));
+        transform.setV(gl, view === 'outside' ? Mat4.lookAt2(22, -40, 35) : V);
+        transform.setLightPosition(gl, 4, 10, 6);
+        drawTown(gl, vArray, transform, view === 'outside' ? labels : undefined);
+        if (view === 'outside') drawCameraGlyph(gl, vArray, transform, V.inverse(), labels);
+        title(gl, labels, transform, view === 'outside' ? 'von aussen' : 'Bild der Kamera');
+      }
+    },
+  });
+}
