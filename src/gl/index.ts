@@ -8,6 +8,7 @@ export { resetState } from './host';
 export { ATTRIB, MyShaders, ShaderError, initShaders } from './shaders';
 export { VertexArray } from './vertex-array';
 export { Transform } from './transform';
+export { Texture, checkerboard, loadTextureImage, type MagFilter, type MinFilter, type Pixels, type TextureOptions, type TextureSource, type Wrap } from './texture';
 export { Choice, MatrixReadout, Slider, TextReadout, Toggle, type MatrixLike } from './controls';
 export { formatNumber, parseNumber } from './format';
 export { testMode } from './testmode';
