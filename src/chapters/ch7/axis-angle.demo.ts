@@ -1,0 +1,62 @@
+// The quaternion of a rotation (7.10): angle phi and axis n give q = (cos(phi/2), sin(phi/2) n).
+// The body is turned with the matrix of q (7.16). The toggle uses -q instead: the matrix has
+// only products of two components, so -q gives the same matrix and the same picture.
+import { Quaternion, Vec3 } from '../../math';
+import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { formatQuaternion, formatVector, num } from './format';
+import { cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, YELLOW } from './scene';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const phi = demo.slider({ label: 'Drehwinkel φ', min: 0, max: 360, step: 1, value: 60, unit: '°' });
+  const n1 = demo.slider({ label: 'Achse n₁', min: -1, max: 1, step: 0.05, value: 1 });
+  const n2 = demo.slider({ label: 'Achse n₂', min: -1, max: 1, step: 0.05, value: 0 });
+  const n3 = demo.slider({ label: 'Achse n₃', min: -1, max: 1, step: 0.05, value: 0 });
+  const minus = demo.toggle({ label: '−q statt q verwenden', value: false });
+  const { azimut, elevation } = cameraSliders(demo, 30, 20);
+
+  const axis = () => new Vec3(n1.value, n2.value, n3.value);
+  const valid = () => axis().length() > 1e-9;
+  // (7.10); with the toggle the opposite quaternion -q, i.e. R(-phi, -n) written as a quaternion.
+  const q = () => {
+    if (!valid()) return Quaternion.identity();
+    const p = Quaternion.fromAxisAngle(phi.value, axis());
+    return minus.value ? p.negate() : p;
+  };
+  demo.readout({ label: 'n⃗ = Achse / |Achse|', value: () => (valid() ? formatVector(axis().normalize()) : 'Die Achse (0; 0; 0) hat keine Richtung – keine Drehung') });
+  demo.readout({ label: 'Quaternion (q bzw. −q)', value: () => formatQuaternion(q()) });
+  demo.readout({ label: '|q|', value: () => num(q().norm(), 6) });
+  demo.matrix({ label: 'R (7.16)', size: 3, decimals: 4, value: () => q().toMat3() });
+  demo.describe(() => `Drehung um ${num(phi.value, 0)}° um die Achse ${formatVector(axis(), 2)}, Quaternion ${minus.value ? '−q' : 'q'} = ${formatQuaternion(q())}`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 64);
+      transform = new Transform(gl, program);
+    },
+    reshape(gl, width, height) {
+      fitOrtho(gl, transform, width, height, 2.2);
+    },
+    display(gl) {
+      gl.clearColor(0, 0, 0, 1);
+      gl.enable(gl.DEPTH_TEST);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      transform.lookAt2(gl, 8, azimut.value, elevation.value);
+      transform.resetM(gl);
+      transform.setLightPosition(gl, 2, 6, 8);
+      transform.setShadingLevel(gl, 0);
+      drawAxes(gl, vArray, 2);
+      if (valid()) {
+        const n = axis().normalize().scale(1.9);
+        drawArrow(gl, vArray, n.negate(), n, YELLOW, 0.2);   // the rotation axis
+      }
+      transform.multM(gl, q().toMat4());                      // Objekt-System turned by q (7.16)
+      transform.setShadingLevel(gl, 1);
+      drawBody(gl, vArray);
+    },
+  });
+}

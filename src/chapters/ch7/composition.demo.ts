@@ -1,0 +1,74 @@
+// Composition of rotations (7.4, "Zusammensetzungen"): first R1, then R2. The quaternion of
+// R2·R1 is the product q2·q1; from it (7.11) gives the angle and the axis of the one rotation
+// that does both at once. The slider "Anteil" turns the body about that axis only part of the
+// way: at 100 % it stands exactly where R1 followed by R2 put it.
+import { Quaternion, Vec3 } from '../../math';
+import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { formatQuaternion, formatVector, num } from './format';
+import { BLUE, cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, RED, YELLOW } from './scene';
+
+type AxisName = 'x' | 'y' | 'z';
+const AXES: Record<AxisName, Vec3> = { x: Vec3.E1, y: Vec3.E2, z: Vec3.E3 };
+const AXIS_LABELS: Record<AxisName, string> = { x: 'x-Achse', y: 'y-Achse', z: 'z-Achse' };
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const axis1 = demo.select({ label: 'R₁ um die', options: AXIS_LABELS, value: 'x' });
+  const phi1 = demo.slider({ label: 'φ₁', min: -180, max: 180, value: 60, unit: '°' });
+  const axis2 = demo.select({ label: 'R₂ um die', options: AXIS_LABELS, value: 'z' });
+  const phi2 = demo.slider({ label: 'φ₂', min: -180, max: 180, value: 45, unit: '°' });
+  const share = demo.slider({ label: 'Anteil der Drehung um n⃗', min: 0, max: 100, step: 1, value: 100, unit: '%' });
+  const ghost = demo.toggle({ label: 'Lage nach R₁ zeigen', value: true });
+  const { azimut, elevation } = cameraSliders(demo, 30, 20);
+
+  const q1 = () => Quaternion.fromAxisAngle(phi1.value, AXES[axis1.value]);   // (7.10)
+  const q2 = () => Quaternion.fromAxisAngle(phi2.value, AXES[axis2.value]);
+  const q = () => q2().multiply(q1());                                          // R2·R1 <-> q2·q1
+  const result = () => q().toAxisAngle();                                       // (7.11)
+
+  demo.readout({ label: 'q₁', value: () => formatQuaternion(q1()) });
+  demo.readout({ label: 'q₂', value: () => formatQuaternion(q2()) });
+  demo.readout({ label: 'q = q₂·q₁', value: () => formatQuaternion(q()) });
+  demo.readout({ label: 'φ = 2·arccos(q₀)', value: () => `${num(result().angle, 2)}°` });
+  demo.readout({ label: 'n⃗', value: () => formatVector(result().axis) });
+  demo.readout({ label: 'q₁·q₂ (umgekehrte Reihenfolge)', value: () => formatQuaternion(q1().multiply(q2())) });
+  demo.matrix({ label: 'R₂·R₁', size: 3, decimals: 4, value: () => q().toMat3() });
+  demo.describe(() => `Erst ${num(phi1.value, 0)}° um die ${axis1.value}-Achse, dann ${num(phi2.value, 0)}° um die ${axis2.value}-Achse: zusammen ${num(result().angle, 2)}° um ${formatVector(result().axis, 4)}`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 64);
+      transform = new Transform(gl, program);
+    },
+    reshape(gl, width, height) {
+      fitOrtho(gl, transform, width, height, 2.2);
+    },
+    display(gl) {
+      gl.clearColor(0, 0, 0, 1);
+      gl.enable(gl.DEPTH_TEST);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      transform.lookAt2(gl, 8, azimut.value, elevation.value);
+      transform.resetM(gl);
+      transform.setLightPosition(gl, 2, 6, 8);
+      transform.setShadingLevel(gl, 0);
+      drawAxes(gl, vArray, 2);
+      const { angle, axis } = result();
+      drawArrow(gl, vArray, AXES[axis1.value].scale(-1.9), AXES[axis1.value].scale(1.9), RED, 0.15);
+      drawArrow(gl, vArray, AXES[axis2.value].scale(-1.9), AXES[axis2.value].scale(1.9), BLUE, 0.15);
+      drawArrow(gl, vArray, axis.scale(-2), axis.scale(2), YELLOW, 0.2);      // the resulting axis
+      transform.setShadingLevel(gl, 1);
+      if (ghost.value) {
+        transform.pushM();
+        transform.multM(gl, q1().toMat4());                                   // after R1 only
+        drawBody(gl, vArray, 0.25);
+        transform.popM(gl);
+      }
+      transform.rotateM(gl, (angle * share.value) / 100, axis.x, axis.y, axis.z);
+      drawBody(gl, vArray);
+    },
+  });
+}

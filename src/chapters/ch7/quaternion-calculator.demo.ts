@@ -1,0 +1,73 @@
+// Quaternion calculator (7.1-7.3): two quaternions a and b, the products a·b and b·a side by
+// side (7.2), conjugate, norm and inverse (7.8). The picture shows the vector parts as arrows:
+// a·b and b·a have the same scalar part and differ only by 2 a×b in the vector part (7.3).
+import { Quaternion, Vec3 } from '../../math';
+import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { formatQuaternion, num } from './format';
+import { BLUE, cameraSliders, drawArrow, drawAxes, fitOrtho, GREEN, RED, WHITE, YELLOW } from './scene';
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const part = (name: string, i: number, value: number) =>
+    demo.slider({ label: `${name}${['₀', '₁', '₂', '₃'][i]}`, min: -10, max: 10, step: 0.1, value, decimals: 3 });
+  const aS = [3, 1, 4, 5].map((v, i) => part('a', i, v));
+  const bS = [2, 3, 1, 2].map((v, i) => part('b', i, v));
+  const { azimut, elevation } = cameraSliders(demo, 35, 20);
+  const set = (sliders: typeof aS, values: number[]) => values.forEach((v, i) => (sliders[i]!.value = v));
+  demo.button({ label: 'Beispiel 7.2: a = (3, 1, 4, 5), b = (2, 3, 1, 2)', onClick: () => { set(aS, [3, 1, 4, 5]); set(bS, [2, 3, 1, 2]); } });
+  demo.button({ label: 'Beispiel 7.3: a = (3, 5, 2, 1)', onClick: () => set(aS, [3, 5, 2, 1]) });
+
+  const a = () => new Quaternion(...(aS.map((s) => s.value) as [number, number, number, number]));
+  const b = () => new Quaternion(...(bS.map((s) => s.value) as [number, number, number, number]));
+  // (7.8) q^-1 = conj(q) / |q|^2, shown both as a fraction and in decimals.
+  const inverse = (q: Quaternion, name: string) => {
+    const n2 = q.dot(q);
+    if (n2 === 0) return `${name} = 0 hat kein Inverses`;
+    return `${formatQuaternion(q.conjugate(), 3)} / ${num(n2, 3)} = ${formatQuaternion(q.inverse(), 4)}`;
+  };
+  demo.readout({ label: 'a·b', value: () => formatQuaternion(a().multiply(b()), 3) });
+  demo.readout({ label: 'b·a', value: () => formatQuaternion(b().multiply(a()), 3) });
+  demo.readout({ label: 'a·b − b·a = (0; 2 a⃗×b⃗)', value: () => formatQuaternion(a().multiply(b()).add(b().multiply(a()).scale(-1)), 3) });
+  demo.readout({ label: 'ā', value: () => formatQuaternion(a().conjugate(), 3) });
+  demo.readout({ label: '|a|', value: () => num(a().norm(), 4) });
+  demo.readout({ label: 'a⁻¹', value: () => inverse(a(), 'a') });
+  demo.readout({ label: 'b̄', value: () => formatQuaternion(b().conjugate(), 3) });
+  demo.readout({ label: '|b|', value: () => num(b().norm(), 4) });
+  demo.readout({ label: 'b⁻¹', value: () => inverse(b(), 'b') });
+  demo.describe(() => `a = ${formatQuaternion(a(), 3)}, b = ${formatQuaternion(b(), 3)}, a·b = ${formatQuaternion(a().multiply(b()), 3)}, b·a = ${formatQuaternion(b().multiply(a()), 3)}`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  let size = { width: 1, height: 1 };
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 64);
+      transform = new Transform(gl, program);
+    },
+    reshape(_gl, width, height) {
+      size = { width, height };
+    },
+    display(gl) {
+      const ab = a().multiply(b()).vector();
+      const ba = b().multiply(a()).vector();
+      const vectors = [a().vector(), b().vector(), ab, ba];
+      // The view grows with the longest arrow, so every vector part stays in the picture.
+      const r = 1.15 * Math.max(1, ...vectors.map((v) => v.length()));
+      fitOrtho(gl, transform, size.width, size.height, r);
+      gl.clearColor(0, 0, 0, 1);
+      gl.enable(gl.DEPTH_TEST);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      transform.lookAt2(gl, 3 * r, azimut.value, elevation.value);
+      drawAxes(gl, vArray, 0.8 * r);
+      const o = Vec3.ZERO;
+      drawArrow(gl, vArray, o, vectors[0]!, RED, 0.06 * r);
+      drawArrow(gl, vArray, o, vectors[1]!, GREEN, 0.06 * r);
+      drawArrow(gl, vArray, o, ab, YELLOW, 0.06 * r);
+      drawArrow(gl, vArray, o, ba, WHITE, 0.06 * r);
+      // The difference of the two products, 2 a x b, from the tip of b·a to the tip of a·b.
+      drawArrow(gl, vArray, ba, ab, BLUE, 0.04 * r);
+    },
+  });
+}
