@@ -1,0 +1,151 @@
+// Interpolation of rotations (7.5). Two key orientations R0, R1 of the body, each set by three
+// angles (first about x, then y, then z). Left: the body at t, the keys as pale ghosts, and the
+// path of the tip of its x-axis for t = 0, 0.05, ..., 1. Right: the plane of q0 and q1 in R^4:
+// the unit circle, the SLERP arc (7.17) with its points at even angles, the chord of the linear
+// interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
+import { Mat4, Quaternion, Vec3 } from '../../math';
+import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { formatQuaternion, num } from './format';
+import {
+  angleBetween, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpEuler, type EulerAngles, type Method, nlerp, planeCoordinates,
+  rotationAngleBetween,
+} from './interpolation';
+import { cameraSliders, drawAxes, drawBody, drawPath, fitOrtho, GREY, type RGB, WHITE, YELLOW } from './scene';
+
+const METHODS: Record<Method, string> = {
+  slerp: 'SLERP', nlerp: 'NLERP', matrix: 'Matrix linear', euler: 'Winkel linear',
+};
+const CYAN: RGB = [0.3, 0.9, 1];
+
+export function mount(figure: HTMLElement): Dispose {
+  const demo = new Demo(figure, { aspect: 2, animated: true });
+  const t = demo.slider({ label: 't', min: 0, max: 1, step: 0.01, value: 0.3 });
+  const method = demo.radio({ label: 'Interpolation', options: METHODS, value: 'slerp' });
+  const ghosts = demo.toggle({ label: 'Lagen 0 und 1 zeigen', value: false });
+  const shortest = demo.toggle({ label: 'kürzerer Weg: −q₁ statt q₁, falls q₀·q₁ < 0', value: false });
+  const angle = (label: string, value: number) => demo.slider({ label, min: -180, max: 180, value, unit: '°' });
+  const k0 = [angle('Lage 0: um x', 0), angle('um y', 0), angle('um z', 0)];
+  const k1 = [angle('Lage 1: um x', 90), angle('um y ', 0), angle('um z ', 150)];
+  const { azimut, elevation } = cameraSliders(demo, 30, 20);
+
+  const euler = (s: typeof k0): EulerAngles => ({ x: s[0]!.value, y: s[1]!.value, z: s[2]!.value });
+  const key = () => keys(euler(k0), euler(k1), shortest.value);
+  const collinear = () => planeCoordinates(key().q0, key().q1, key().q0) === null;
+  const matrixAt = (m: Method, s: number) => interpolatedMatrix(m, euler(k0), euler(k1), s, shortest.value);
+  // The orientation at t as a quaternion, for the three methods that have one.
+  const quaternionAt = (m: Method, s: number): Quaternion | null => {
+    const { q0, q1 } = key();
+    if (m === 'slerp') return Quaternion.slerp(q0, q1, s);
+    if (m === 'nlerp') return collinear() ? q0 : nlerp(q0, q1, s);
+    if (m === 'euler') return eulerQuaternion(lerpEuler(euler(k0), euler(k1), s));
+    return null;
+  };
+  const turned = (s: number) => {
+    const q = quaternionAt(method.value, s);
+    return q ? rotationAngleBetween(key().q0, q) : null;
+  };
+
+  demo.readout({ label: 'q₀', value: () => formatQuaternion(key().q0) });
+  demo.readout({ label: 'q₁', value: () => formatQuaternion(key().q1) });
+  demo.readout({ label: 'φ = arccos(q₀·q₁)', value: () => (collinear() ? 'q₀, q₁ kollinear (sin φ = 0): R(t) = R₀ für alle t' : `${num(angleBetween(key().q0, key().q1), 2)}°`) });
+  demo.readout({ label: 'q(t)', value: () => { const q = quaternionAt(method.value, t.value); return q ? formatQuaternion(q) : 'keine Drehung, kein Quaternion'; } });
+  demo.readout({ label: '|(1−t)·q₀ + t·q₁|', value: () => num(lerp(key().q0, key().q1, t.value).norm(), 4) });
+  demo.readout({ label: 'Drehwinkel seit Lage 0', value: () => {
+    const a = turned(t.value);
+    const total = turned(1);
+    if (a === null || total === null) return '– (R(t) ist keine Drehung)';
+    return total > 1e-9 ? `${num(a, 2)}° = ${num(a / total, 3)} · ${num(total, 2)}°` : `${num(a, 2)}°`;
+  } });
+  demo.readout({ label: 'det R(t)', value: () => num(matrixAt(method.value, t.value).determinant(), 4) });
+  demo.matrix({ label: 'R(t)', size: 3, decimals: 3, value: () => matrixAt(method.value, t.value) });
+  demo.describe(() => `${METHODS[method.value]} bei t = ${num(t.value, 2)}: Drehwinkel gegenüber Lage 0 ${turned(t.value) === null ? 'nicht definiert' : `${num(turned(t.value)!, 1)}°`}, det R(t) = ${num(matrixAt(method.value, t.value).determinant(), 3)}`);
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  let size = { width: 2, height: 1 };
+  const samples = Array.from({ length: 21 }, (_, i) => i / 20);
+  const tip = new Vec3(1.3, 0, 0);
+
+  function mark(gl: WebGL2RenderingContext, p: Vec3, r: number, color: RGB) {
+    drawPath(gl, vArray, [p.add(new Vec3(-r, 0, 0)), p.add(new Vec3(r, 0, 0)), p.add(new Vec3(0, -r, 0)), p.add(new Vec3(0, r, 0)),
+      p.add(new Vec3(0, 0, -r)), p.add(new Vec3(0, 0, r))], color, gl.LINES);
+  }
+
+  function drawBodies(gl: WebGL2RenderingContext) {
+    transform.lookAt2(gl, 8, azimut.value, elevation.value);
+    transform.resetM(gl);
+    transform.setLightPosition(gl, 2, 6, 8);
+    drawAxes(gl, vArray, 1.8);
+    const path = samples.map((s) => matrixAt(method.value, s).transform(tip));
+    drawPath(gl, vArray, path, GREY);
+    for (const p of path) mark(gl, p, 0.04, WHITE);
+    mark(gl, matrixAt(method.value, t.value).transform(tip), 0.1, YELLOW);
+    transform.setShadingLevel(gl, 1);
+    for (const s of ghosts.value ? [0, 1] : []) {
+      transform.setM(gl, Mat4.affine(matrixAt('slerp', s)));
+      drawBody(gl, vArray, 0.2);
+    }
+    transform.setM(gl, Mat4.affine(matrixAt(method.value, t.value)));   // the body at t
+    drawBody(gl, vArray);
+    transform.setShadingLevel(gl, 0);
+  }
+
+  function drawPlane(gl: WebGL2RenderingContext) {
+    transform.setV(gl, Mat4.identity());
+    transform.resetM(gl);
+    const { q0, q1 } = key();
+    const circle = Array.from({ length: 97 }, (_, i) => new Vec3(Math.cos((i * Math.PI) / 48), Math.sin((i * Math.PI) / 48), 0));
+    drawPath(gl, vArray, circle, GREY);
+    drawPath(gl, vArray, [new Vec3(-1.2, 0, 0), new Vec3(1.2, 0, 0), new Vec3(0, -1.2, 0), new Vec3(0, 1.2, 0)], [0.3, 0.3, 0.3], gl.LINES);
+    const at = (q: Quaternion) => { const p = planeCoordinates(q0, q1, q); return p ? new Vec3(p.x, p.y, 0) : new Vec3(1, 0, 0); };
+    if (collinear()) {
+      mark(gl, new Vec3(1, 0, 0), 0.08, YELLOW);
+      return;
+    }
+    drawPath(gl, vArray, [Vec3.ZERO, at(q0), Vec3.ZERO, at(q1)], WHITE, gl.LINES);           // q0 and q1
+    drawPath(gl, vArray, samples.map((s) => at(Quaternion.slerp(q0, q1, s))), YELLOW);       // the arc of (7.17)
+    drawPath(gl, vArray, [at(q0), at(q1)], GREY);                                            // the chord
+    for (let i = 0; i <= 10; i++) {
+      const s = i / 10;
+      mark(gl, at(Quaternion.slerp(q0, q1, s)), 0.03, YELLOW);
+      mark(gl, at(lerp(q0, q1, s)), 0.025, GREY);
+      mark(gl, at(nlerp(q0, q1, s)).scale(1.06), 0.025, CYAN);   // just outside the circle, to be told apart
+    }
+    const q = quaternionAt(method.value, t.value);
+    if (q) {
+      const p = at(q);
+      drawPath(gl, vArray, [Vec3.ZERO, p], method.value === 'euler' ? WHITE : YELLOW, gl.LINES);
+      mark(gl, p, 0.07, method.value === 'nlerp' ? CYAN : YELLOW);
+    }
+    mark(gl, at(lerp(q0, q1, t.value)), 0.06, GREY);
+  }
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 256);
+      transform = new Transform(gl, program);
+    },
+    reshape(_gl, width, height) {
+      size = { width, height };
+    },
+    display(gl, frame) {
+      if (frame.dt > 0) {
+        // Back and forth in 6 seconds.
+        const phase = (frame.time / 3) % 2;
+        t.value = Math.round((phase < 1 ? phase : 2 - phase) * 100) / 100;
+      }
+      const half = Math.floor(size.width / 2);
+      gl.clearColor(0, 0, 0, 1);
+      gl.enable(gl.DEPTH_TEST);
+      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      gl.viewport(0, 0, half, size.height);                     // left: the body
+      fitOrtho(gl, transform, half, size.height, 2);
+      drawBodies(gl);
+      gl.viewport(half, 0, size.width - half, size.height);     // right: the plane of q0 and q1
+      gl.clear(gl.DEPTH_BUFFER_BIT);
+      fitOrtho(gl, transform, size.width - half, size.height, 1.3);
+      drawPlane(gl);
+    },
+  });
+}
