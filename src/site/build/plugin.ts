@@ -42,7 +42,7 @@ export function sitePages(): Plugin {
       // Chapter texts and demo sources are read by this plugin, not imported: reload on change.
       const reload = (file: string): void => {
         const rel = relative(root, file).split(sep).join('/');
-        if (/^src\/chapters\/[^/]+\/text\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/site\/.*\.ts$/.test(rel)) {
+        if (/^src\/chapters\/([^/]+\/text|literatur)\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/site\/.*\.ts$/.test(rel)) {
           server.ws.send({ type: 'full-reload' });
         }
       };

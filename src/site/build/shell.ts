@@ -1,5 +1,7 @@
 // The page shell around every page's content: head, header, breadcrumbs, table of contents,
 // previous/next links, footer. Links are relative, so dist/ works under any sub-path.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { chapterById, chapters, extraPages, siteTitle, type ChapterInfo } from '../pages.ts';
 import type { TocEntry } from './chapter.ts';
 import { escapeHtml, parseAttributes, SiteBuildError } from './html.ts';
@@ -52,7 +54,30 @@ export function renderPage(shell: Shell, page: string, site: Site): string {
       main: '<div id="gallery"><h1>Demo-Galerie</h1><p>Jede Abbildung einzeln, z.&nbsp;B. <code>demos.html?demo=ch1/my-first-3d</code>; mit <code>&amp;test</code> im Testmodus.</p></div>',
     });
   }
+  if (extra.id === 'literatur') {
+    return document({
+      title: `Literatur – ${siteTitle}`, description: 'Die Literatur der Vorlesungsnotizen und die Quellen der Ergänzungen dieser Ausgabe.',
+      bodyClass: 'page-references', pageId: 'literatur', shell, href,
+      crumbs: [{ text: 'Start', href: href('index.html') }, { text: 'Literatur' }],
+      main: fragmentMain('src/chapters/literatur.html', page, site),
+    });
+  }
   throw new SiteBuildError(page, undefined, `page "${extra.id}" has no content yet`);
+}
+
+/**
+ * A page whose content is an HTML fragment under src/ (e.g. the references): its formulas are
+ * typeset and its links checked and labelled like a chapter text's; no sections, figures or glossary terms.
+ */
+function fragmentMain(file: string, page: string, site: Site): string {
+  const path = resolve(site.root, file);
+  let source: string;
+  try {
+    source = readFileSync(path, 'utf8');
+  } catch {
+    throw new SiteBuildError(page, undefined, `its content ${file} does not exist`);
+  }
+  return resolveLinks(renderMath(source, file).html, page, new Map(), site, file);
 }
 
 const startDescription = 'Interaktive Ausgabe der Vorlesung „Mathematische Grundlagen der 3D Graphik“: jede Abbildung ist ein lebendes WebGL-Bild.';
