@@ -24,8 +24,8 @@ export function mount(figure: HTMLElement): Dispose {
   const ghosts = demo.toggle({ label: 'Lagen 0 und 1 zeigen', value: false });
   const shortest = demo.toggle({ label: 'kürzerer Weg: −q₁ statt q₁, falls q₀·q₁ < 0', value: false });
   const angle = (label: string, value: number) => demo.slider({ label, min: -180, max: 180, value, unit: '°' });
-  const k0 = [angle('Lage 0: um x', 0), angle('um y', 0), angle('um z', 0)];
-  const k1 = [angle('Lage 1: um x', 90), angle('um y ', 0), angle('um z ', 150)];
+  const k0 = [angle('Lage 0: um x', 0), angle('Lage 0: um y', 0), angle('Lage 0: um z', 0)];
+  const k1 = [angle('Lage 1: um x', 90), angle('Lage 1: um y', 0), angle('Lage 1: um z', 150)];
   const { azimut, elevation } = cameraSliders(demo, 30, 20);
 
   const euler = (s: typeof k0): EulerAngles => ({ x: s[0]!.value, y: s[1]!.value, z: s[2]!.value });
