@@ -12,5 +12,7 @@ export { Texture, checkerboard, loadTextureImage, type MagFilter, type MinFilter
 export { Choice, MatrixReadout, Slider, TextReadout, Toggle, type MatrixLike } from './controls';
 export { formatNumber, parseNumber } from './format';
 export { testMode } from './testmode';
+export * from './shapes';
+export { Labels, type LabelOptions } from './labels';
 
 installDebugHook();

@@ -7,13 +7,33 @@ type Theme = 'auto' | 'light' | 'dark';
 
 const themeKey = 'lehrbuch-theme';
 const themeLabels: Record<Theme, string> = { auto: 'automatisch', light: 'hell', dark: 'dunkel' };
+const themeShort: Record<Theme, string> = { auto: '◐ Auto', light: '☀ Hell', dark: '☾ Dunkel' };
 const nextTheme: Record<Theme, Theme> = { auto: 'light', light: 'dark', dark: 'auto' };
 
 /** Wire up the page shell. Safe to call on every page, once. */
 export function initSiteUi(doc: Document = document): void {
   initTheme(doc);
   initTocHighlight(doc);
+  initTocCollapse(doc);
   initPrintSnapshots(doc);
+  initScrollableRegions(doc);
+}
+
+/** Wide formulas, tables and code scroll sideways on narrow screens; make those reachable by keyboard. */
+function initScrollableRegions(doc: Document): void {
+  const update = (): void => {
+    for (const el of doc.querySelectorAll<HTMLElement>('main .equation, main table, main pre')) {
+      const scrolls = el.scrollWidth > el.clientWidth + 1;
+      if (scrolls && !el.hasAttribute('tabindex')) el.tabIndex = 0;
+      else if (!scrolls && el.getAttribute('tabindex') === '0') el.removeAttribute('tabindex');
+    }
+  };
+  update();
+  let pending = 0;
+  doc.defaultView?.addEventListener('resize', () => {
+    cancelAnimationFrame(pending);
+    pending = requestAnimationFrame(update);
+  });
 }
 
 function storedTheme(): Theme {
@@ -36,8 +56,9 @@ function initTheme(doc: Document): void {
   const button = doc.querySelector<HTMLButtonElement>('.theme-toggle');
   if (!button) return;
   const label = (): void => {
-    button.textContent = `Farbschema: ${themeLabels[theme]}`;
-    button.title = `Umschalten auf ${themeLabels[nextTheme[theme]]}`;
+    button.textContent = themeShort[theme];
+    button.setAttribute('aria-label', `Farbschema: ${themeLabels[theme]}`);
+    button.title = `Farbschema: ${themeLabels[theme]} – umschalten auf ${themeLabels[nextTheme[theme]]}`;
   };
   label();
   button.hidden = false;
@@ -52,6 +73,15 @@ function initTheme(doc: Document): void {
     }
     label();
   });
+}
+
+/** On narrow screens the TOC sits above the text: start it collapsed so the text comes first. */
+function initTocCollapse(doc: Document): void {
+  const details = doc.querySelector<HTMLDetailsElement>('.toc-details');
+  const wide = doc.defaultView?.matchMedia('(min-width: 72rem)');
+  if (!details || !wide) return;
+  details.open = wide.matches;
+  wide.addEventListener('change', () => { details.open = wide.matches; });
 }
 
 /** Mark the TOC link of the section being read with aria-current="location". */

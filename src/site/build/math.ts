@@ -67,8 +67,13 @@ function renderText(html: string, start: number, end: number, file: string, equa
       throw new SiteBuildError(file, lineOf(html, i), `formula opened with ${display ? '$$' : '$'} is not closed (a literal dollar is written \\$; math cannot span tags): ${snippet(html, i, end)}`);
     }
     const tex = decodeEntities(html.slice(i + open, close));
-    out += html.slice(textStart, i) + typeset(tex, display, file, lineOf(html, i), equations);
-    i = close + open;
+    let rendered = typeset(tex, display, file, lineOf(html, i), equations);
+    const after = close + open;
+    // keep punctuation right after inline math on the same line as the formula
+    const punct = display ? '' : (/^[.,;:!?)]+/.exec(html.slice(after, Math.min(end, after + 4)))?.[0] ?? '');
+    if (punct !== '') rendered = `<span class="nowrap">${rendered}${punct}</span>`;
+    out += html.slice(textStart, i) + rendered;
+    i = after + punct.length;
     textStart = i;
   }
   return out + html.slice(textStart, end);
@@ -102,10 +107,7 @@ function typeset(tex: string, display: boolean, file: string, line: number, equa
     const reason = err instanceof Error ? err.message : String(err);
     throw new SiteBuildError(file, line, `KaTeX cannot typeset ${display ? '$$' : '$'}${tex.trim()}${display ? '$$' : '$'}: ${reason}`);
   }
-  if (!display) {
-    if (/\\tag\b/.test(tex)) throw new SiteBuildError(file, line, `\\tag only in display math $$…$$: ${tex.trim()}`);
-    return rendered;
-  }
+  if (!display) return rendered;
   const tag = /\\tag\*?\s*\{([^}]*)\}/.exec(tex)?.[1]?.trim();
   if (tag === undefined) return `<span class="equation">${rendered}</span>`;
   const eq: Equation = { tag, id: equationId(tag) };
