@@ -234,13 +234,14 @@ test.describe('chapter 2 demos: behaviour', () => {
 });
 
 test('chapter 2 page: every figure mounted, formulas typeset, no errors', async ({ page }) => {
+  test.setTimeout(240_000);   // twelve figures, each drawn when scrolled into view
   await openPage(page, 'kapitel/2.html');
   const figures = page.locator('figure.demo');
   await expect(figures).toHaveCount(DEMOS.length);
   for (const name of DEMOS) {
     const figure = page.locator(`figure[data-demo="ch2/${name}"]`);
-    await figure.scrollIntoViewIfNeeded();
-    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
+    await figure.locator('canvas').scrollIntoViewIfNeeded({ timeout: 30_000 });
+    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 30_000 });
     await expect(figure).not.toHaveAttribute('data-error', /.*/);
     await expect(figure.locator('details.code')).toHaveCount(1);
   }
@@ -248,4 +249,6 @@ test('chapter 2 page: every figure mounted, formulas typeset, no errors', async 
   expect(await page.locator('.katex').count()).toBeGreaterThan(200);
   await expect(page.locator('.katex-error')).toHaveCount(0);
   await expect(page.locator('aside.erratum')).toContainText('Richtig ist');
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path: 'test-results/ch2-page.png', fullPage: true });
 });

@@ -7,7 +7,7 @@ import { COLORS, formatVec, Scene } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
-  const scene = new Scene(demo, { mode: '3d', extent: 7, center: new Vec3(1, 0.5, 3.5), azimuth: 50, elevation: 35, snap: 0.5, limit: 7 });
+  const scene = new Scene(demo, { mode: '3d', extent: 6.5, center: new Vec3(1.2, 0, 4.2), azimuth: -58, elevation: 8, snap: 0.5, limit: 7 });
   const a = scene.handle('a', new Vec3(1, -2, 3));
   const b = scene.handle('b', new Vec3(3, -2, 4));
   let swapped = false;

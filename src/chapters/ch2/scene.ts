@@ -80,6 +80,7 @@ export class Scene {
   vArray!: VertexArray;
   transform!: Transform;
   private width = 1;
+  private halfHeight = 1;
   private height = 1;
   private V = Mat4.identity();
   private P = Mat4.identity();
@@ -120,6 +121,7 @@ export class Scene {
     this.height = height;
     const e = this.options.extent;
     const h = (e * height) / width;
+    this.halfHeight = h;
     const c = this.options.center ?? Vec3.ZERO;
     this.V = this.options.mode === '3d'
       ? Mat4.lookAt2(50, this.azimuth!.value, this.elevation!.value).postMultiply(Mat4.translate(c.negate()))
@@ -348,12 +350,14 @@ export class Scene {
     }
     const tip = L;
     const at = 0.94 * L;
+    // In the plane the x2-axis may reach beyond the top of the picture: label it inside.
+    const atY = this.options.mode === '2d' ? Math.min(at, 0.9 * this.halfHeight) : at;
     this.line(gl, new Vec3(this.options.mode === '2d' ? -L : 0, 0, 0), new Vec3(tip, 0, 0), COLORS.grey);
     this.line(gl, new Vec3(0, this.options.mode === '2d' ? -L : 0, 0), new Vec3(0, tip, 0), COLORS.grey);
     if (this.options.mode === '3d') this.line(gl, Vec3.ZERO, new Vec3(0, 0, tip), COLORS.grey);
     if (options.labels ?? true) {
       this.label(gl, new Vec3(at, 0, 0), 'x₁', COLORS.grey);
-      this.label(gl, new Vec3(0, at, 0), 'x₂', COLORS.grey);
+      this.label(gl, new Vec3(0, atY, 0), 'x₂', COLORS.grey);
       if (this.options.mode === '3d') this.label(gl, new Vec3(0, 0, at), 'x₃', COLORS.grey);
     }
   }
