@@ -93,6 +93,19 @@ test.describe('chapter 2 demos: behaviour', () => {
     await setSlider(figure, 'Parameter t', '0,5');
     expect(await readout(figure, 'X = a + t (b − a)')).toBe('(3,50; 0,50; 2,00)');
     expect(Buffer.compare(before, await picture(figure))).not.toBe(0);
+    // The points can be typed in too; text that is no number is refused.
+    await figure.getByText('Punkte als Zahlen eingeben').click();
+    const a1 = figure.getByLabel('A: x₁');
+    await expect(a1).toHaveValue('2,0');
+    await a1.fill('zwei');
+    await a1.press('Enter');
+    await expect(a1).toHaveAttribute('aria-invalid', 'true');
+    await redrawn(figure, async () => {
+      await a1.fill('-1');
+      await a1.press('Enter');
+    });
+    expect(await readout(figure, 'A')).toBe('(−1,0; −1,0; 5,0)');
+    expect(await readout(figure, 'M = (a + b) / 2')).toBe('(2,00; 0,50; 2,00)');
   });
 
   test('trace-points: S = (26/3, −5/3, 0) of the notes; a line parallel to a plane has no trace point there', async ({ page }) => {

@@ -4,7 +4,7 @@
 // visible where WebGL lines are only one pixel wide. Everything is drawn with vShader1/fShader1
 // through VertexArray and Transform, as in the notes' programs.
 import { Mat4, Vec3, Vec4 } from '../../math';
-import { type Demo, formatNumber, initShaders, MyShaders, type Slider, Transform, VertexArray } from '../../gl';
+import { type Demo, formatNumber, initShaders, MyShaders, parseNumber, type Slider, Transform, VertexArray } from '../../gl';
 import { Labels } from '../../gl/labels';
 import { arcPoints } from '../../gl/shapes';
 
@@ -85,6 +85,8 @@ export class Scene {
   private V = Mat4.identity();
   private P = Mat4.identity();
   private readonly labels: Labels;
+  private readonly fields: HTMLDetailsElement;
+  private readonly inputs = new Map<Handle, HTMLInputElement[]>();
   private readonly snap: number;
   private readonly limit: number;
 
@@ -96,16 +98,73 @@ export class Scene {
       this.elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: options.elevation ?? 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
     }
     this.labels = new Labels(demo.overlay);
-    demo.onReset(() => this.handles.forEach((h) => h.reset()));
+    // The draggable points can also be typed in (keyboard, exact values): a disclosure below the demo.
+    this.fields = document.createElement('details');
+    this.fields.className = 'ch2-points';
+    const summary = document.createElement('summary');
+    summary.textContent = 'Punkte als Zahlen eingeben';
+    this.fields.append(summary);
+    demo.onReset(() => this.handles.forEach((h) => {
+      h.reset();
+      this.showFields(h);
+    }));
     this.listen();
   }
 
   /** A draggable point, initially at `at`. */
   handle(name: string, at: Vec3): Handle {
-    const h = new Handle(name, at, () => this.demo.redraw());
+    const h = new Handle(name, at, () => {
+      this.showFields(h);
+      this.demo.redraw();
+    });
     this.handles.push(h);
     this.demo.canvas.classList.add('demo-draggable');
+    this.addFields(h);
     return h;
+  }
+
+  private addFields(h: Handle): void {
+    if (!this.fields.isConnected) this.demo.overlay.parentElement!.append(this.fields);
+    const row = document.createElement('div');
+    row.className = 'demo-control';
+    row.append(Object.assign(document.createElement('span'), { className: 'demo-label', textContent: `${h.name}:` }));
+    const dims = this.options.mode === '2d' ? 2 : 3;
+    const inputs: HTMLInputElement[] = [];
+    for (let k = 0; k < dims; k++) {
+      const input = document.createElement('input');
+      Object.assign(input, { type: 'text', inputMode: 'decimal', autocomplete: 'off', size: 5, className: 'demo-number' });
+      input.setAttribute('aria-label', `${h.name}: x${'₁₂₃'[k]}`);
+      const commit = () => {
+        const typed = parseNumber(input.value);
+        if (typed === null) {
+          input.setAttribute('aria-invalid', 'true');
+          input.title = 'Keine Zahl – der bisherige Wert bleibt.';
+          return;
+        }
+        input.removeAttribute('aria-invalid');
+        input.title = '';
+        const c = [h.value.x, h.value.y, h.value.z];
+        c[k] = Math.min(this.limit, Math.max(-this.limit, typed));
+        h.value = new Vec3(c[0]!, c[1]!, c[2]!);
+        this.showFields(h);
+      };
+      input.addEventListener('input', () => input.removeAttribute('aria-invalid'));
+      input.addEventListener('change', commit);
+      input.addEventListener('keydown', (e) => e.key === 'Enter' && commit());
+      inputs.push(input);
+      row.append(input);
+    }
+    this.inputs.set(h, inputs);
+    this.fields.append(row);
+    this.showFields(h);
+  }
+
+  private showFields(h: Handle): void {
+    const c = [h.value.x, h.value.y, h.value.z];
+    const decimals = Math.min(3, (String(this.snap).split('.')[1] ?? '').length || 1);
+    this.inputs.get(h)?.forEach((input, k) => {
+      if (input.getAttribute('aria-invalid') !== 'true') input.value = formatNumber(c[k]!, decimals);
+    });
   }
 
   /** Listener init: program, VertexArray and Transform. */
