@@ -5,7 +5,7 @@ import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline',
 ];
 
 /** The canvas as PNG, without the text labels over it. */
@@ -69,4 +69,187 @@ test('coordinate-systems: sliders move the Objekt-System (M) and the camera (V);
   await redrawn(figure, () => figure.getByLabel('Blick der Kamera').check());
   expect(await labelTexts(figure)).not.toContain("x'");
   expect((await picture(page, figure)).equals(moved)).toBe(false);
+});
+
+test('modelview: x, X = M·x and x\' = V·X follow the point, the object and the camera', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/modelview');
+  // By hand: Ry(30°)·(1, 0.8, 1) = (cos30 + sin30, 0.8, cos30 − sin30), then + (1.5, 0, 0).
+  await expect(readout(figure, 'x \\(Objekt-System\\)')).toHaveText('(1,00; 0,80; 1,00; 1,00)');
+  await expect(readout(figure, 'X = M · x \\(Welt-System\\)')).toHaveText('(2,87; 0,80; 0,37; 1,00)');
+  const before = await picture(page, figure);
+  await setSlider(figure, 'P: x', '0');
+  await expect(readout(figure, 'X = M · x \\(Welt-System\\)')).toHaveText('(2,00; 0,80; 0,87; 1,00)');
+  expect((await picture(page, figure)).equals(before)).toBe(false);
+  // Camera on the z-axis (azimuth = elevation = 0, distance 6): x' = X − (0, 0, 6).
+  await setSlider(figure, 'Kamera: Azimut', '0');
+  await setSlider(figure, 'Kamera: Elevation', '0');
+  await expect(readout(figure, "x' = V · X \\(Kamera-System\\)")).toHaveText('(2,00; 0,80; −5,13; 1,00)');
+  expect(await labelTexts(figure)).toContain('P');
+});
+
+test('ortho-volume: the bounds set P (6.2) and clip the camera picture; znear >= zfar is refused with a message', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/ortho-volume');
+  const P = await readMatrix(figure, 'P');
+  // 2/(xright − xleft) = 0.5, −2/(zfar − znear) = −0.33, −(zfar + znear)/(zfar − znear) = −2.
+  expect([P[0]![0], P[1]![1], P[2]![2], P[2]![3]]).toEqual([0.5, 0.5, -0.33, -2]);
+  const before = await picture(page, figure);
+  await setSlider(figure, 'zfar', '6');            // the far box falls out of the volume
+  expect((await readMatrix(figure, 'P'))[2]![2]).toBe(-0.67);
+  const nearer = await picture(page, figure);
+  expect(nearer.equals(before)).toBe(false);
+  await setSlider(figure, 'xright', '4');
+  expect((await readMatrix(figure, 'P'))[0]![0]).toBe(0.33);
+  await setSlider(figure, 'znear', '7');
+  await expect(readout(figure, 'Sichtbereich')).toHaveText('leer: znear muss kleiner als zfar sein');
+  expect((await picture(page, figure)).equals(nearer)).toBe(false);
+});
+
+/** PNG of the left or right half of a canvas (two viewports side by side). */
+async function half(page: Page, figure: Locator, side: 'left' | 'right'): Promise<Buffer> {
+  await hideLabels(page);
+  const box = (await canvasOf(figure).boundingBox())!;
+  const w = Math.floor(box.width / 2);
+  return page.screenshot({ clip: { x: box.x + (side === 'left' ? 0 : w + 2), y: box.y, width: w - 2, height: box.height } });
+}
+
+test('default-config: inside the cube [-1, 1]^3 z does not change the picture; outside, the figure is clipped', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/default-config');
+  for (const m of ['M', 'V', 'P']) expect(await readMatrix(figure, m)).toEqual([[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
+  const right = await half(page, figure, 'right');
+  const left = await half(page, figure, 'left');
+  await setSlider(figure, 'z der Figur', '0,8');
+  expect((await half(page, figure, 'right')).equals(right)).toBe(true);    // orthogonal onto the xy-plane
+  expect((await half(page, figure, 'left')).equals(left)).toBe(false);     // from outside it moved
+  await setSlider(figure, 'z der Figur', '1,2');
+  await expect(readout(figure, 'Figur')).toContainText('abgeschnitten');
+  expect((await half(page, figure, 'right')).equals(right)).toBe(false);
+});
+
+test('azimuth-elevation: the camera position is r·(cos el sin az, sin el, cos el cos az); keys and drag turn it', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/azimuth-elevation');
+  // r = 4, azimuth 40°, elevation 30°: (4·cos30·sin40, 4·sin30, 4·cos30·cos40).
+  await expect(readout(figure, 'Kamera-Position')).toHaveText('(2,23; 2,00; 2,65)');
+  expect(await labelTexts(figure)).toEqual(expect.arrayContaining(['Azimut', 'Elevation']));
+  const before = await picture(page, figure);
+  await canvasOf(figure).click();
+  await redrawn(figure, () => page.keyboard.press('ArrowLeft'));
+  await redrawn(figure, () => page.keyboard.press('ArrowUp'));
+  await expect(sliderOf(figure, 'Azimut').number).toHaveValue('39');
+  await expect(sliderOf(figure, 'Elevation').number).toHaveValue('31');
+  expect((await picture(page, figure)).equals(before)).toBe(false);
+  await setSlider(figure, 'Azimut', '90');
+  await setSlider(figure, 'Elevation', '0');
+  await expect(readout(figure, 'Kamera-Position')).toHaveText('(4,00; 0,00; 0,00)');
+  // Dragging to the left increases the azimuth (the scene follows the hand).
+  const box = (await canvasOf(figure).boundingBox())!;
+  await redrawn(figure, async () => {
+    await page.mouse.move(box.x + 200, box.y + 150);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 180, box.y + 150, { steps: 2 });
+    await page.mouse.up();
+  });
+  await expect(sliderOf(figure, 'Azimut').number).toHaveValue('100');
+});
+
+test('lighting: each parameter, the light position (keys, drag) and the on/off switch change the picture', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/lighting');
+  // Azimuth 40°, elevation 35° on the sphere of radius 4: 4·(cos35 sin40, sin35, cos35 cos40).
+  await expect(readout(figure, 'Lichtquelle \\(Welt-System\\)')).toHaveText('(2,11; 2,29; 2,51)');
+  const seen = [await picture(page, figure)];
+  const changed = async () => {
+    const now = await picture(page, figure);
+    for (const before of seen) expect(now.equals(before)).toBe(false);
+    seen.push(now);
+  };
+  for (const [label, value] of [['ambient', '0,6'], ['diffuse', '0,9'], ['specExp', '3'], ['specular', '0']] as const) {
+    await setSlider(figure, label, value);
+    await changed();
+  }
+  await canvasOf(figure).click();
+  await redrawn(figure, () => page.keyboard.press('ArrowRight'));
+  await expect(sliderOf(figure, 'Licht: Azimut').number).toHaveValue('41');
+  await changed();
+  const box = (await canvasOf(figure).boundingBox())!;
+  await redrawn(figure, async () => {
+    await page.mouse.move(box.x + 300, box.y + 200);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 300, box.y + 240, { steps: 2 });
+    await page.mouse.up();
+  });
+  await expect(sliderOf(figure, 'Licht: Elevation').number).toHaveValue('55');
+  await changed();
+  await redrawn(figure, () => figure.getByLabel('Beleuchtung').uncheck());
+  await changed();
+  await expect(figure.locator('.demo-status')).toContainText('ohne Beleuchtung');
+});
+
+test('primitives: the seven primitive types draw seven different pictures; the table holds the interleaved floats', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/primitives');
+  expect(await labelTexts(figure)).toEqual(['0', '1', '2', '3', '4', '5']);
+  // 12 floats per vertex: position, colour, normal, texture coordinates; vertex 1 at (−0.75, 0.6, 0).
+  const row1 = await figure.locator('.vertex-table tbody tr').nth(1).locator('td').allTextContents();
+  expect(row1.slice(0, 12).map(parseGerman)).toEqual([-0.75, 0.6, 0, 1, 0.65, 0.1, 1, 0, 0, 1, 0, 0]);
+  expect(row1[12]).toBe('12–23');
+  const pictures: Buffer[] = [];
+  const expected: Record<string, string> = {
+    POINTS: '0, 1, 2, 3, 4, 5', LINES: '0-1, 2-3, 4-5', LINE_STRIP: '0-1, 1-2, 2-3, 3-4, 4-5', LINE_LOOP: '0-1, 1-2, 2-3, 3-4, 4-5, 5-0',
+    TRIANGLES: '0-1-2, 3-4-5', TRIANGLE_STRIP: '0-1-2, 2-1-3, 2-3-4, 4-3-5', TRIANGLE_FAN: '0-1-2, 0-2-3, 0-3-4, 0-4-5',
+  };
+  for (const [mode, groups] of Object.entries(expected)) {
+    const select = figure.locator('select');
+    if ((await select.inputValue()) !== mode) await redrawn(figure, () => select.selectOption(mode));
+    await expect(readout(figure, 'Grundfiguren')).toHaveText(groups);
+    const now = await picture(page, figure);
+    for (const before of pictures) expect(now.equals(before), mode).toBe(false);
+    pictures.push(now);
+  }
+});
+
+/** RGBA of the pixel (col, line from the bottom) in a PNG of the canvas. */
+async function pixelAt(page: Page, png: Buffer, col: number, line: number): Promise<number[]> {
+  // An <img> from a data: URL (the site's CSP allows data: images, not fetching them).
+  return page.evaluate(async ({ b64, col, line }) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height).getContext('2d')!;
+    c.drawImage(img, 0, 0);
+    return [...c.getImageData(col, img.height - 1 - line, 1, 1).data];
+  }, { b64: png.toString('base64'), col, line });
+}
+
+test('pipeline: the steps reveal the stages; the computed pixel is where the GPU drew the vertex; viewport and clipping', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/pipeline');
+  const stage = (n: number) => figure.locator('.demo-text').nth(n - 1).locator('output');
+  await expect(stage(1)).toHaveText('(1,000; 1,200; 0,500; 1,000)');
+  await expect(stage(3)).toHaveText('…');
+  const first = await picture(page, figure);
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Nächster Schritt ▶' }).click());
+  await expect(stage(2)).not.toHaveText('…');
+  await expect(stage(3)).toHaveText('…');
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Alle Schritte' }).click());
+  await expect(stage(7)).toHaveText(/^Pixel \(col \d+, line \d+\) von unten links$/);
+  const all = await picture(page, figure);
+  expect(all.equals(first)).toBe(false);                   // the crosshair of step 6 appeared
+
+  // NDC x, y in [-1, 1] and the viewport formula x_w = x0 + w/2 (x_n + 1), checked from the readouts.
+  const ndc = (await stage(5).textContent())!.slice(1, -1).split('; ').map(parseGerman);
+  const [, x0, y0, w, h] = /\((\d+); (\d+)\), (\d+) × (\d+)/.exec((await stage(6).textContent())!)!.map(Number);
+  const [col, line] = /col (\d+), line (\d+)/.exec((await stage(7).textContent())!)!.slice(1).map(Number);
+  expect(Math.abs(col! - (x0! + (w! / 2) * (ndc[0]! + 1)))).toBeLessThan(1.01);
+  expect(Math.abs(line! - (y0! + (h! / 2) * (ndc[1]! + 1)))).toBeLessThan(1.01);
+  // The GPU drew the pink marker of A exactly there.
+  const [r, g, b] = await pixelAt(page, all, col!, line!);
+  expect(r).toBeGreaterThan(180);
+  expect(g).toBeLessThan(140);
+  expect(b).toBeGreaterThan(120);
+
+  await setSlider(figure, 'Viewport-Breite', '50');
+  await expect(stage(6)).toContainText('× ');
+  expect((await picture(page, figure)).equals(all)).toBe(false);
+  expect(await stage(6).textContent()).not.toContain(`${w} ×`);
+  await setSlider(figure, 'A: y', '3');
+  await setSlider(figure, 'A: x', '3');
+  await expect(stage(4)).toHaveText('ausserhalb, A wird abgeschnitten');
+  await expect(stage(7)).toHaveText('entfällt: A liegt ausserhalb des Sichtbereichs');
 });

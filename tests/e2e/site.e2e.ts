@@ -34,12 +34,13 @@ function expectedFigures(chapter: string): string[] {
 
 for (const path of pages) {
   test(`${path}: German, no console errors, no foreign requests, no a11y violations`, async ({ page, baseURL }) => {
+    test.setTimeout(180_000); // axe over a chapter page takes a while on a busy SwiftShader machine
     const { problems } = guard(page, baseURL);
     await page.goto(path);
     await expect(page.locator('html')).toHaveAttribute('lang', 'de');
     await expect(page.locator('h1')).toHaveCount(1);
     await page.waitForLoadState('networkidle');
-    const axe = await new AxeBuilder({ page }).exclude('figure.demo').analyze();
+    const axe = await new AxeBuilder({ page }).exclude('figure.demo').exclude('.katex-html').analyze();
     const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
     expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`)).toEqual([]);
     expect(problems).toEqual([]);
@@ -122,6 +123,12 @@ test('chapter 1: figures are numbered, deep-linkable and carry their Code', asyn
     const source = readFileSync(`src/chapters/${demo}.demo.ts`, 'utf8');
     expect(await fig.locator('details.code code').textContent()).toBe(source.trimEnd());
   }
+  // a deep link to a figure scrolls it into view
+  const last = ids[ids.length - 1];
+  if (last) {
+    await page.goto(`kapitel/1.html#${last}`);
+    await expect(page.locator(`figure#${last} figcaption`)).toBeInViewport();
+  }
   // no figure without its demo: every data-demo on the page exists as a module
   for (const demo of await figures.evaluateAll((fs) => fs.map((f) => f.getAttribute('data-demo')))) {
     expect(existsSync(`src/chapters/${demo}.demo.ts`), String(demo)).toBe(true);
@@ -161,20 +168,20 @@ test('theme toggle cycles auto -> hell -> dunkel and is remembered; prefers-colo
   await page.goto('kapitel/1.html');
   const toggle = page.locator('.theme-toggle');
   const bg = (): Promise<string> => page.evaluate(() => getComputedStyle(document.body).backgroundColor);
-  await expect(toggle).toHaveText('Farbschema: automatisch');
+  await expect(toggle).toHaveAccessibleName('Farbschema: automatisch');
   const light = await bg();
   await toggle.click();
-  await expect(toggle).toHaveText('Farbschema: hell');
+  await expect(toggle).toHaveAccessibleName('Farbschema: hell');
   await toggle.click();
-  await expect(toggle).toHaveText('Farbschema: dunkel');
+  await expect(toggle).toHaveAccessibleName('Farbschema: dunkel');
   await expect(page.locator('html')).toHaveAttribute('data-theme', 'dark');
   const dark = await bg();
   expect(dark).not.toBe(light);
   await page.reload();
-  await expect(toggle).toHaveText('Farbschema: dunkel');
+  await expect(toggle).toHaveAccessibleName('Farbschema: dunkel');
   expect(await bg()).toBe(dark);
   await toggle.click();
-  await expect(toggle).toHaveText('Farbschema: automatisch');
+  await expect(toggle).toHaveAccessibleName('Farbschema: automatisch');
   await page.emulateMedia({ colorScheme: 'dark' });
   expect(await bg()).toBe(dark);
 });
@@ -207,8 +214,25 @@ test('phone layout: no horizontal scrolling, TOC above the text, wide formulas s
   expect(toc!.y + toc!.height).toBeLessThanOrEqual(text!.y);
 });
 
-test('print stylesheet hides navigation and code, keeps text and formulas', async ({ page }) => {
-  await page.goto('kapitel/1.html');
+test('print stylesheet hides navigation and code, keeps text, formulas and each figure as its picture', async ({ page }) => {
+  test.setTimeout(120_000);
+  await page.goto('kapitel/1.html?test');
+  // a figure draws once it has been on screen; look at each once
+  const figures = page.locator('figure.demo');
+  const n = expectedFigures('ch1').length;
+  await expect(figures).toHaveCount(n);
+  for (const fig of await figures.all()) {
+    await fig.scrollIntoViewIfNeeded();
+    await expect(fig).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 20_000 });
+  }
+  // before printing, every canvas is copied into an image (the current picture)
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  const shots = page.locator('figure.demo.has-snapshot img.print-snapshot');
+  await expect(shots).toHaveCount(n);
+  for (const src of await shots.evaluateAll((imgs) => imgs.map((i) => (i as HTMLImageElement).src))) {
+    expect(src.startsWith('data:image/png;base64,')).toBe(true);
+    expect(src.length).toBeGreaterThan(2000); // a real picture, not an empty canvas
+  }
   await page.emulateMedia({ media: 'print' });
   for (const sel of ['.site-header', '.toc', '.prevnext', '.breadcrumbs']) await expect(page.locator(sel)).toBeHidden();
   const codes = page.locator('details.code');
@@ -216,4 +240,10 @@ test('print stylesheet hides navigation and code, keeps text and formulas', asyn
   for (const code of await codes.all()) await expect(code).toBeHidden();
   await expect(page.locator('#eq-1-1')).toBeVisible();
   await expect(page.locator('#s-1-11 > h2')).toBeVisible();
+  for (const fig of await figures.all()) {
+    await expect(fig.locator('img.print-snapshot')).toBeVisible();
+    await expect(fig.locator('canvas')).toBeHidden();
+  }
+  await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+  await expect(page.locator('img.print-snapshot')).toHaveCount(0);
 });

@@ -18,7 +18,8 @@ export function sitePages(): Plugin {
   // In dev every request reads the texts afresh; a build reads them once.
   const site = (): Site => {
     if (command === 'serve') return loadSite({ root, missingDemo: 'placeholder', warn });
-    cached ??= loadSite({ root, missingDemo: 'omit', warn });
+    // SITE_STRICT_DEMOS=1: a figure without its demo fails the build instead of being left out.
+    cached ??= loadSite({ root, missingDemo: process.env.SITE_STRICT_DEMOS ? 'error' : 'omit', warn });
     return cached;
   };
 
@@ -42,7 +43,7 @@ export function sitePages(): Plugin {
       // Chapter texts and demo sources are read by this plugin, not imported: reload on change.
       const reload = (file: string): void => {
         const rel = relative(root, file).split(sep).join('/');
-        if (/^src\/chapters\/[^/]+\/text\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/site\/.*\.ts$/.test(rel)) {
+        if (/^src\/chapters\/([^/]+\/text|literatur)\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/site\/.*\.ts$/.test(rel)) {
           server.ws.send({ type: 'full-reload' });
         }
       };

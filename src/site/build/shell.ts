@@ -1,5 +1,7 @@
 // The page shell around every page's content: head, header, breadcrumbs, table of contents,
 // previous/next links, footer. Links are relative, so dist/ works under any sub-path.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { chapterById, chapters, extraPages, siteTitle, type ChapterInfo } from '../pages.ts';
 import type { TocEntry } from './chapter.ts';
 import { escapeHtml, parseAttributes, SiteBuildError } from './html.ts';
@@ -52,10 +54,42 @@ export function renderPage(shell: Shell, page: string, site: Site): string {
       main: '<div id="gallery"><h1>Demo-Galerie</h1><p>Jede Abbildung einzeln, z.&nbsp;B. <code>demos.html?demo=ch1/my-first-3d</code>; mit <code>&amp;test</code> im Testmodus.</p></div>',
     });
   }
+  if (extra.id === 'literatur') {
+    return document({
+      title: `Literatur – ${siteTitle}`, description: 'Die Literatur der Vorlesungsnotizen und die Quellen der Ergänzungen dieser Ausgabe.',
+      bodyClass: 'page-references', pageId: 'literatur', shell, href,
+      crumbs: [{ text: 'Start', href: href('index.html') }, { text: 'Literatur' }],
+      main: fragmentMain('src/chapters/literatur.html', page, site),
+    });
+  }
   throw new SiteBuildError(page, undefined, `page "${extra.id}" has no content yet`);
 }
 
+/**
+ * A page whose content is an HTML fragment under src/ (e.g. the references): its formulas are
+ * typeset and its links checked and labelled like a chapter text's; no sections, figures or glossary terms.
+ */
+function fragmentMain(file: string, page: string, site: Site): string {
+  const path = resolve(site.root, file);
+  let source: string;
+  try {
+    source = readFileSync(path, 'utf8');
+  } catch {
+    throw new SiteBuildError(page, undefined, `its content ${file} does not exist`);
+  }
+  return resolveLinks(renderMath(source, file).html, page, new Map(), site, file);
+}
+
 const startDescription = 'Interaktive Ausgabe der Vorlesung „Mathematische Grundlagen der 3D Graphik“: jede Abbildung ist ein lebendes WebGL-Bild.';
+
+/**
+ * Declared in every page, so the policy holds on any static server: scripts only from the site
+ * itself (no inline script, no eval); inline styles stay allowed for KaTeX's style attributes.
+ */
+export const contentSecurityPolicy = [
+  "default-src 'self'", "script-src 'self'", "style-src 'self' 'unsafe-inline'", "img-src 'self' data: blob:",
+  "font-src 'self' data:", "connect-src 'self'", "worker-src 'self' blob:", "object-src 'none'", "base-uri 'self'", "form-action 'self'",
+].join('; ');
 
 interface DocumentParts {
   readonly title: string;
@@ -82,6 +116,7 @@ function document(p: DocumentParts): string {
 <meta charset="utf-8">
 <meta name="viewport" content="width=device-width, initial-scale=1">
 <meta name="color-scheme" content="light dark">
+<meta http-equiv="Content-Security-Policy" content="${contentSecurityPolicy}">
 <meta name="description" content="${escapeHtml(p.description)}">
 <title>${escapeHtml(p.title)}</title>
 </head>
@@ -122,7 +157,7 @@ function chapterPage(info: ChapterInfo, shell: Shell, page: string, site: Site, 
   const nextLink = next
     ? `<a class="next" rel="next" href="${href(next.info.file)}"><span class="dir">Weiter</span> ${next.info.number} ${escapeHtml(next.info.title)}</a>`
     : `<a class="next" rel="next" href="${href('glossar.html')}"><span class="dir">Weiter</span> Glossar</a>`;
-  const toc = `<nav class="toc" aria-labelledby="toc-title"><h2 id="toc-title">Inhalt</h2>${tocList(ch.result.toc)}</nav>`;
+  const toc = `<nav class="toc" aria-labelledby="toc-title"><details class="toc-details" open><summary id="toc-title">Inhalt</summary>${tocList(ch.result.toc)}</details></nav>`;
   return document({
     title: `${info.number} ${info.title} – ${siteTitle}`,
     description: info.summary,
