@@ -1,9 +1,16 @@
 // Chapter 7 "Quaternionen": every demo's picture (strict baselines in test mode), the notes'
 // worked examples reproduced by the demos, and the page as a whole.
 import { type Locator, type Page } from '@playwright/test';
-import { canvasOf, expect, openDemo, openPage, parseGerman, readMatrix, redrawn, sliderOf, step, test } from './fixtures';
+import { canvasOf, expect, openDemo as open, openPage, parseGerman, readMatrix, redrawn, sliderOf, step, test } from './fixtures';
 
 /** The text of the readout `label` of a demo. */
+/** Opens the demo in test mode with its text labels hidden, so fonts stay out of the baselines. */
+async function openDemo(page: Page, name: string): Promise<Locator> {
+  const figure = await open(page, name);
+  await page.addStyleTag({ content: '.gl-labels { visibility: hidden }' });
+  return figure;
+}
+
 function readout(figure: Locator, label: string): Locator {
   return figure.locator('.demo-text').filter({ has: figure.page().locator('.demo-label', { hasText: new RegExp(`^${escape(label)}: $`) }) }).locator('output');
 }
@@ -139,6 +146,7 @@ test.describe('7.5 SLERP', () => {
   test('baseline; at t = 0 and t = 1 SLERP hits the keys and stays unit length', async ({ page }) => {
     const figure = await openDemo(page, 'ch7/slerp');
     await expect(canvasOf(figure)).toHaveScreenshot('slerp.png');
+    await expect(figure.locator('.gl-label:not([hidden])')).toContainText(['x', 'y', 'z', 'q₀', 'q₁', 'φ']);
     const q0 = tuple(await readout(figure, 'q₀').innerText());
     const q1 = tuple(await readout(figure, 'q₁').innerText());
     await setSlider(figure, 't', '0');

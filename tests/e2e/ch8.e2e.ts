@@ -1,7 +1,14 @@
 // Chapter 8 "Ergänzungen" (fog, textures) and the references page: strict baselines in test
 // mode, behaviour of the main controls, textures surviving a context loss, and the pages.
-import { type Locator } from '@playwright/test';
-import { canvasOf, expect, openDemo, openPage, parseGerman, redrawn, sliderOf, test } from './fixtures';
+import { type Locator, type Page } from '@playwright/test';
+import { canvasOf, expect, openDemo as open, openPage, parseGerman, redrawn, sliderOf, test } from './fixtures';
+
+/** Opens the demo in test mode with its text labels hidden, so fonts stay out of the baselines. */
+async function openDemo(page: Page, name: string): Promise<Locator> {
+  const figure = await open(page, name);
+  await page.addStyleTag({ content: '.gl-labels { visibility: hidden }' });
+  return figure;
+}
 
 function readout(figure: Locator, label: string): Locator {
   return figure.locator('.demo-text').filter({ has: figure.page().locator('.demo-label', { hasText: new RegExp(`^${label.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}: $`) }) }).locator('output');
@@ -30,6 +37,7 @@ test.describe('8.1 fog', () => {
   test('baseline with the notes\' d = 0.015 and fog colour (0, 0, 0.8); s = exp(-(d z)^2)', async ({ page }) => {
     const figure = await openDemo(page, 'ch8/fog');
     await expect(canvasOf(figure)).toHaveScreenshot('fog-exp.png');
+    await expect(figure.locator('.gl-label:not([hidden])')).toHaveText(['50', '100', '150', 'z', 's', '1', '0,5']);
     await expect(readout(figure, 's bei z = 100')).toHaveText('0,105');   // e^-2.25
     await expect(readout(figure, 's bei z = 50')).toHaveText('0,57');     // e^-0.5625
   });

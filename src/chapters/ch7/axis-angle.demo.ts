@@ -2,7 +2,7 @@
 // The body is turned with the matrix of q (7.16). The toggle uses -q instead: the matrix has
 // only products of two components, so -q gives the same matrix and the same picture.
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { formatQuaternion, formatVector, num } from './format';
 import { cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, YELLOW } from './scene';
 
@@ -29,13 +29,14 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'R (7.16)', size: 3, decimals: 4, value: () => q().toMat3() });
   demo.describe(() => `Drehung um ${num(phi.value, 0)}° um die Achse ${formatVector(axis(), 2)}, Quaternion ${minus.value ? '−q' : 'q'} = ${formatQuaternion(q())}`);
 
+  const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
   let transform: Transform;
 
   return demo.start({
     init(gl) {
       const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
-      vArray = new VertexArray(gl, program, 64);
+      vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
@@ -49,10 +50,12 @@ export function mount(figure: HTMLElement): Dispose {
       transform.resetM(gl);
       transform.setLightPosition(gl, 2, 6, 8);
       transform.setShadingLevel(gl, 0);
-      drawAxes(gl, vArray, 2);
+      labels.clear();
+      drawAxes(gl, vArray, 2, labels, transform);
       if (valid()) {
         const n = axis().normalize().scale(1.9);
         drawArrow(gl, vArray, n.negate(), n, YELLOW, 0.2);   // the rotation axis
+        labels.put(gl, transform, 'n⃗', n, { color: new Vec3(...YELLOW) });
       }
       transform.multM(gl, q().toMat4());                      // Objekt-System turned by q (7.16)
       transform.setShadingLevel(gl, 1);

@@ -3,7 +3,7 @@
 // that does both at once. The slider "Anteil" turns the body about that axis only part of the
 // way: at 100 % it stands exactly where R1 followed by R2 put it.
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { formatQuaternion, formatVector, num } from './format';
 import { BLUE, cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, RED, YELLOW } from './scene';
 
@@ -35,13 +35,14 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'R₂·R₁', size: 3, decimals: 4, value: () => q().toMat3() });
   demo.describe(() => `Erst ${num(phi1.value, 0)}° um die ${axis1.value}-Achse, dann ${num(phi2.value, 0)}° um die ${axis2.value}-Achse: zusammen ${num(result().angle, 2)}° um ${formatVector(result().axis, 4)}`);
 
+  const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
   let transform: Transform;
 
   return demo.start({
     init(gl) {
       const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
-      vArray = new VertexArray(gl, program, 64);
+      vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
@@ -55,11 +56,15 @@ export function mount(figure: HTMLElement): Dispose {
       transform.resetM(gl);
       transform.setLightPosition(gl, 2, 6, 8);
       transform.setShadingLevel(gl, 0);
-      drawAxes(gl, vArray, 2);
+      labels.clear();
+      drawAxes(gl, vArray, 2, labels, transform);
       const { angle, axis } = result();
       drawArrow(gl, vArray, AXES[axis1.value].scale(-1.9), AXES[axis1.value].scale(1.9), RED, 0.15);
       drawArrow(gl, vArray, AXES[axis2.value].scale(-1.9), AXES[axis2.value].scale(1.9), BLUE, 0.15);
       drawArrow(gl, vArray, axis.scale(-2), axis.scale(2), YELLOW, 0.2);      // the resulting axis
+      labels.put(gl, transform, 'n⃗', axis.scale(2), { color: new Vec3(...YELLOW) });
+      labels.put(gl, transform, 'R₁', AXES[axis1.value].scale(-1.9), { color: new Vec3(...RED) });
+      labels.put(gl, transform, 'R₂', AXES[axis2.value].scale(-1.9), { color: new Vec3(...BLUE) });
       transform.setShadingLevel(gl, 1);
       if (ghost.value) {
         transform.pushM();

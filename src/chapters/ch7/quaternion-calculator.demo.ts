@@ -2,7 +2,7 @@
 // side (7.2), conjugate, norm and inverse (7.8). The picture shows the vector parts as arrows:
 // a·b and b·a have the same scalar part and differ only by 2 a×b in the vector part (7.3).
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { formatQuaternion, num } from './format';
 import { BLUE, cameraSliders, drawArrow, drawAxes, fitOrtho, GREEN, RED, WHITE, YELLOW } from './scene';
 
@@ -36,6 +36,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'b⁻¹', value: () => inverse(b(), 'b') });
   demo.describe(() => `a = ${formatQuaternion(a(), 3)}, b = ${formatQuaternion(b(), 3)}, a·b = ${formatQuaternion(a().multiply(b()), 3)}, b·a = ${formatQuaternion(b().multiply(a()), 3)}`);
 
+  const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
   let transform: Transform;
   let size = { width: 1, height: 1 };
@@ -43,7 +44,7 @@ export function mount(figure: HTMLElement): Dispose {
   return demo.start({
     init(gl) {
       const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
-      vArray = new VertexArray(gl, program, 64);
+      vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
     reshape(_gl, width, height) {
@@ -60,7 +61,8 @@ export function mount(figure: HTMLElement): Dispose {
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       transform.lookAt2(gl, 3 * r, azimut.value, elevation.value);
-      drawAxes(gl, vArray, 0.8 * r);
+      labels.clear();
+      drawAxes(gl, vArray, 0.8 * r, labels, transform);
       const o = Vec3.ZERO;
       drawArrow(gl, vArray, o, vectors[0]!, RED, 0.06 * r);
       drawArrow(gl, vArray, o, vectors[1]!, GREEN, 0.06 * r);
@@ -68,6 +70,9 @@ export function mount(figure: HTMLElement): Dispose {
       drawArrow(gl, vArray, o, ba, WHITE, 0.06 * r);
       // The difference of the two products, 2 a x b, from the tip of b·a to the tip of a·b.
       drawArrow(gl, vArray, ba, ab, BLUE, 0.04 * r);
+      const names = ['a⃗', 'b⃗', 'a·b', 'b·a'];
+      const colors = [RED, GREEN, YELLOW, WHITE];
+      vectors.forEach((v, i) => v.length() > 0 && labels.put(gl, transform, names[i]!, v, { color: new Vec3(...colors[i]!) }));
     },
   });
 }

@@ -2,7 +2,7 @@
 // angle and axis (7.11); the vector x is turned three ways, by the quaternion product
 // q·x·q̄ (7.12), by Rodrigues' formula (7.14) and by the matrix of q (7.16): the same numbers.
 import { Mat4, Quaternion, toRadians, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { formatQuaternion, formatVector, num } from './format';
 import { arcPoints, cameraSliders, drawArrow, drawAxes, drawPath, fitOrtho, GREEN, RED, WHITE, YELLOW } from './scene';
 
@@ -41,13 +41,14 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'R (7.16)', size: 3, decimals: 4, value: () => q().toMat3() });
   demo.describe(() => `Drehung um ${num(angleAxis().angle, 2)}° um ${formatVector(angleAxis().axis, 3)}; x = ${formatVector(x(), 2)} wird zu ${formatVector(byProduct(), 3)}`);
 
+  const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
   let transform: Transform;
 
   return demo.start({
     init(gl) {
       const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
-      vArray = new VertexArray(gl, program, 128);
+      vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
@@ -58,7 +59,8 @@ export function mount(figure: HTMLElement): Dispose {
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       transform.lookAt2(gl, 8, azimut.value, elevation.value);
-      drawAxes(gl, vArray, 2);
+      labels.clear();
+      drawAxes(gl, vArray, 2, labels, transform);
       const { angle, axis } = angleAxis();
       const n = axis.scale(2.2);
       drawArrow(gl, vArray, n.negate(), n, YELLOW, 0.2);                     // rotation axis
@@ -68,6 +70,9 @@ export function mount(figure: HTMLElement): Dispose {
       drawPath(gl, vArray, arcPoints((a) => Mat4.rotate(a, axis), x(), angle), WHITE);
       drawArrow(gl, vArray, Vec3.ZERO, x(), RED, 0.15);                    // x
       drawArrow(gl, vArray, Vec3.ZERO, byProduct(), GREEN, 0.15);          // its image
+      labels.put(gl, transform, 'n⃗', n, { color: new Vec3(...YELLOW) });
+      labels.put(gl, transform, 'x⃗', x(), { color: new Vec3(...RED) });
+      labels.put(gl, transform, 'R x⃗', byProduct(), { color: new Vec3(...GREEN) });
     },
   });
 }

@@ -2,7 +2,7 @@
 // differently coloured faces), arrows for vectors and axes, and the camera set-up of the
 // chapter's demos (lookAt2 + orthographic projection in the canvas's proportions).
 import { type Mat4, Vec3 } from '../../math';
-import type { Demo, Slider, Transform, VertexArray } from '../../gl';
+import { drawArrow as arrow, drawAxes as tripod, type Demo, type Labels, type Slider, type Transform, type VertexArray } from '../../gl';
 
 export type RGB = readonly [number, number, number];
 
@@ -53,32 +53,13 @@ function mul(a: Vec3, b: Vec3): Vec3 {
   return new Vec3(a.x * b.x, a.y * b.y, a.z * b.z);
 }
 
-/**
- * An arrow from `from` to `to` as lines: the shaft and four head strokes. Draw with the
- * lighting off (setShadingLevel 0).
- */
+/** An arrow from `from` to `to` in one colour (the runtime's solid arrow, drawn unlit), head about `headSize` long. */
 export function drawArrow(gl: WebGL2RenderingContext, vArray: VertexArray, from: Vec3, to: Vec3, color: RGB, headSize = 0.15): void {
-  const d = to.subtract(from);
-  const len = d.length();
-  vArray.rewindBuffer(gl);
+  const len = to.distance(from);
+  if (len === 0) return;
+  const headLength = Math.min(1.6 * headSize, 0.4 * len);
   vArray.setColor(...color);
-  vArray.putVertex(from.x, from.y, from.z);
-  vArray.putVertex(to.x, to.y, to.z);
-  if (len > 1e-9) {
-    const dir = d.scale(1 / len);
-    const h = Math.min(headSize, 0.4 * len);
-    const helper = Math.abs(dir.x) < 0.9 ? Vec3.E1 : Vec3.E2;
-    const p = dir.cross(helper).normalize();
-    const q = dir.cross(p);
-    const base = to.subtract(dir.scale(h));
-    for (const side of [p, p.negate(), q, q.negate()]) {
-      const tip = base.add(side.scale(0.45 * h));
-      vArray.putVertex(to.x, to.y, to.z);
-      vArray.putVertex(tip.x, tip.y, tip.z);
-    }
-  }
-  vArray.copyBuffer(gl);
-  vArray.drawArrays(gl, gl.LINES);
+  arrow(gl, vArray, from, to, { headLength, headRadius: 0.32 * headLength, shaftRadius: 0.06 * headLength, segments: 12 });
 }
 
 /** A polyline through `points` (gl.LINE_STRIP), e.g. a traced path. */
@@ -91,10 +72,10 @@ export function drawPath(gl: WebGL2RenderingContext, vArray: VertexArray, points
   vArray.drawArrays(gl, mode ?? gl.LINE_STRIP);
 }
 
-/** The three coordinate axes of the Welt-System, length `a`, in grey. */
-export function drawAxes(gl: WebGL2RenderingContext, vArray: VertexArray, a: number): void {
-  vArray.setColor(...GREY);
-  vArray.drawAxis(gl, a, a, a);
+/** The three coordinate axes of the Welt-System, length `a`, in grey, named x, y, z when labels are given. */
+export function drawAxes(gl: WebGL2RenderingContext, vArray: VertexArray, a: number, labels?: Labels, transform?: Transform): void {
+  const named = labels && transform ? { names: ['x', 'y', 'z'] as const, labels, transform } : {};
+  tripod(gl, vArray, { length: a, colors: new Vec3(...GREY), shaftRadius: 0, headLength: 0.06 * a, headRadius: 0.02 * a, segments: 8, ...named });
 }
 
 /** The arc of the circle about `axis` through the point `p`, from p over the angle angleDeg (7.12 traced). */

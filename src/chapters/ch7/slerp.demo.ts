@@ -4,7 +4,7 @@
 // the unit circle, the SLERP arc (7.17) with its points at even angles, the chord of the linear
 // interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
 import { Mat4, Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { formatQuaternion, num } from './format';
 import {
   angleBetween, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpEuler, type EulerAngles, type Method, nlerp, planeCoordinates,
@@ -60,6 +60,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'R(t)', size: 3, decimals: 3, value: () => matrixAt(method.value, t.value) });
   demo.describe(() => `${METHODS[method.value]} bei t = ${num(t.value, 2)}: Drehwinkel gegenüber Lage 0 ${turned(t.value) === null ? 'nicht definiert' : `${num(turned(t.value)!, 1)}°`}, det R(t) = ${num(matrixAt(method.value, t.value).determinant(), 3)}`);
 
+  const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
   let transform: Transform;
   let size = { width: 2, height: 1 };
@@ -75,7 +76,7 @@ export function mount(figure: HTMLElement): Dispose {
     transform.lookAt2(gl, 8, azimut.value, elevation.value);
     transform.resetM(gl);
     transform.setLightPosition(gl, 2, 6, 8);
-    drawAxes(gl, vArray, 1.8);
+    drawAxes(gl, vArray, 1.8, labels, transform);
     const path = samples.map((s) => matrixAt(method.value, s).transform(tip));
     drawPath(gl, vArray, path, GREY);
     for (const p of path) mark(gl, p, 0.04, WHITE);
@@ -103,6 +104,9 @@ export function mount(figure: HTMLElement): Dispose {
       return;
     }
     drawPath(gl, vArray, [Vec3.ZERO, at(q0), Vec3.ZERO, at(q1)], WHITE, gl.LINES);           // q0 and q1
+    labels.put(gl, transform, 'q₀', at(q0).scale(1.12), { align: 'center' });
+    labels.put(gl, transform, 'q₁', at(q1).scale(1.14), { align: 'center' });
+    labels.put(gl, transform, 'φ', at(Quaternion.slerp(q0, q1, 0.5)).scale(0.3), { align: 'center', color: new Vec3(...YELLOW) });
     drawPath(gl, vArray, samples.map((s) => at(Quaternion.slerp(q0, q1, s))), YELLOW);       // the arc of (7.17)
     drawPath(gl, vArray, [at(q0), at(q1)], GREY);                                            // the chord
     for (let i = 0; i <= 10; i++) {
@@ -123,7 +127,7 @@ export function mount(figure: HTMLElement): Dispose {
   return demo.start({
     init(gl) {
       const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
-      vArray = new VertexArray(gl, program, 256);
+      vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
     reshape(_gl, width, height) {
@@ -136,6 +140,7 @@ export function mount(figure: HTMLElement): Dispose {
         t.value = Math.round((phase < 1 ? phase : 2 - phase) * 100) / 100;
       }
       const half = Math.floor(size.width / 2);
+      labels.clear();
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);

@@ -3,7 +3,7 @@
 // the factor s(z) = exp(-(d z)^2), or with linear fog s = 1 - z / z_end. The right half plots
 // s over the distance z; the background is the fog colour, so far objects dissolve into it.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import fShaderFog from './fShaderFog.frag?raw';
 import { num } from '../ch7/format';
 import { type FogMode, fogFactor } from './fog';
@@ -26,6 +26,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'Nebelfarbe', value: () => `(${[r, g, b].map((c) => num(c.value, 2)).join('; ')})` });
   demo.describe(() => `Allee aus Säulen im Nebel (${MODES[mode.value]}, d = ${num(d.value, 3)}); s bei z = 50: ${num(s(50), 2)}, bei z = 100: ${num(s(100), 2)}`);
 
+  const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
   let transform: Transform;
   let program: WebGLProgram;
@@ -103,6 +104,12 @@ export function mount(figure: HTMLElement): Dispose {
       if (z <= Z_MAX) marks.push([z, 0], [z, s(z)]);
     }
     line(marks, [0.5, 0.5, 0.5], gl.LINES);
+    const at = (text: string, x: number, y: number) => labels.put(gl, transform, text, new Vec3(x, y, 0), { align: 'center' });
+    for (let z = 50; z <= Z_MAX; z += 50) at(String(z), z, -0.08);
+    at('z', 1.02 * Z_MAX, 0.05);
+    at('s', -0.045 * Z_MAX, 1.08);
+    at('1', -0.045 * Z_MAX, 1);
+    at('0,5', -0.05 * Z_MAX, 0.5);
   }
 
   return demo.start({
@@ -116,6 +123,7 @@ export function mount(figure: HTMLElement): Dispose {
     },
     display(gl) {
       const half = Math.floor(size.width / 2);
+      labels.clear();
       gl.enable(gl.DEPTH_TEST);
       gl.clearColor(r.value, g.value, b.value, 1);      // the sky is the fog colour
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
