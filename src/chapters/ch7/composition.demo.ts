@@ -3,7 +3,7 @@
 // that does both at once. The slider "Anteil" turns the body about that axis only part of the
 // way: at 100 % it stands exactly where R1 followed by R2 put it.
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { formatQuaternion, formatVector, num } from './format';
 import { BLUE, cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, RED, YELLOW } from './scene';
 
@@ -29,7 +29,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'q₁', value: () => formatQuaternion(q1()) });
   demo.readout({ label: 'q₂', value: () => formatQuaternion(q2()) });
   demo.readout({ label: 'q = q₂·q₁', value: () => formatQuaternion(q()) });
-  demo.readout({ label: 'φ = 2·arccos(q₀)', value: () => `${num(result().angle, 2)}°` });
+  demo.readout({ label: 'φ = 2·arccos(q₀)', value: () => `${formatNumber(result().angle, 2)}°` });
   demo.readout({ label: 'n⃗', value: () => formatVector(result().axis) });
   demo.readout({ label: 'q₁·q₂ (umgekehrte Reihenfolge)', value: () => formatQuaternion(q1().multiply(q2())) });
   demo.matrix({ label: 'R₂·R₁', size: 3, decimals: 4, value: () => q().toMat3() });

@@ -2,7 +2,7 @@
 // angle and axis (7.11); the vector x is turned three ways, by the quaternion product
 // q·x·q̄ (7.12), by Rodrigues' formula (7.14) and by the matrix of q (7.16): the same numbers.
 import { Mat4, Quaternion, toRadians, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { formatQuaternion, formatVector, num } from './format';
 import { arcPoints, cameraSliders, drawArrow, drawAxes, drawPath, fitOrtho, GREEN, RED, WHITE, YELLOW } from './scene';
 
@@ -32,7 +32,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   demo.readout({ label: '|q|', value: () => (valid() ? num(typed().norm(), 6) : 'q = 0 stellt keine Drehung dar') });
   demo.readout({ label: 'q / |q|', value: () => formatQuaternion(q()) });
-  demo.readout({ label: 'φ = 2·arccos(q₀)', value: () => `${num(angleAxis().angle, 2)}°` });
+  demo.readout({ label: 'φ = 2·arccos(q₀)', value: () => `${formatNumber(angleAxis().angle, 2)}°` });
   demo.readout({ label: 'n⃗ = q⃗ / |q⃗|', value: () => formatVector(angleAxis().axis) });
   demo.readout({ label: 'q·x·q̄ (7.12)', value: () => formatVector(byProduct()) });
   demo.readout({ label: 'Rodrigues (7.14)', value: () => formatVector(byRodrigues()) });
