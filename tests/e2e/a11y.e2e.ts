@@ -11,7 +11,9 @@ for (const path of sitePages()) {
   test(`${path}: axe finds no serious or critical violation`, async ({ page }) => {
     await page.goto(`${path}?test`);
     await waitReady(page);
-    const axe = await new AxeBuilder({ page }).analyze();
+    // KaTeX's visual HTML is aria-hidden (assistive technology reads its MathML, which is
+    // checked); leaving it out saves most of axe's time on formula-heavy pages.
+    const axe = await new AxeBuilder({ page }).exclude('.katex-html').analyze();
     const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
     expect(serious.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
   });
@@ -26,6 +28,7 @@ for (const path of readingPages()) {
       const expected = await controls.count();
       const reached = new Set<string>();
       let unringed: string[] = [];
+      let first: string | undefined;
       await page.locator('body').focus();
       for (let i = 0; i < 4000 && reached.size < expected; i++) {
         await page.keyboard.press('Tab');
@@ -38,10 +41,17 @@ for (const path of readingPages()) {
           return { id: el.dataset.a11yId, ring, what: `${el.tagName.toLowerCase()} ${el.getAttribute('aria-label') ?? el.textContent?.trim().slice(0, 30) ?? ''}` };
         });
         if (!info) continue;
-        if (reached.has(info.id)) continue;
+        if (reached.has(info.id)) {
+          if (info.id === first) break;   // focus came round again: every Tab stop was seen
+          continue;
+        }
+        first ??= info.id;
         reached.add(info.id);
         if (!info.ring) unringed.push(info.what);
       }
+      const missed = await controls.evaluateAll((els) => els.filter((e) => !(e as HTMLElement).dataset.a11yId)
+        .map((e) => `${e.closest('figure')?.getAttribute('data-demo')}: ${e.tagName.toLowerCase()} ${e.getAttribute('aria-label') ?? e.id ?? ''}`));
+      expect(missed, 'controls that Tab never reached').toEqual([]);
       expect(reached.size).toBe(expected);
       expect(unringed).toEqual([]);
       unringed = [];
@@ -60,17 +70,22 @@ for (const path of readingPages()) {
         await expect(status).toHaveAttribute('aria-live', /polite|assertive/);
         await figure.scrollIntoViewIfNeeded();
         await expect(status, `${name}: description`).not.toBeEmpty();
-        const slider = figure.locator('input[type="range"]').first();
-        if (await slider.count() === 0) continue;
+        // The description follows the reader's input: at least one slider changes it.
+        const sliders = await figure.locator('input[type="range"]:visible').all();
+        if (sliders.length === 0) continue;
         const before = await status.textContent();
-        const { min, max, value } = await slider.evaluate((s: HTMLInputElement) => ({ min: Number(s.min), max: Number(s.max), value: Number(s.value) }));
-        const target = value < (min + max) / 2 ? max : min;
-        await slider.evaluate((s: HTMLInputElement, v) => {
-          s.value = String(v);
-          s.dispatchEvent(new Event('input', { bubbles: true }));
-          s.dispatchEvent(new Event('change', { bubbles: true }));
-        }, target);
-        await expect.poll(() => status.textContent(), { message: `${name}: description follows its first slider` }).not.toBe(before);
+        let followed = false;
+        for (const slider of sliders) {
+          const { min, max, value } = await slider.evaluate((s: HTMLInputElement) => ({ min: Number(s.min), max: Number(s.max), value: Number(s.value) }));
+          await slider.evaluate((s: HTMLInputElement, v) => {
+            s.value = String(v);
+            s.dispatchEvent(new Event('input', { bubbles: true }));
+            s.dispatchEvent(new Event('change', { bubbles: true }));
+          }, value < (min + max) / 2 ? max : min);
+          followed = await expect.poll(() => status.textContent(), { timeout: 2000 }).not.toBe(before).then(() => true, () => false);
+          if (followed) break;
+        }
+        expect(followed, `${name}: the description follows none of its ${sliders.length} sliders ("${before}")`).toBe(true);
       }
     });
 

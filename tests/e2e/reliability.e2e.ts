@@ -95,7 +95,7 @@ for (const path of readingPages()) {
       for (const [i, figure] of figures.entries()) {
         await figure.scrollIntoViewIfNeeded();
         await expect.poll(() => frameCount(figure), { timeout: 20_000 }).toBeGreaterThan(before[i]!);
-        expect(await drawsSomething(figure)).toBe(true);
+        expect(await drawsSomething(figure), `${await figure.getAttribute('data-demo')} after restore`).toBe(true);
       }
 
       const afterLoss = await Promise.all(figures.map(frameCount));
@@ -105,7 +105,7 @@ for (const path of readingPages()) {
       for (const [i, figure] of figures.entries()) {
         await figure.scrollIntoViewIfNeeded();
         await expect.poll(() => frameCount(figure), { timeout: 20_000 }).toBeGreaterThan(afterLoss[i]!);
-        expect(await drawsSomething(figure)).toBe(true);
+        expect(await drawsSomething(figure), `${await figure.getAttribute('data-demo')} after the GPU crash`).toBe(true);
       }
       expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);
     });
@@ -119,7 +119,8 @@ for (const path of readingPages()) {
           await field.fill(value);
           await field.press('Enter');
           const shown = await field.inputValue();
-          expect(Number.isFinite(Number(shown.replace('−', '-').replace(',', '.'))), `field shows "${shown}" after "${value}"`).toBe(true);
+          const where = await field.evaluate((f) => `${f.closest('figure')?.getAttribute('data-demo')} ${f.getAttribute('aria-label') ?? f.id}`);
+          expect(Number.isFinite(Number(shown.replace('−', '-').replace(',', '.'))), `${where}: field shows "${shown}" after "${value}"`).toBe(true);
         }
       }
       for (const figure of await showEveryFigure(page)) {
