@@ -3,7 +3,7 @@
 // console errors, no request leaving the site).
 import { readFileSync, existsSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
-import AxeBuilder from '@axe-core/playwright';
+import { readingPages } from './site-pages';
 
 const pages = ['index.html', 'kapitel/1.html', 'glossar.html'];
 
@@ -30,21 +30,6 @@ function expectedFigures(chapter: string): string[] {
   return [...text.matchAll(/<figure class="demo" id="([^"]+)" data-demo="([^"]+)"/g)]
     .filter((m) => existsSync(`src/chapters/${m[2]}.demo.ts`))
     .map((m) => m[1]!);
-}
-
-for (const path of pages) {
-  test(`${path}: German, no console errors, no foreign requests, no a11y violations`, async ({ page, baseURL }) => {
-    test.setTimeout(180_000); // axe over a chapter page takes a while on a busy SwiftShader machine
-    const { problems } = guard(page, baseURL);
-    await page.goto(path);
-    await expect(page.locator('html')).toHaveAttribute('lang', 'de');
-    await expect(page.locator('h1')).toHaveCount(1);
-    await page.waitForLoadState('networkidle');
-    const axe = await new AxeBuilder({ page }).exclude('figure.demo').exclude('.katex-html').analyze();
-    const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
-    expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`)).toEqual([]);
-    expect(problems).toEqual([]);
-  });
 }
 
 test('start page lists all 8 chapters; only written ones are links', async ({ page }) => {
@@ -87,8 +72,9 @@ test('chapter 1: TOC numbers match the sections of the notes and every entry lin
   // breadcrumbs and prev/next
   await expect(page.locator('.breadcrumbs li')).toHaveText(['Start', 'Kapitel 1']);
   await expect(page.locator('.prevnext a[rel="prev"]')).toHaveAttribute('href', '../index.html');
-  const next = existsSync('src/chapters/ch2/text.html') ? '2.html' : '../glossar.html';
-  await expect(page.locator('.prevnext a[rel="next"]')).toHaveAttribute('href', next);
+  const next = existsSync('src/chapters/ch2/text.html') ? 'kapitel/2.html' : 'glossar.html';
+  const nextHref = await page.locator('.prevnext a[rel="next"]').evaluate((a) => (a as HTMLAnchorElement).href);
+  expect(nextHref).toBe(new URL(next, page.url().replace(/kapitel\/1\.html.*$/, '')).href);
 });
 
 test('chapter 1: formulas are typeset at build time with MathML, numbered (1.1), (1.2) and linkable', async ({ page }) => {
@@ -137,10 +123,15 @@ test('chapter 1: figures are numbered, deep-linkable and carry their Code', asyn
 
 test('glossary: every chapter term is listed alphabetically and every link resolves to its dfn', async ({ page }) => {
   await page.goto('kapitel/1.html');
-  const chapterTerms = await page.locator('main dfn[id]').evaluateAll((ds) => ds.map((d) => d.getAttribute('data-term')!));
-  expect(chapterTerms.length).toBeGreaterThan(30);
+  const ch1Terms = await page.locator('main dfn[id]').evaluateAll((ds) => ds.map((d) => d.getAttribute('data-term')!));
+  expect(ch1Terms.length).toBeGreaterThan(30);
+  const chapterTerms = [...ch1Terms];
+  for (const path of readingPages().filter((p) => p.startsWith('kapitel/') && p !== 'kapitel/1.html')) {
+    await page.goto(path);
+    chapterTerms.push(...await page.locator('main dfn[id]').evaluateAll((ds) => ds.map((d) => d.getAttribute('data-term')!)));
+  }
   for (const term of ['Viewport', 'Fragment', 'PPP', 'FFP', 'Vertex', 'Model-Matrix', 'View-Matrix', 'Projektionsmatrix', 'Shader', 'Clipping']) {
-    expect(chapterTerms).toContain(term);
+    expect(ch1Terms).toContain(term);
   }
   await page.goto('glossar.html');
   const listed = await page.locator('dl dt').allTextContents();
