@@ -1,0 +1,61 @@
+import { describe, expect, it } from 'vitest';
+import { decimalsOf, formatNumber, parseNumber } from '../../../src/gl/format';
+import { excerpt } from '../../../src/gl/shaders';
+
+describe('formatNumber (German readouts)', () => {
+  it('uses the decimal comma, a real minus sign and fixed decimals', () => {
+    expect(formatNumber(0.5, 2)).toBe('0,50');
+    expect(formatNumber(-0.5, 2)).toBe('−0,50');
+    expect(formatNumber(30, 0)).toBe('30');
+    expect(formatNumber(1234.5678, 1)).toBe('1234,6');   // no grouping: matrix cells stay compact
+  });
+  it('shows values that round to zero without a sign', () => {
+    expect(formatNumber(-0.001, 2)).toBe('0,00');
+    expect(formatNumber(-0, 0)).toBe('0');
+  });
+});
+
+describe('parseNumber (typed into a number field)', () => {
+  it('accepts comma and point, signs, the typographic minus and spaces', () => {
+    expect(parseNumber('1,5')).toBe(1.5);
+    expect(parseNumber('1.5')).toBe(1.5);
+    expect(parseNumber(' −2 ')).toBe(-2);
+    expect(parseNumber('+3')).toBe(3);
+    expect(parseNumber('.25')).toBe(0.25);
+    expect(parseNumber('1e2')).toBe(100);
+  });
+  it('rejects text that is no number', () => {
+    for (const bad of ['', ' ', 'abc', '1,2,3', '12°', 'NaN', 'Infinity', '1-2', '--1', ',']) {
+      expect(parseNumber(bad), bad).toBeNull();
+    }
+  });
+});
+
+describe('decimalsOf', () => {
+  it('gives the decimals a step needs', () => {
+    expect(decimalsOf(1)).toBe(0);
+    expect(decimalsOf(0.05)).toBe(2);
+    expect(decimalsOf(0.1)).toBe(1);
+    expect(decimalsOf(1e-7)).toBe(7);
+  });
+});
+
+describe('excerpt (shader error context)', () => {
+  const source = ['#version 300 es', 'a', 'b', 'c', 'd', 'e  bad;', 'f', 'g', 'h', 'i', 'j'].join('\n');
+  it('numbers the lines around the one the log names, marks it and underlines it', () => {
+    const text = excerpt(source, "ERROR: 0:6: 'bad' : undeclared identifier");
+    expect(text.split('\n')).toEqual([
+      '  3 | b',
+      '  4 | c',
+      '  5 | d',
+      '> 6 | e  bad;',
+      '    | ^^^^^^^',
+      '  7 | f',
+      '  8 | g',
+      '  9 | h',
+    ]);
+  });
+  it('shows the whole source when the log names no line', () => {
+    expect(excerpt('x\ny', 'link failed').split('\n')).toEqual(['  1 | x', '  2 | y']);
+  });
+});
