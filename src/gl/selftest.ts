@@ -71,7 +71,35 @@ const shaderPairs: DemoModule = {
   },
 };
 
+/** Every control type driving the clear colour: toggle (red), select (green), radio (blue), button (all). */
+const controls: DemoModule = {
+  mount(figure) {
+    const demo = new Demo(figure, { aspect: 2 });
+    const red = demo.toggle({ label: 'Rot', value: false });
+    const green = demo.select({ label: 'Grün', options: { off: 'aus', half: 'halb', on: 'an' }, value: 'off' });
+    const blue = demo.radio({ label: 'Blau', options: { off: 'aus', on: 'an' }, value: 'on' });
+    demo.button({
+      label: 'Weiß',
+      onClick: () => {
+        red.value = true;
+        green.value = 'on';
+        blue.value = 'on';
+      },
+    });
+    const level = { off: 0, half: 0.5, on: 1 } as const;
+    demo.readout({ label: 'Farbe', value: () => `${Number(red.value)} ${level[green.value]} ${level[blue.value]}` });
+    return demo.start({
+      init() {},
+      display(gl) {
+        gl.clearColor(Number(red.value), level[green.value], level[blue.value], 1);
+        gl.clear(gl.COLOR_BUFFER_BIT);
+      },
+    });
+  },
+};
+
 export const selfTestDemos: Record<string, () => Promise<DemoModule>> = {
   'test/broken-shader': () => Promise.resolve(brokenShader),
   'test/shader-pairs': () => Promise.resolve(shaderPairs),
+  'test/controls': () => Promise.resolve(controls),
 };

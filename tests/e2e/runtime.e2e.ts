@@ -1,7 +1,7 @@
 // The GL runtime: one shared context for many demos, state isolation, context loss, shader
 // errors, unknown demos, idle pages, disposal.
 import { type Page } from '@playwright/test';
-import { canvasOf, expect, openDemo, openPage, pixelAt, test, waitReady } from './fixtures';
+import { canvasOf, expect, openDemo, openPage, pixelAt, redrawn, test, waitReady } from './fixtures';
 
 const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
 
@@ -166,4 +166,24 @@ test('the standard shader pairs: pass-through, Phong and Gouraud on the same lit
   expect(phong[0]).toBeGreaterThan(gouraud[0] + 40);
   expect(phong[2]).toBeGreaterThan(200);
   await expect(canvas).toHaveScreenshot('shader-pairs.png');
+});
+
+test('toggle, select, radio group, button and reset drive a demo', async ({ page }) => {
+  const figure = await openDemo(page, 'test/controls');
+  const colour = () => pixelAt(figure);
+  expect(await colour()).toEqual([0, 0, 255, 255]);
+  await redrawn(figure, () => figure.getByLabel('Rot').check());
+  expect(await colour()).toEqual([255, 0, 255, 255]);
+  await redrawn(figure, () => figure.getByLabel('Grün').selectOption('half'));
+  expect(await colour()).toEqual([255, 128, 255, 255]);
+  await redrawn(figure, () => figure.getByRole('radio', { name: 'aus' }).check());
+  expect(await colour()).toEqual([255, 128, 0, 255]);
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Weiß' }).click());
+  expect(await colour()).toEqual([255, 255, 255, 255]);
+  await expect(figure.getByRole('radio', { name: 'an' })).toBeChecked();
+  await expect(figure.getByLabel('Grün')).toHaveValue('on');
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Zurücksetzen' }).click());
+  expect(await colour()).toEqual([0, 0, 255, 255]);
+  await expect(figure.getByLabel('Rot')).not.toBeChecked();
+  await expect(figure.locator('.demo-text output')).toHaveText('0 0 1');
 });
