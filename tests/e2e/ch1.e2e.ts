@@ -5,7 +5,7 @@ import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud', 'homogeneous',
 ];
 
 /** The canvas as PNG, without the text labels over it. */
@@ -149,4 +149,176 @@ test('azimuth-elevation: the camera position is r·(cos el sin az, sin el, cos e
     await page.mouse.up();
   });
   await expect(sliderOf(figure, 'Azimut').number).toHaveValue('100');
+});
+
+test('lighting: each parameter, the light position (keys, drag) and the on/off switch change the picture', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/lighting');
+  // Azimuth 40°, elevation 35° on the sphere of radius 4: 4·(cos35 sin40, sin35, cos35 cos40).
+  await expect(readout(figure, 'Lichtquelle \\(Welt-System\\)')).toHaveText('(2,11; 2,29; 2,51)');
+  const seen = [await picture(page, figure)];
+  const changed = async () => {
+    const now = await picture(page, figure);
+    for (const before of seen) expect(now.equals(before)).toBe(false);
+    seen.push(now);
+  };
+  for (const [label, value] of [['ambient', '0,6'], ['diffuse', '0,9'], ['specExp', '3'], ['specular', '0']] as const) {
+    await setSlider(figure, label, value);
+    await changed();
+  }
+  await canvasOf(figure).click();
+  await redrawn(figure, () => page.keyboard.press('ArrowRight'));
+  await expect(sliderOf(figure, 'Licht: Azimut').number).toHaveValue('41');
+  await changed();
+  const box = (await canvasOf(figure).boundingBox())!;
+  await redrawn(figure, async () => {
+    await page.mouse.move(box.x + 300, box.y + 200);
+    await page.mouse.down();
+    await page.mouse.move(box.x + 300, box.y + 240, { steps: 2 });
+    await page.mouse.up();
+  });
+  await expect(sliderOf(figure, 'Licht: Elevation').number).toHaveValue('55');
+  await changed();
+  await redrawn(figure, () => figure.getByLabel('Beleuchtung').uncheck());
+  await changed();
+  await expect(figure.locator('.demo-status')).toContainText('ohne Beleuchtung');
+});
+
+test('primitives: the seven primitive types draw seven different pictures; the table holds the interleaved floats', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/primitives');
+  expect(await labelTexts(figure)).toEqual(['0', '1', '2', '3', '4', '5']);
+  // 12 floats per vertex: position, colour, normal, texture coordinates; vertex 1 at (−0.75, 0.6, 0).
+  const row1 = await figure.locator('.vertex-table tbody tr').nth(1).locator('td').allTextContents();
+  expect(row1.slice(0, 12).map(parseGerman)).toEqual([-0.75, 0.6, 0, 1, 0.65, 0.1, 1, 0, 0, 1, 0, 0]);
+  expect(row1[12]).toBe('12–23');
+  const pictures: Buffer[] = [];
+  const expected: Record<string, string> = {
+    POINTS: '0, 1, 2, 3, 4, 5', LINES: '0-1, 2-3, 4-5', LINE_STRIP: '0-1, 1-2, 2-3, 3-4, 4-5', LINE_LOOP: '0-1, 1-2, 2-3, 3-4, 4-5, 5-0',
+    TRIANGLES: '0-1-2, 3-4-5', TRIANGLE_STRIP: '0-1-2, 2-1-3, 2-3-4, 4-3-5', TRIANGLE_FAN: '0-1-2, 0-2-3, 0-3-4, 0-4-5',
+  };
+  for (const [mode, groups] of Object.entries(expected)) {
+    const select = figure.locator('select');
+    if ((await select.inputValue()) !== mode) await redrawn(figure, () => select.selectOption(mode));
+    await expect(readout(figure, 'Grundfiguren')).toHaveText(groups);
+    const now = await picture(page, figure);
+    for (const before of pictures) expect(now.equals(before), mode).toBe(false);
+    pictures.push(now);
+  }
+});
+
+/** RGBA of the pixel (col, line from the bottom) in a PNG of the canvas. */
+async function pixelAt(page: Page, png: Buffer, col: number, line: number): Promise<number[]> {
+  // An <img> from a data: URL (the site's CSP allows data: images, not fetching them).
+  return page.evaluate(async ({ b64, col, line }) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height).getContext('2d')!;
+    c.drawImage(img, 0, 0);
+    return [...c.getImageData(col, img.height - 1 - line, 1, 1).data];
+  }, { b64: png.toString('base64'), col, line });
+}
+
+test('pipeline: the steps reveal the stages; the computed pixel is where the GPU drew the vertex; viewport and clipping', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/pipeline');
+  const stage = (n: number) => figure.locator('.demo-text').nth(n - 1).locator('output');
+  await expect(stage(1)).toHaveText('(1,000; 1,200; 0,500; 1,000)');
+  await expect(stage(3)).toHaveText('…');
+  const first = await picture(page, figure);
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Nächster Schritt ▶' }).click());
+  await expect(stage(2)).not.toHaveText('…');
+  await expect(stage(3)).toHaveText('…');
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Alle Schritte' }).click());
+  await expect(stage(7)).toHaveText(/^Pixel \(col \d+, line \d+\) von unten links$/);
+  const all = await picture(page, figure);
+  expect(all.equals(first)).toBe(false);                   // the crosshair of step 6 appeared
+
+  // NDC x, y in [-1, 1] and the viewport formula x_w = x0 + w/2 (x_n + 1), checked from the readouts.
+  const ndc = (await stage(5).textContent())!.slice(1, -1).split('; ').map(parseGerman);
+  const [, x0, y0, w, h] = /\((\d+); (\d+)\), (\d+) × (\d+)/.exec((await stage(6).textContent())!)!.map(Number);
+  const [col, line] = /col (\d+), line (\d+)/.exec((await stage(7).textContent())!)!.slice(1).map(Number);
+  expect(Math.abs(col! - (x0! + (w! / 2) * (ndc[0]! + 1)))).toBeLessThan(1.01);
+  expect(Math.abs(line! - (y0! + (h! / 2) * (ndc[1]! + 1)))).toBeLessThan(1.01);
+  // The GPU drew the pink marker of A exactly there.
+  const [r, g, b] = await pixelAt(page, all, col!, line!);
+  expect(r).toBeGreaterThan(180);
+  expect(g).toBeLessThan(140);
+  expect(b).toBeGreaterThan(120);
+
+  await setSlider(figure, 'Viewport-Breite', '50');
+  await expect(stage(6)).toContainText('× ');
+  expect((await picture(page, figure)).equals(all)).toBe(false);
+  expect(await stage(6).textContent()).not.toContain(`${w} ×`);
+  await setSlider(figure, 'A: y', '3');
+  await setSlider(figure, 'A: x', '3');
+  await expect(stage(4)).toHaveText('ausserhalb, A wird abgeschnitten');
+  await expect(stage(7)).toHaveText('entfällt: A liegt ausserhalb des Sichtbereichs');
+});
+
+test('transform-order: left M = R·T, right M = T·R (1.8.4); phi and d change both pictures', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/transform-order');
+  const c = Math.cos((40 * Math.PI) / 180), s = Math.sin((40 * Math.PI) / 180);
+  // R·T moves the origin to R·(d, 0) = (d cos φ, d sin φ); T·R keeps it at A = (d, 0).
+  const left = await readMatrix(figure, 'links: M = R · T');
+  expect([left[0]![3], left[1]![3]]).toEqual([Number((1.2 * c).toFixed(2)), Number((1.2 * s).toFixed(2))]);
+  const right = await readMatrix(figure, 'rechts: M = T · R');
+  expect([right[0]![3], right[1]![3]]).toEqual([1.2, 0]);
+  expect(right[0]![0]).toBe(Number(c.toFixed(2)));
+  expect(await labelTexts(figure)).toContain('A');
+  const before = await half(page, figure, 'left');
+  const beforeRight = await half(page, figure, 'right');
+  await setSlider(figure, 'Drehwinkel φ', '0');                // without rotation the order does not matter
+  expect(await readMatrix(figure, 'links: M = R · T')).toEqual(await readMatrix(figure, 'rechts: M = T · R'));
+  expect((await half(page, figure, 'left')).equals(before)).toBe(false);
+  expect((await half(page, figure, 'right')).equals(beforeRight)).toBe(false);
+  await setSlider(figure, 'Verschiebung d', '-1');
+  await setSlider(figure, 'Drehwinkel φ', '90');
+  expect((await readMatrix(figure, 'links: M = R · T')).map((r) => r[3])).toEqual([0, -1, 0, 1]);
+  expect((await readMatrix(figure, 'rechts: M = T · R')).map((r) => r[3])).toEqual([-1, 0, 0, 1]);
+});
+
+/** Pixels of the white specular highlight on the blue sphere: red > 100 (the lit blue alone stays below 50). */
+async function brightPixels(page: Page, png: Buffer): Promise<number> {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height).getContext('2d')!;
+    c.drawImage(img, 0, 0);
+    const m = 4;   // not the frame's border at the edges
+    const d = c.getImageData(m, m, img.width - 2 * m, img.height - 2 * m).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i]! > 100) n++;
+    return n;
+  }, png.toString('base64'));
+}
+
+test('phong-gouraud: the highlight between the vertices shows with Phong and is lost with Gouraud, until the mesh is fine', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/phong-gouraud');
+  await expect(readout(figure, 'Vertices pro Kugel')).toHaveText('420');   // 6 · 10 · 7
+  expect(await brightPixels(page, await half(page, figure, 'left'))).toBeGreaterThan(20);
+  expect(await brightPixels(page, await half(page, figure, 'right'))).toBe(0);
+  await setSlider(figure, 'Unterteilung (Sektoren)', '48');
+  await expect(readout(figure, 'Vertices pro Kugel')).toHaveText('9216');   // 6 · 48 · 32
+  expect(await brightPixels(page, await half(page, figure, 'right'))).toBeGreaterThan(0);
+  const before = await picture(page, figure);
+  await canvasOf(figure).click();
+  await redrawn(figure, () => page.keyboard.press('ArrowLeft'));
+  expect((await picture(page, figure)).equals(before)).toBe(false);
+});
+
+test('homogeneous: the translation moves the point (w = 1) and leaves the normal (w = 0) as it is; with w = 1 it would move it', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/homogeneous');
+  expect((await readMatrix(figure, 'T')).map((r) => r[3])).toEqual([2, 1, -1, 1]);
+  await expect(readout(figure, 'Punkt')).toHaveText('T · (−1,0; 0,5; 1,0; 1,0) = (−1,0 + 1,0·2,0; 0,5 + 1,0·1,0; 1,0 + 1,0·(−1,0); 1,0) = (1,0; 1,5; 0,0; 1,0)');
+  await expect(readout(figure, 'Normale')).toHaveText('T · (0,6; 0,8; 0,0; 0,0) = (0,6 + 0,0·2,0; 0,8 + 0,0·1,0; 0,0 + 0,0·(−1,0); 0,0) = (0,6; 0,8; 0,0; 0,0)');
+  expect(await labelTexts(figure)).toEqual(expect.arrayContaining(['P', "P'", 'n', "n'"]));
+  const before = await picture(page, figure);
+  await setSlider(figure, 'a₃', '2');
+  await expect(readout(figure, 'Punkt')).toContainText('= (1,0; 1,5; 3,0; 1,0)');
+  await expect(readout(figure, 'Normale')).toContainText('= (0,6; 0,8; 0,0; 0,0)');
+  const moved = await picture(page, figure);
+  expect(moved.equals(before)).toBe(false);
+  await redrawn(figure, () => figure.getByLabel('Normale fälschlich mit w = 1').check());
+  await expect(readout(figure, 'Normale')).toContainText('= (2,6; 1,8; 2,0; 1,0)');
+  expect((await picture(page, figure)).equals(moved)).toBe(false);
 });
