@@ -2,7 +2,7 @@
 // Every demo: a strict screenshot of its canvas in test mode (the HTML labels over the canvas are
 // hidden there, so fonts do not enter the baselines), and behaviour tests of its main controls.
 import { type Locator, type Page } from '@playwright/test';
-import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, openDemo, openPage, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
   'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud', 'homogeneous',
@@ -321,4 +321,47 @@ test('homogeneous: the translation moves the point (w = 1) and leaves the normal
   await redrawn(figure, () => figure.getByLabel('Normale fälschlich mit w = 1').check());
   await expect(readout(figure, 'Normale')).toContainText('= (2,6; 1,8; 2,0; 1,0)');
   expect((await picture(page, figure)).equals(moved)).toBe(false);
+});
+
+// ------------------------------------------------------------------ the chapter page
+
+test('kapitel/1.html: all 15 figures mount and draw in place, formulas are typeset, no console errors or foreign requests', async ({ page }) => {
+  test.setTimeout(180_000);   // 15 first frames, each compiling its program on SwiftShader
+  await openPage(page, 'kapitel/1.html');
+  const figures = page.locator('figure.demo[data-demo]');
+  const names = await figures.evaluateAll((fs) => fs.map((f) => (f as HTMLElement).dataset.demo));
+  expect(names).toEqual([
+    'ch1/coordinate-systems', 'ch1/modelview', 'ch1/ortho-volume', 'ch1/default-config', 'ch1/azimuth-elevation', 'ch1/lighting',
+    'ch1/primitives', 'ch1/pipeline', 'ch1/my-first-gl', 'ch1/my-first-2d', 'ch1/transform-order', 'ch1/rotating-triangle',
+    'ch1/my-first-3d', 'ch1/phong-gouraud', 'ch1/homogeneous',
+  ]);
+  for (let i = 0; i < names.length; i++) {
+    const figure = figures.nth(i);
+    await figure.scrollIntoViewIfNeeded();
+    await expect(figure, names[i]).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 15_000 });
+    await expect(figure, names[i]).not.toHaveAttribute('data-error');
+    await expect(figure.locator('canvas.demo-canvas')).toBeVisible();
+  }
+  // KaTeX at build time: the equations (1.1) and (1.2) with their anchors, and no typesetting errors.
+  expect(await page.locator('.katex').count()).toBeGreaterThan(20);
+  await expect(page.locator('.katex-error')).toHaveCount(0);
+  await expect(page.locator('#eq-1-1')).toContainText('(1.1)');
+  await expect(page.locator('#eq-1-2')).toContainText('(1.2)');
+  expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);   // one shared context for all figures
+});
+
+test('kapitel/1.html: every glossary term links back to its <dfn> and every <dfn> of the chapter is in the glossary', async ({ page }) => {
+  await page.goto('glossar.html');
+  const targets = await page.locator('a[href^="kapitel/1.html#term-"]').evaluateAll((as) => as.map((a) => a.getAttribute('href')!.split('#')[1]!));
+  expect(targets.length).toBeGreaterThan(20);
+  await page.goto('kapitel/1.html');
+  const dfns = await page.locator('dfn[id^="term-"]').evaluateAll((ds) => ds.map((d) => d.id));
+  expect([...new Set(targets)].sort()).toEqual([...dfns].sort());
+  // A glossary link lands on its term.
+  await page.goto('glossar.html');
+  const first = page.locator('a[href^="kapitel/1.html#term-"]').first();
+  const id = (await first.getAttribute('href'))!.split('#')[1]!;
+  await first.click();
+  await expect(page).toHaveURL(new RegExp(`kapitel/1\\.html#${id}$`));
+  await expect(page.locator(`dfn#${id}`)).toBeInViewport();
 });
