@@ -22,6 +22,7 @@ export interface LabelOptions {
 
 export class Labels {
   private readonly layer: HTMLElement;
+  private readonly canvas: HTMLCanvasElement | null;
   private readonly pool: HTMLElement[] = [];
   private used = 0;
 
@@ -31,6 +32,7 @@ export class Labels {
     this.layer.className = 'gl-labels';
     this.layer.setAttribute('aria-hidden', 'true');
     overlay.append(this.layer);
+    this.canvas = overlay.querySelector('canvas');
   }
 
   /** Hides every label; call at the start of each frame, then put the labels of this frame. */
@@ -50,7 +52,9 @@ export class Labels {
     const x = clip.x / clip.w, y = clip.y / clip.w, z = clip.z / clip.w;   // NDC
     if (Math.abs(x) > 1 || Math.abs(y) > 1 || Math.abs(z) > 1) return false;
     const [vx, vy, vw, vh] = gl.getParameter(gl.VIEWPORT) as Int32Array;
-    const W = gl.drawingBufferWidth, H = gl.drawingBufferHeight;
+    // The demo's frame is the lower-left canvas.width x canvas.height pixels of the shared
+    // drawing buffer (host.ts), so fractions refer to the demo's canvas, not to the buffer.
+    const W = this.canvas?.width || gl.drawingBufferWidth, H = this.canvas?.height || gl.drawingBufferHeight;
     // Viewport transformation in device pixels, then as a fraction of the canvas (y downwards in CSS).
     const px = vx! + ((x + 1) / 2) * vw!;
     const py = vy! + ((y + 1) / 2) * vh!;

@@ -323,6 +323,21 @@ test('homogeneous: the translation moves the point (w = 1) and leaves the normal
   expect((await picture(page, figure)).equals(moved)).toBe(false);
 });
 
+test('labels sit at their projected points, also when a taller demo has grown the shared drawing buffer', async ({ page }) => {
+  await openPage(page, 'demos.html?demo=ch1/lighting,ch1/primitives');   // 4:3 first, then 16:9
+  const figure = page.locator('figure[data-demo="ch1/primitives"]');
+  await figure.scrollIntoViewIfNeeded();
+  await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
+  const canvas = (await canvasOf(figure).boundingBox())!;
+  const label = (await figure.locator('.gl-label', { hasText: /^0$/ }).boundingBox())!;
+  // Vertex 0 at (−1.25, −0.6), its label 0.14 below, in ortho(−a, a, −1, 1) with a = 16/9.
+  const a = 16 / 9;
+  const x = canvas.x + ((-1.25 / a + 1) / 2) * canvas.width;
+  const y = canvas.y + (1 - (-0.74 + 1) / 2) * canvas.height;
+  expect(Math.abs(label.x + label.width / 2 - x)).toBeLessThan(2);
+  expect(Math.abs(label.y + label.height / 2 - y)).toBeLessThan(2);
+});
+
 // ------------------------------------------------------------------ the chapter page
 
 test('kapitel/1.html: all 15 figures mount and draw in place, formulas are typeset, no console errors or foreign requests', async ({ page }) => {
