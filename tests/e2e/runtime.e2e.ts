@@ -1,12 +1,12 @@
 // The GL runtime: one shared context for many demos, state isolation, context loss, shader
 // errors, unknown demos, idle pages, disposal.
 import { type Page } from '@playwright/test';
-import { canvasOf, expect, openPage, test, waitReady } from './fixtures';
+import { canvasOf, expect, openDemo, openPage, pixelAt, test, waitReady } from './fixtures';
 
 const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
 
 /** Per canvas: a hash of its pixels and the number of distinct colours (1 = blank or uniform). */
-async function pictures(page: Page): Promise<{ demo: string; hash: number; colours: number }[]> {
+async function pictures(page: Page): Promise<{ demo: string; hash: number; colours: number; sample: number[] }[]> {
   return page.locator('figure[data-demo]').evaluateAll((figures) => figures.map((f) => {
     const canvas = f.querySelector('canvas')!;
     const c = document.createElement('canvas');
@@ -22,7 +22,7 @@ async function pictures(page: Page): Promise<{ demo: string; hash: number; colou
       hash = (Math.imul(hash, 31) + rgba) | 0;
       if (colours.size < 50) colours.add(rgba);
     }
-    return { demo: (f as HTMLElement).dataset.demo!, hash, colours: colours.size };
+    return { demo: (f as HTMLElement).dataset.demo!, hash, colours: colours.size, sample: [...colours].slice(0, 3), size: [canvas.width, canvas.height, canvas.clientWidth] };
   }));
 }
 
@@ -39,13 +39,14 @@ test('40 demos on one page: one WebGL context, none blank, none lost, equal demo
   const shots = await pictures(page);
   expect(await page.evaluate(() => [window.__gl!.contexts, window.__gl!.lost])).toEqual([1, false]);
   for (const s of shots) {
-    if (s.demo === 'ch1/my-first-gl') expect(s.colours, s.demo).toBe(1);      // the uniform clear colour...
+    if (s.demo === 'ch1/my-first-gl') expect(s.colours, JSON.stringify(s)).toBe(1);      // the uniform clear colour...
     else expect(s.colours, s.demo).toBeGreaterThan(10);                        // ...the others draw
     expect(s.hash, `${s.demo} is not all zero`).not.toBe(0);
   }
   // No demo leaks GL state into the next: all ten copies of a demo look exactly alike.
   for (const name of FOUR.split(',')) {
-    expect(new Set(shots.filter((s) => s.demo === name).map((s) => s.hash)).size, name).toBe(1);
+    const copies = shots.filter((s) => s.demo === name);
+    expect(new Set(copies.map((s) => s.hash)).size, JSON.stringify(copies)).toBe(1);
   }
   expect(await page.locator('[data-error]').count()).toBe(0);
 });
@@ -151,4 +152,18 @@ test('figures are not remounted and every demo gets its own program', async ({ p
   expect(r.programs).toBe(3);        // my-first-gl draws nothing; the other three own one program each
   expect(r.vertexArrays).toBe(3);
   expect(await page.locator('.demo-body').count()).toBe(4);
+});
+
+test('the standard shader pairs: pass-through, Phong and Gouraud on the same lit quad', async ({ page }) => {
+  const figure = await openDemo(page, 'test/shader-pairs');
+  const canvas = canvasOf(figure);
+  const { width, height } = await canvas.evaluate((c: HTMLCanvasElement) => ({ width: c.width, height: c.height }));
+  const third = Math.floor(width / 3);
+  const centre = (i: number) => pixelAt(figure, i * third + (third >> 1), height >> 1);
+  const [plain, phong, gouraud] = [await centre(0), await centre(1), await centre(2)];
+  expect(plain).toEqual([51, 102, 230, 255]);                 // the vertex colour, unlit
+  // Phong: the highlight in the middle of the quad, between the vertices: brighter than Gouraud.
+  expect(phong[0]).toBeGreaterThan(gouraud[0] + 40);
+  expect(phong[2]).toBeGreaterThan(200);
+  await expect(canvas).toHaveScreenshot('shader-pairs.png');
 });
