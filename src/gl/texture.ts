@@ -15,6 +15,7 @@ export interface Pixels {
   readonly data: Uint8Array;
 }
 
+/** Pixels, or an ImageBitmap whose first row is the BOTTOM of the picture (as loadTextureImage decodes it). */
 export type TextureSource = Pixels | ImageBitmap;
 
 export type Wrap = 'REPEAT' | 'MIRRORED_REPEAT' | 'CLAMP_TO_EDGE';
@@ -53,10 +54,9 @@ export class Texture {
       gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, width, height, 0, gl.RGBA, gl.UNSIGNED_BYTE, source.data);
     } else {
-      // Image rows run top to bottom, texture rows bottom to top: flip so that t = 0 is the bottom edge.
-      gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, true);
+      // WebGL ignores UNPACK_FLIP_Y_WEBGL for an ImageBitmap: it must come flipped already
+      // (loadTextureImage decodes with imageOrientation 'flipY'), so that t = 0 is the bottom edge.
       gl.texImage2D(gl.TEXTURE_2D, 0, gl.RGBA8, gl.RGBA, gl.UNSIGNED_BYTE, source);
-      gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, false);
     }
     if (options.mipmaps !== false) {
       gl.generateMipmap(gl.TEXTURE_2D);
@@ -129,7 +129,8 @@ export function loadTextureImage(url: string | URL): Promise<ImageBitmap> {
       if (!response.ok) throw new Error(`Texturbild ${String(url)}: HTTP ${response.status}`);
       return response.blob();
     })
-    .then((blob) => createImageBitmap(blob))
+    // Image files store the top row first, textures start at t = 0 at the bottom: decode flipped.
+    .then((blob) => createImageBitmap(blob, { imageOrientation: 'flipY' }))
     .finally(() => {
       host.pendingMounts--;
       host.checkReady();
