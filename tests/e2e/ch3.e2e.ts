@@ -1,7 +1,19 @@
 // Chapter 3 "Matrix-Algebra": every demo's picture in test mode, its main control, the Falk
 // scheme's refusal of incompatible sizes, and the page as a whole.
 import { type Locator } from '@playwright/test';
-import { canvasOf, expect, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, frames, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
+
+/**
+ * Runs `action` (which may scroll the canvas out of view, e.g. typing into a table below it), then
+ * brings the canvas back into view and waits until the demo drew the change.
+ */
+async function redrawnBelow(figure: Locator, action: () => Promise<unknown>): Promise<void> {
+  const before = await frames(figure);
+  await action();
+  await canvasOf(figure).scrollIntoViewIfNeeded();
+  await expect.poll(() => frames(figure)).toBeGreaterThan(before);
+}
+
 
 const DEMOS = ['bitmap', 'falk', 'laws', 'planes'];
 
@@ -16,7 +28,7 @@ async function setSlider(figure: Locator, label: string, value: string): Promise
 /** Types `value` into cell (row, col) (1-based) of the matrix editor `name`. */
 async function setCell(figure: Locator, name: string, row: number, col: number, value: string): Promise<void> {
   const cell = figure.getByLabel(`${name} Zeile ${row}, Spalte ${col}`, { exact: true });
-  await redrawn(figure, async () => {
+  await redrawnBelow(figure, async () => {
     await cell.fill(value);
     await cell.press('Enter');
   });
@@ -34,7 +46,7 @@ test('bitmap: hovering a number marks its pixel and names a_ij; another picture 
   const readout = figure.locator('.demo-text').filter({ hasText: 'Markiert' });
   await expect(readout).toContainText('a₂₄ = 255 (Zeile 2, Spalte 4)');
   const before = await canvasOf(figure).screenshot();
-  await redrawn(figure, () => figure.locator('table.ch-bitmap tr').nth(4).locator('td').nth(0).hover());
+  await redrawnBelow(figure, () => figure.locator('table.ch-bitmap tr').nth(4).locator('td').nth(0).hover());
   await expect(readout).toContainText('a₅₁ = 0 (Zeile 5, Spalte 1)');
   expect((await canvasOf(figure).screenshot()).equals(before)).toBe(false);
   await redrawn(figure, () => figure.getByLabel('Verlauf').check());
@@ -49,7 +61,7 @@ test('falk: the notes\' example, hovering a product cell writes out its sum', as
   await expect(C).toHaveCount(2);
   await expect(C.nth(0)).toHaveText('710−7');
   await expect(C.nth(1)).toHaveText('2−108');
-  await redrawn(figure, () => C.nth(0).locator('td').nth(0).hover());
+  await C.nth(0).locator('td').nth(0).hover();
   await expect(figure.locator('.ch-note')).toHaveText('c11 = Zeile 1 von A · Spalte 1 von B = (−2)·4 + 3·5 = 7');
   await expect(figure.getByLabel('A Zeile 1, Spalte 2', { exact: true })).toHaveClass(/ch-hot/);
   await expect(figure.getByLabel('B Zeile 2, Spalte 1', { exact: true })).toHaveClass(/ch-hot/);
@@ -99,13 +111,13 @@ test('planes: x = A^-1 b for the example, singular A says "singulär"', async ({
   await setCell(figure, 'b', 3, 1, '12');
   await expect(figure.locator('.ch-note')).toHaveText('Lösung x = A⁻¹ b = (0,375; 1,688; 1,500)');
   const before = await canvasOf(figure).screenshot();
-  await redrawn(figure, () => figure.getByRole('button', { name: 'singuläres Beispiel' }).click());
+  await redrawnBelow(figure, () => figure.getByRole('button', { name: 'singuläres Beispiel' }).click());
   await expect(figure.locator('.ch-note.ch-error')).toContainText('A ist singulär');
   await expect(figure.locator('[data-matrix="A⁻¹"]')).toContainText('existiert nicht');
   await expect(figure.locator('.demo-status')).toContainText('singulär');
   expect((await canvasOf(figure).screenshot()).equals(before)).toBe(false);
   await expect(canvasOf(figure)).toHaveScreenshot('ch3-planes-singular.png');
-  await redrawn(figure, () => figure.getByRole('button', { name: 'Zurücksetzen' }).click());
+  await figure.getByRole('button', { name: 'Zurücksetzen' }).click();
   await expect(figure.locator('.ch-note')).toHaveText('Lösung x = A⁻¹ b = (1,000; 2,000; −1,000)');
 });
 

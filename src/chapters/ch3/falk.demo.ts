@@ -18,8 +18,13 @@ export function mount(figure: HTMLElement): Dispose {
   const n = sizeSlider('Spalten von A', 2);
   const p = sizeSlider('Zeilen von B', 2);
   const r = sizeSlider('Spalten von B', 3);
-  const editA = new MatrixEditor('A', A0, () => demo.redraw());
-  const editB = new MatrixEditor('B', B0, () => demo.redraw());
+  // The tables are updated at once, not only with the next frame: they may be in view while the canvas is not.
+  const changed = () => {
+    showResult(product());
+    demo.redraw();
+  };
+  const editA = new MatrixEditor('A', A0, changed);
+  const editB = new MatrixEditor('B', B0, changed);
   let hot: { i: number; j: number } | null = { i: 1, j: 1 };   // the result cell under the pointer
   demo.onReset(() => {
     editA.reset();
@@ -30,6 +35,7 @@ export function mount(figure: HTMLElement): Dispose {
     editA.value = resize(editA.value, m.value, n.value);
     editB.value = resize(editB.value, p.value, r.value);
     hot = null;
+    showResult(product());
   }
 
   // The scheme as a table: B top right, A bottom left, the product bottom right.
@@ -53,7 +59,7 @@ export function mount(figure: HTMLElement): Dispose {
     const td = (e.target as HTMLElement).closest('td');
     if (!td) return;
     hot = { i: Number(td.dataset.i), j: Number(td.dataset.j) };
-    demo.redraw();
+    changed();
   });
 
   const product = (): number[][] | null => (canMultiply(editA.value, editB.value) ? multiply(editA.value, editB.value) : null);

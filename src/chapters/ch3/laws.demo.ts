@@ -8,9 +8,14 @@ import { equal, multiply, power, transpose } from './matrix';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
-  const editA = new MatrixEditor('A', [[1, 1], [0, 1]], () => demo.redraw());   // a shear
-  const editB = new MatrixEditor('B', [[0, -1], [1, 0]], () => demo.redraw());  // a quarter turn
-  const n = demo.slider({ label: 'Exponent n', min: 0, max: 6, value: 2 });
+  // The readouts are updated at once, not only with the next frame: they may be in view while the canvas is not.
+  const changed = () => {
+    showLaws();
+    demo.redraw();
+  };
+  const editA = new MatrixEditor('A', [[1, 1], [0, 1]], changed);   // a shear
+  const editB = new MatrixEditor('B', [[0, -1], [1, 0]], changed);  // a quarter turn
+  const n = demo.slider({ label: 'Exponent n', min: 0, max: 6, value: 2, onChange: () => showLaws() });
   demo.onReset(() => {
     editA.reset();
     editB.reset();

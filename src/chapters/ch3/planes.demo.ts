@@ -18,13 +18,18 @@ const H = 3;   // the planes are drawn inside the cube [-H, H]^3
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
-  const editA = new MatrixEditor('A', A0, () => demo.redraw());
-  const editb = new MatrixEditor('b', b0, () => demo.redraw());
+  // The readouts are updated at once, not only with the next frame: they may be in view while the canvas is not.
+  const changed = () => {
+    showSolution();
+    demo.redraw();
+  };
+  const editA = new MatrixEditor('A', A0, changed);
+  const editb = new MatrixEditor('b', b0, changed);
   const editors = document.createElement('div');
   editors.className = 'ch-row';
   editors.append(editA.element, editb.element);
   slot(figure, 'controls').prepend(editors);
-  demo.button({ label: 'singuläres Beispiel', onClick: () => { editA.value = A_SINGULAR; editb.value = b_SINGULAR; } });
+  demo.button({ label: 'singuläres Beispiel', onClick: () => { editA.value = A_SINGULAR; editb.value = b_SINGULAR; showSolution(); } });
   const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 35, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
   const elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
   demo.dragOrbit({ azimuth: azimut, elevation });
@@ -50,6 +55,19 @@ export function mount(figure: HTMLElement): Dispose {
       : 'Die Matrix A ist singulär: die drei Ebenen schneiden sich nicht in einem Punkt';
   });
 
+  function showSolution() {
+    const { solution } = system();
+    if (solution.kind === 'unique') {
+      inverseView.set([0, 1, 2].map((i) => [0, 1, 2].map((j) => solution.inverse.get(i, j))));
+      verdict.className = 'ch-note';
+      verdict.textContent = `Lösung x = A⁻¹ b = (${[solution.x.x, solution.x.y, solution.x.z].map((c) => formatNumber(c, 3)).join('; ')})`;
+    } else {
+      inverseView.clear('existiert nicht');
+      verdict.className = 'ch-note ch-error';
+      verdict.textContent = 'A ist singulär (det A = 0): es gibt keine Inverse, und die drei Ebenen schneiden sich nicht in genau einem Punkt.';
+    }
+  }
+
   let vArray: VertexArray;
   let transform: Transform;
 
@@ -65,15 +83,7 @@ export function mount(figure: HTMLElement): Dispose {
     },
     display(gl) {
       const { A, b, solution } = system();
-      if (solution.kind === 'unique') {
-        inverseView.set([0, 1, 2].map((i) => [0, 1, 2].map((j) => solution.inverse.get(i, j))));
-        verdict.className = 'ch-note';
-        verdict.textContent = `Lösung x = A⁻¹ b = (${[solution.x.x, solution.x.y, solution.x.z].map((c) => formatNumber(c, 3)).join('; ')})`;
-      } else {
-        inverseView.clear('existiert nicht');
-        verdict.className = 'ch-note ch-error';
-        verdict.textContent = 'A ist singulär (det A = 0): es gibt keine Inverse, und die drei Ebenen schneiden sich nicht in genau einem Punkt.';
-      }
+      showSolution();
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);

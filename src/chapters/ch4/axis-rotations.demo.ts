@@ -52,7 +52,7 @@ export function mount(figure: HTMLElement): Dispose {
       const c = a.scale(1.2);
       const arc = circlePoints(c, u.scale(0.35), v.scale(0.35), 0, 300, 60);
       drawPoints(gl, vArray, gl.LINE_STRIP, arc, COLORS.accent);
-      drawArrow(gl, vArray, arc[arc.length - 4]!, arc[arc.length - 1]!, COLORS.accent, 0.1);
+      drawArrow(gl, vArray, arc[arc.length - 9]!, arc[arc.length - 1]!, COLORS.accent, 0.12);
       // The angle phi in the plane of rotation, from e_u to its image.
       const sector = circlePoints(O, u.scale(0.8), v.scale(0.8), 0, phi.value, 40);
       drawPoints(gl, vArray, gl.LINE_STRIP, sector, shade(COLORS.accent, 0.7));

@@ -2,7 +2,7 @@
 // filled polygons and the coordinate grid, all put through one VertexArray, plus the mapping
 // from a pointer position to plane coordinates for the 2D figures that can be dragged.
 import { Mat3 as Mat3Class, type Mat3, Vec3 } from '../../math';
-import type { VertexArray } from '../../gl';
+import { drawArrow as drawArrowMesh, type VertexArray } from '../../gl';
 
 export type RGB = readonly [number, number, number];
 
@@ -41,25 +41,13 @@ export function drawDashed(gl: WebGL2RenderingContext, va: VertexArray, a: Vec3,
   drawPoints(gl, va, gl.LINES, pts, color);
 }
 
-/** The vector from `from` to `to` as an arrow: shaft and a small cone as head, seen from any side. */
+/** The vector from `from` to `to` as an arrow: a line as shaft and the runtime's cone as head. */
 export function drawArrow(gl: WebGL2RenderingContext, va: VertexArray, from: Vec3, to: Vec3, color: RGB, head = 0.18): void {
-  const d = to.subtract(from);
-  const len = d.length();
+  const len = to.distance(from);
   if (len < 1e-9) return;
   const h = Math.min(head, 0.4 * len);
-  const dir = d.scale(1 / len);
-  const base = to.subtract(dir.scale(h));
-  drawLine(gl, va, from, base, color);
-  const u = (Math.abs(dir.z) < 0.9 ? new Vec3(0, 0, 1) : new Vec3(1, 0, 0)).cross(dir).normalize().scale(0.35 * h);
-  const v = dir.cross(u);
-  const tri: Vec3[] = [];
-  const n = 12;
-  for (let k = 0; k < n; k++) {
-    const a = (2 * Math.PI * k) / n;
-    const b = (2 * Math.PI * (k + 1)) / n;
-    tri.push(to, base.add(u.scale(Math.cos(a))).add(v.scale(Math.sin(a))), base.add(u.scale(Math.cos(b))).add(v.scale(Math.sin(b))));
-  }
-  drawPoints(gl, va, gl.TRIANGLES, tri, color);
+  va.setColor(color[0], color[1], color[2]);
+  drawArrowMesh(gl, va, from, to, { headLength: h, headRadius: 0.35 * h, shaftRadius: 0, segments: 12 });
 }
 
 /** A point as a small filled square (2D) / octahedron (3D), visible from every side. */

@@ -11,7 +11,7 @@ import { beginScene, direction, orbit, vecText } from './scene';
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
   const aAz = demo.slider({ label: 'Achse: Azimut', min: -180, max: 180, value: 45, unit: '°' });
-  const aEl = demo.slider({ label: 'Achse: Elevation', min: -90, max: 90, value: 35, unit: '°' });
+  const aEl = demo.slider({ label: 'Achse: Elevation', min: -90, max: 90, step: 0.01, value: 35, unit: '°' });
   const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 100, unit: '°' });
   const x1 = demo.slider({ label: 'x₁', min: -2, max: 2, step: 0.1, value: 1.6 });
   const x2 = demo.slider({ label: 'x₂', min: -2, max: 2, step: 0.1, value: 0.2 });
@@ -47,8 +47,10 @@ export function mount(figure: HTMLElement): Dispose {
       drawArrow(gl, vArray, O, x0, COLORS.original, 0.1);
       drawArrow(gl, vArray, x0, x0.add(u), COLORS.e1, 0.1);
       drawArrow(gl, vArray, x0, x0.add(v), COLORS.e2, 0.1);
-      drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(x0, u, v), COLORS.gridImage);   // the circle of x
+      // The circle of x: the arc from x to x' violet, the rest grey.
+      const [from, to] = phi.value >= 0 ? [phi.value, 360] : [0, 360 + phi.value];
       drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(x0, u, v, 0, phi.value, 48), COLORS.violet);
+      drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(x0, u, v, from, to, 64), COLORS.gridImage);
       drawArrow(gl, vArray, O, x(), COLORS.point, 0.12);
       drawArrow(gl, vArray, O, xr, COLORS.violet, 0.12);
       drawDashed(gl, vArray, x0, xr, COLORS.violet, 0.06);   // u' = cos phi u + sin phi v

@@ -44,7 +44,11 @@ export function mount(figure: HTMLElement): Dispose {
       // The angle phi as an arc of radius 0.35 from e1 to e1'.
       const arc = circlePoints(O, new Vec3(0.35, 0, 0), new Vec3(0, 0.35, 0), 0, phi.value, 40);
       drawPoints(gl, vArray, gl.LINE_STRIP, arc, COLORS.accent);
-      if (Math.abs(phi.value) > 8) drawArrow(gl, vArray, arc[arc.length - 3]!, arc[arc.length - 1]!, COLORS.accent, 0.07);
+      if (Math.abs(phi.value) > 15) {
+        // Arrow head on the arc: from 12° before its end to its end.
+        const back = circlePoints(O, new Vec3(0.35, 0, 0), new Vec3(0, 0.35, 0), phi.value - Math.sign(phi.value) * 12, phi.value, 1);
+        drawArrow(gl, vArray, back[0]!, back[1]!, COLORS.accent, 0.07);
+      }
       drawArrow(gl, vArray, O, M.column(0), COLORS.e1, 0.1);
       drawArrow(gl, vArray, O, M.column(1), COLORS.e2, 0.1);
     },

@@ -51,10 +51,26 @@ export function mount(figure: HTMLElement): Dispose {
     const td = (e.target as HTMLElement).closest('td');
     if (td) {
       hot = Number(td.dataset.index);
+      showArray(A());   // at once: the array may be in view while the canvas is not
       demo.redraw();
     }
   });
   demo.describe(() => `y = A x = (${formatNumber(A().transform(x()).x, 2)}; ${formatNumber(A().transform(x()).y, 2)}), mit Zeilenvektoren dasselbe Ergebnis`);
+
+  /** The Float32Array of M and where the element under the pointer sits in A and A^τ. */
+  function showArray(M: Mat4) {
+    const data = M.toArray();
+    body.querySelectorAll('td').forEach((td, i) => {
+      td.textContent = formatNumber(data[i]!, 2);
+      td.classList.toggle('ch-hot', i === hot);
+    });
+    const r = hot % 4, c = Math.floor(hot / 4);
+    where.textContent = `Element [${hot}] ist a${r + 1}${c + 1}: Zeile ${r + 1}, Spalte ${c + 1} von A – `
+      + `also Zeile ${c + 1}, Spalte ${r + 1} von Aᵀ. Zeilenweise gelesen zeigt das Array Aᵀ.`;
+    for (const [view, i, j] of [[views.A, r, c], [views.At, c, r]] as const) {
+      view.element.querySelectorAll('td').forEach((td, n) => td.classList.toggle('ch-hot', n === i * 4 + j));
+    }
+  }
 
   let vArray: VertexArray;
   let transform: Transform;
@@ -76,17 +92,7 @@ export function mount(figure: HTMLElement): Dispose {
       views.xt.set([[x().x, x().y, x().z, x().w]]);
       views.At.set(transpose(rows(M)));
       views.yt.set(yRow);
-      const data = M.toArray();
-      body.querySelectorAll('td').forEach((td, i) => {
-        td.textContent = formatNumber(data[i]!, 2);
-        td.classList.toggle('ch-hot', i === hot);
-      });
-      const r = hot % 4, c = Math.floor(hot / 4);
-      where.textContent = `Element [${hot}] ist a${r + 1}${c + 1}: Zeile ${r + 1}, Spalte ${c + 1} von A – `
-        + `also Zeile ${c + 1}, Spalte ${r + 1} von Aᵀ. Zeilenweise gelesen zeigt das Array Aᵀ.`;
-      for (const [view, i, j] of [[views.A, r, c], [views.At, c, r]] as const) {
-        view.element.querySelectorAll('td').forEach((td, n) => td.classList.toggle('ch-hot', n === i * 4 + j));
-      }
+      showArray(M);
       const v = planeView(frame.width, frame.height, 2.5);
       transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
       gl.clearColor(0, 0, 0, 1);
