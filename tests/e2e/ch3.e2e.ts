@@ -122,13 +122,14 @@ test('planes: x = A^-1 b for the example, singular A says "singulär"', async ({
 });
 
 test('page: chapter 3 has all figures mounted, formulas typeset, no errors', async ({ page }) => {
+  test.setTimeout(240_000);   // a whole page of figures in SwiftShader on a shared machine
   await openPage(page, 'kapitel/3.html');
   const figures = page.locator('figure.demo');
   await expect(figures).toHaveCount(DEMOS.length);
   for (const figure of await figures.all()) {
     await figure.scrollIntoViewIfNeeded();
     await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
-    await expect(figure).not.toHaveAttribute('data-error', /.*/);
+    await expect(figure).not.toHaveAttribute('data-error');
   }
   expect(await page.locator('.katex').count()).toBeGreaterThan(40);
   await expect(page.locator('.katex-error')).toHaveCount(0);

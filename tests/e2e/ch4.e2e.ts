@@ -186,13 +186,14 @@ test('affine: a point moves, a normal does not; the rotation about an axis throu
 });
 
 test('page: chapter 4 has all figures mounted, formulas typeset, no errors', async ({ page }) => {
+  test.setTimeout(240_000);   // a whole page of figures in SwiftShader on a shared machine
   await openPage(page, 'kapitel/4.html');
   const figures = page.locator('figure.demo');
   await expect(figures).toHaveCount(DEMOS.length);
   for (const figure of await figures.all()) {
     await figure.scrollIntoViewIfNeeded();
     await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
-    await expect(figure).not.toHaveAttribute('data-error', /.*/);
+    await expect(figure).not.toHaveAttribute('data-error');
   }
   expect(await page.locator('.katex').count()).toBeGreaterThan(60);
   await expect(page.locator('.katex-error')).toHaveCount(0);

@@ -48,11 +48,12 @@ export function mount(figure: HTMLElement): Dispose {
   const verdict = note();
   slot(figure, 'readouts').append(inverseView.element, verdict);
   demo.readout({ label: 'det A', value: () => formatNumber(system().A.determinant(), 3) });
+  const view = () => `gesehen unter Azimut ${formatNumber(azimut.value, 0)}° und Elevation ${formatNumber(elevation.value, 0)}°`;
   demo.describe(() => {
     const s = system().solution;
     return s.kind === 'unique'
-      ? `Drei Ebenen schneiden sich im Punkt x = (${[s.x.x, s.x.y, s.x.z].map((c) => formatNumber(c, 2)).join('; ')})`
-      : 'Die Matrix A ist singulär: die drei Ebenen schneiden sich nicht in einem Punkt';
+      ? `Drei Ebenen schneiden sich im Punkt x = (${[s.x.x, s.x.y, s.x.z].map((c) => formatNumber(c, 2)).join('; ')}), ${view()}`
+      : `Die Matrix A ist singulär: die drei Ebenen schneiden sich nicht in einem Punkt, ${view()}`;
   });
 
   function showSolution() {

@@ -32,7 +32,8 @@ export function mount(figure: HTMLElement): Dispose {
   row.append(views.A.element, views.inv.element, views.t.element);
   const verdict = note();
   slot(figure, 'readouts').append(row, verdict);
-  demo.describe(() => (inverse() ? `Abbildung ${kind.value} und ihre Umkehrabbildung bringen den Buchstaben F zurück` : 'Streckung mit Faktor 0: keine Umkehrabbildung'));
+  const parameter = () => (kind.value === 'drehung' ? `Drehung um ${formatNumber(phi.value, 0)}°` : kind.value === 'streckung' ? `Streckung mit Faktor ${formatNumber(k.value, 1)}` : `Scherung mit ${formatNumber(s.value, 1)}`);
+  demo.describe(() => (inverse() ? `${parameter()}: die Umkehrabbildung bringt den Buchstaben F zurück` : `${parameter()}: keine Umkehrabbildung`));
 
   let vArray: VertexArray;
   let transform: Transform;

@@ -75,6 +75,7 @@ export class MatrixEditor {
     this.element = el('div', 'demo-control ch-editor');
     this.element.dataset.editor = label;
     this.grid = el('div', 'ch-editor-grid');
+    this.grid.setAttribute('role', 'group');
     this.element.append(el('span', 'demo-label ch-editor-name', `${label} =`), this.grid);
     this.build();
   }
@@ -110,8 +111,10 @@ export class MatrixEditor {
       const commit = () => {
         const v = parseNumber(input.value);
         if (v === null) {
+          // Not a number: keep the old value and show it again.
           input.setAttribute('aria-invalid', 'true');
           input.title = 'Keine Zahl – der bisherige Wert bleibt.';
+          input.value = formatNumber(this.values[i]![j]!, decimalsFor(this.values[i]![j]!));
           return;
         }
         input.removeAttribute('aria-invalid');
