@@ -62,8 +62,8 @@ export function mount(figure: HTMLElement): Dispose {
       // Left: from outside.
       beginView(gl, outside, [0.08, 0.09, 0.12]);
       transform.resetM(gl);
-      transform.setP(gl, perspectiveFor(outside));
-      transform.setV(gl, Mat4.lookAt2(8, 60, 20).postMultiply(Mat4.translate(0, 0, 2.8)));
+      transform.setP(gl, perspectiveFor(outside, 0.5, 60, 0.28));
+      transform.setV(gl, Mat4.lookAt2(8, 50, 18).postMultiply(Mat4.translate(-0.3, 0.2, 2.7)));
       loop(gl, vArray, windowRect, [0.85, 0.85, 0.85]);
       segments(gl, vArray, pts.flatMap((p) => [p, Vec3.ZERO]), [0.45, 0.45, 0.5]);            // rays to the eye
       edges(pts, (a, b, k) => segments(gl, vArray, [a, b], EDGE_COLORS[k]!));
@@ -74,7 +74,7 @@ export function mount(figure: HTMLElement): Dispose {
 
       // Right: the window from the front, in its own coordinates x', y'.
       beginView(gl, front, [0.08, 0.09, 0.12]);
-      const a = front.height / front.width, s = 2.4;
+      const a = front.height / front.width, s = 2.8;
       transform.setV(gl, Mat4.translate(0, 0, N));   // the image plane z = -n into z = 0
       transform.setP(gl, Mat4.ortho(-s, s, -s * a, s * a, -1, 1));
       segments(gl, vArray, [new Vec3(-s, 0, -N), new Vec3(s, 0, -N)], [0.25, 0.27, 0.32]);
