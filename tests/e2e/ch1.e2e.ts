@@ -5,7 +5,7 @@ import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud', 'homogeneous',
 ];
 
 /** The canvas as PNG, without the text labels over it. */
@@ -252,4 +252,73 @@ test('pipeline: the steps reveal the stages; the computed pixel is where the GPU
   await setSlider(figure, 'A: x', '3');
   await expect(stage(4)).toHaveText('ausserhalb, A wird abgeschnitten');
   await expect(stage(7)).toHaveText('entfällt: A liegt ausserhalb des Sichtbereichs');
+});
+
+test('transform-order: left M = R·T, right M = T·R (1.8.4); phi and d change both pictures', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/transform-order');
+  const c = Math.cos((40 * Math.PI) / 180), s = Math.sin((40 * Math.PI) / 180);
+  // R·T moves the origin to R·(d, 0) = (d cos φ, d sin φ); T·R keeps it at A = (d, 0).
+  const left = await readMatrix(figure, 'links: M = R · T');
+  expect([left[0]![3], left[1]![3]]).toEqual([Number((1.2 * c).toFixed(2)), Number((1.2 * s).toFixed(2))]);
+  const right = await readMatrix(figure, 'rechts: M = T · R');
+  expect([right[0]![3], right[1]![3]]).toEqual([1.2, 0]);
+  expect(right[0]![0]).toBe(Number(c.toFixed(2)));
+  expect(await labelTexts(figure)).toContain('A');
+  const before = await half(page, figure, 'left');
+  const beforeRight = await half(page, figure, 'right');
+  await setSlider(figure, 'Drehwinkel φ', '0');                // without rotation the order does not matter
+  expect(await readMatrix(figure, 'links: M = R · T')).toEqual(await readMatrix(figure, 'rechts: M = T · R'));
+  expect((await half(page, figure, 'left')).equals(before)).toBe(false);
+  expect((await half(page, figure, 'right')).equals(beforeRight)).toBe(false);
+  await setSlider(figure, 'Verschiebung d', '-1');
+  await setSlider(figure, 'Drehwinkel φ', '90');
+  expect((await readMatrix(figure, 'links: M = R · T')).map((r) => r[3])).toEqual([0, -1, 0, 1]);
+  expect((await readMatrix(figure, 'rechts: M = T · R')).map((r) => r[3])).toEqual([-1, 0, 0, 1]);
+});
+
+/** Pixels of the white specular highlight on the blue sphere: red > 100 (the lit blue alone stays below 50). */
+async function brightPixels(page: Page, png: Buffer): Promise<number> {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = new OffscreenCanvas(img.width, img.height).getContext('2d')!;
+    c.drawImage(img, 0, 0);
+    const m = 4;   // not the frame's border at the edges
+    const d = c.getImageData(m, m, img.width - 2 * m, img.height - 2 * m).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) if (d[i]! > 100) n++;
+    return n;
+  }, png.toString('base64'));
+}
+
+test('phong-gouraud: the highlight between the vertices shows with Phong and is lost with Gouraud, until the mesh is fine', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/phong-gouraud');
+  await expect(readout(figure, 'Vertices pro Kugel')).toHaveText('420');   // 6 · 10 · 7
+  expect(await brightPixels(page, await half(page, figure, 'left'))).toBeGreaterThan(20);
+  expect(await brightPixels(page, await half(page, figure, 'right'))).toBe(0);
+  await setSlider(figure, 'Unterteilung (Sektoren)', '48');
+  await expect(readout(figure, 'Vertices pro Kugel')).toHaveText('9216');   // 6 · 48 · 32
+  expect(await brightPixels(page, await half(page, figure, 'right'))).toBeGreaterThan(0);
+  const before = await picture(page, figure);
+  await canvasOf(figure).click();
+  await redrawn(figure, () => page.keyboard.press('ArrowLeft'));
+  expect((await picture(page, figure)).equals(before)).toBe(false);
+});
+
+test('homogeneous: the translation moves the point (w = 1) and leaves the normal (w = 0) as it is; with w = 1 it would move it', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/homogeneous');
+  expect((await readMatrix(figure, 'T')).map((r) => r[3])).toEqual([2, 1, -1, 1]);
+  await expect(readout(figure, 'Punkt')).toHaveText('T · (−1,0; 0,5; 1,0; 1,0) = (−1,0 + 1,0·2,0; 0,5 + 1,0·1,0; 1,0 + 1,0·(−1,0); 1,0) = (1,0; 1,5; 0,0; 1,0)');
+  await expect(readout(figure, 'Normale')).toHaveText('T · (0,6; 0,8; 0,0; 0,0) = (0,6 + 0,0·2,0; 0,8 + 0,0·1,0; 0,0 + 0,0·(−1,0); 0,0) = (0,6; 0,8; 0,0; 0,0)');
+  expect(await labelTexts(figure)).toEqual(expect.arrayContaining(['P', "P'", 'n', "n'"]));
+  const before = await picture(page, figure);
+  await setSlider(figure, 'a₃', '2');
+  await expect(readout(figure, 'Punkt')).toContainText('= (1,0; 1,5; 3,0; 1,0)');
+  await expect(readout(figure, 'Normale')).toContainText('= (0,6; 0,8; 0,0; 0,0)');
+  const moved = await picture(page, figure);
+  expect(moved.equals(before)).toBe(false);
+  await redrawn(figure, () => figure.getByLabel('Normale fälschlich mit w = 1').check());
+  await expect(readout(figure, 'Normale')).toContainText('= (2,6; 1,8; 2,0; 1,0)');
+  expect((await picture(page, figure)).equals(moved)).toBe(false);
 });

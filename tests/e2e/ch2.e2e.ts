@@ -93,6 +93,19 @@ test.describe('chapter 2 demos: behaviour', () => {
     await setSlider(figure, 'Parameter t', '0,5');
     expect(await readout(figure, 'X = a + t (b − a)')).toBe('(3,50; 0,50; 2,00)');
     expect(Buffer.compare(before, await picture(figure))).not.toBe(0);
+    // The points can be typed in too; text that is no number is refused.
+    await figure.getByText('Punkte als Zahlen eingeben').click();
+    const a1 = figure.getByLabel('A: x₁');
+    await expect(a1).toHaveValue('2,0');
+    await a1.fill('zwei');
+    await a1.press('Enter');
+    await expect(a1).toHaveAttribute('aria-invalid', 'true');
+    await redrawn(figure, async () => {
+      await a1.fill('-1');
+      await a1.press('Enter');
+    });
+    expect(await readout(figure, 'A')).toBe('(−1,0; −1,0; 5,0)');
+    expect(await readout(figure, 'M = (a + b) / 2')).toBe('(2,00; 0,50; 2,00)');
   });
 
   test('trace-points: S = (26/3, −5/3, 0) of the notes; a line parallel to a plane has no trace point there', async ({ page }) => {
@@ -234,13 +247,14 @@ test.describe('chapter 2 demos: behaviour', () => {
 });
 
 test('chapter 2 page: every figure mounted, formulas typeset, no errors', async ({ page }) => {
+  test.setTimeout(240_000);   // twelve figures, each drawn when scrolled into view
   await openPage(page, 'kapitel/2.html');
   const figures = page.locator('figure.demo');
   await expect(figures).toHaveCount(DEMOS.length);
   for (const name of DEMOS) {
     const figure = page.locator(`figure[data-demo="ch2/${name}"]`);
-    await figure.scrollIntoViewIfNeeded();
-    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
+    await figure.locator('canvas').scrollIntoViewIfNeeded({ timeout: 30_000 });
+    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 30_000 });
     await expect(figure).not.toHaveAttribute('data-error', /.*/);
     await expect(figure.locator('details.code')).toHaveCount(1);
   }
@@ -248,4 +262,6 @@ test('chapter 2 page: every figure mounted, formulas typeset, no errors', async 
   expect(await page.locator('.katex').count()).toBeGreaterThan(200);
   await expect(page.locator('.katex-error')).toHaveCount(0);
   await expect(page.locator('aside.erratum')).toContainText('Richtig ist');
+  await page.evaluate(() => window.scrollTo(0, 0));
+  await page.screenshot({ path: 'test-results/ch2-page.png', fullPage: true });
 });

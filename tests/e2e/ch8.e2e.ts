@@ -1,7 +1,15 @@
 // Chapter 8 "Ergänzungen" (fog, textures) and the references page: strict baselines in test
 // mode, behaviour of the main controls, textures surviving a context loss, and the pages.
-import { type Locator } from '@playwright/test';
-import { canvasOf, expect, openDemo, openPage, parseGerman, redrawn, sliderOf, test } from './fixtures';
+import AxeBuilder from '@axe-core/playwright';
+import { type Locator, type Page } from '@playwright/test';
+import { canvasOf, expect, openDemo as open, openPage, parseGerman, redrawn, sliderOf, test } from './fixtures';
+
+/** Opens the demo in test mode with its text labels hidden, so fonts stay out of the baselines. */
+async function openDemo(page: Page, name: string): Promise<Locator> {
+  const figure = await open(page, name);
+  await page.addStyleTag({ content: '.gl-labels { visibility: hidden }' });
+  return figure;
+}
 
 function readout(figure: Locator, label: string): Locator {
   return figure.locator('.demo-text').filter({ has: figure.page().locator('.demo-label', { hasText: new RegExp(`^${label.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}: $`) }) }).locator('output');
@@ -30,6 +38,7 @@ test.describe('8.1 fog', () => {
   test('baseline with the notes\' d = 0.015 and fog colour (0, 0, 0.8); s = exp(-(d z)^2)', async ({ page }) => {
     const figure = await openDemo(page, 'ch8/fog');
     await expect(canvasOf(figure)).toHaveScreenshot('fog-exp.png');
+    await expect(figure.locator('.gl-label:not([hidden])')).toHaveText(['50', '100', '150', 'z', 's', '1', '0,5']);
     await expect(readout(figure, 's bei z = 100')).toHaveText('0,105');   // e^-2.25
     await expect(readout(figure, 's bei z = 50')).toHaveText('0,57');     // e^-0.5625
   });
@@ -138,3 +147,16 @@ test('references page: the notes\' four books and the sources of the additions',
   await page.locator('main a[href$="kapitel/8.html#s-8-2"]').first().click();
   await expect(page).toHaveURL(/kapitel\/8\.html#s-8-2$/);
 });
+
+for (const path of ['kapitel/7.html', 'kapitel/8.html', 'literatur.html']) {
+  test(`${path}: one h1, German, no serious accessibility violations`, async ({ page }) => {
+    test.setTimeout(180_000);
+    await openPage(page, path);
+    await expect(page.locator('html')).toHaveAttribute('lang', 'de');
+    await expect(page.locator('h1')).toHaveCount(1);
+    // As in site.e2e.ts: the demos' own controls are the runtime's; the text, math and links are ours.
+    const axe = await new AxeBuilder({ page }).exclude('figure.demo').exclude('.katex-html').analyze();
+    const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
+    expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`)).toEqual([]);
+  });
+}
