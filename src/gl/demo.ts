@@ -106,7 +106,7 @@ export class Demo implements Client {
     this.canvas.className = 'demo-canvas';
     this.canvas.style.aspectRatio = String(aspect);
     this.canvas.setAttribute('role', 'img');
-    const label = options.label ?? figure.querySelector('figcaption')?.textContent?.trim().replace(/\s+/g, ' ') ?? figure.dataset.demo ?? 'Abbildung';
+    const label = options.label ?? captionText(figure) ?? figure.dataset.demo ?? 'Abbildung';
     this.canvas.setAttribute('aria-label', label);
     this.bitmap = this.canvas.getContext('bitmaprenderer')!;
     this.message = div('demo-message');
@@ -360,6 +360,15 @@ export function showFigureError(figure: HTMLElement, text: string): void {
   box.append(message);
   figure.insertBefore(box, figure.querySelector('figcaption'));
   figure.dataset.error = text;
+}
+
+/** The caption as a reader sees it: formulas by their visible glyphs, not their TeX source. */
+function captionText(figure: HTMLElement): string | undefined {
+  const caption = figure.querySelector('figcaption');
+  if (!caption) return undefined;
+  const copy = caption.cloneNode(true) as HTMLElement;
+  for (const tex of copy.querySelectorAll('.katex-mathml')) tex.remove();
+  return copy.textContent?.trim().replace(/\s+/g, ' ') || undefined;
 }
 
 function div(className: string): HTMLDivElement {

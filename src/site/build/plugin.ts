@@ -18,8 +18,9 @@ export function sitePages(): Plugin {
   // In dev every request reads the texts afresh; a build reads them once.
   const site = (): Site => {
     if (command === 'serve') return loadSite({ root, missingDemo: 'placeholder', warn });
-    // SITE_STRICT_DEMOS=1: a figure without its demo fails the build instead of being left out.
-    cached ??= loadSite({ root, missingDemo: process.env.SITE_STRICT_DEMOS ? 'error' : 'omit', warn });
+    // A shipped build never lacks a figure: a figure without its demo fails the build.
+    // SITE_ALLOW_MISSING_DEMOS=1 leaves such figures out instead, while a chapter is being written.
+    cached ??= loadSite({ root, missingDemo: process.env.SITE_ALLOW_MISSING_DEMOS ? 'omit' : 'error', warn });
     return cached;
   };
 
