@@ -23,12 +23,13 @@ export function initSiteUi(doc: Document = document): void {
 function initScrollableRegions(doc: Document): void {
   const update = (): void => {
     for (const el of doc.querySelectorAll<HTMLElement>('main .equation, main table, main pre')) {
-      const scrolls = el.scrollWidth > el.clientWidth + 1;
+      const scrolls = el.scrollWidth > el.clientWidth;
       if (scrolls && !el.hasAttribute('tabindex')) el.tabIndex = 0;
       else if (!scrolls && el.getAttribute('tabindex') === '0') el.removeAttribute('tabindex');
     }
   };
   update();
+  void doc.fonts?.ready.then(update);   // KaTeX's fonts arrive after the first layout and widen formulas
   let pending = 0;
   doc.defaultView?.addEventListener('resize', () => {
     cancelAnimationFrame(pending);
