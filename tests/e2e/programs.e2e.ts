@@ -72,6 +72,7 @@ test('rotating-triangle: play turns it by Δφ per frame, the speed slider and t
 
   await redrawn(figure, () => play.click());         // pausing redraws once (the description)
   await expect(play).toHaveText(/Abspielen/);
+  await page.evaluate(() => window.__gl!.nextPass());  // a frame still on its way to the canvas lands first
   const frames = await figure.getAttribute('data-frames');
   await step(page, 30);
   await expect(phi).toHaveValue('90');                // paused: no change, no frame
