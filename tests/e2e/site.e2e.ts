@@ -109,11 +109,15 @@ test('chapter 1: figures are numbered, deep-linkable and carry their Code', asyn
     const source = readFileSync(`src/chapters/${demo}.demo.ts`, 'utf8');
     expect(await fig.locator('details.code code').textContent()).toBe(source.trimEnd());
   }
-  // a deep link to a figure scrolls it into view
-  const last = ids[ids.length - 1];
-  if (last) {
-    await page.goto(`kapitel/1.html#${last}`);
-    await expect(page.locator(`figure#${last} figcaption`)).toBeInViewport();
+  // a deep link to a figure brings its top edge into view and keeps it there while the demos
+  // above it mount and grow (a figure in the middle and the last one, which ends the page)
+  for (const id of [ids[Math.floor(ids.length / 2)]!, ids[ids.length - 1]!]) {
+    await page.goto(`kapitel/1.html#${id}`);
+    await expect(page.locator(`figure#${id} canvas`).first()).toBeAttached();
+    await expect.poll(() => page.locator(`figure#${id}`).evaluate((f) => {
+      const top = f.getBoundingClientRect().top;
+      return top >= 0 && top < window.innerHeight;
+    }), `figure#${id} top edge in view`).toBe(true);
   }
   // no figure without its demo: every data-demo on the page exists as a module
   for (const demo of await figures.evaluateAll((fs) => fs.map((f) => f.getAttribute('data-demo')))) {
@@ -121,38 +125,42 @@ test('chapter 1: figures are numbered, deep-linkable and carry their Code', asyn
   }
 });
 
-test('glossary: every chapter term is listed alphabetically and every link resolves to its dfn', async ({ page }) => {
-  await page.goto('kapitel/1.html');
-  const ch1Terms = await page.locator('main dfn[id]').evaluateAll((ds) => ds.map((d) => d.getAttribute('data-term')!));
-  expect(ch1Terms.length).toBeGreaterThan(30);
-  const chapterTerms = [...ch1Terms];
-  for (const path of readingPages().filter((p) => p.startsWith('kapitel/') && p !== 'kapitel/1.html')) {
-    await page.goto(path);
-    chapterTerms.push(...await page.locator('main dfn[id]').evaluateAll((ds) => ds.map((d) => d.getAttribute('data-term')!)));
-  }
-  for (const term of ['Viewport', 'Fragment', 'PPP', 'FFP', 'Vertex', 'Model-Matrix', 'View-Matrix', 'Projektionsmatrix', 'Shader', 'Clipping']) {
-    expect(ch1Terms).toContain(term);
-  }
-  await page.goto('glossar.html');
-  const listed = await page.locator('dl dt').allTextContents();
-  expect(new Set(listed)).toEqual(new Set(chapterTerms));
-  expect(listed).toEqual([...listed].sort(new Intl.Collator('de', { sensitivity: 'base', numeric: true }).compare));
-  const links = await page.locator('dd .refs a').evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href));
-  expect(links.length).toBeGreaterThanOrEqual(listed.length);
-  const byPage = new Map<string, string[]>();
-  for (const href of links) {
-    const url = new URL(href);
-    byPage.set(url.pathname, [...(byPage.get(url.pathname) ?? []), url.hash.slice(1)]);
-  }
-  for (const [path, hashes] of byPage) {
-    await page.goto(path);
-    for (const id of hashes) await expect(page.locator(`dfn[id="${id}"]`), `${path}#${id}`).toHaveCount(1);
-  }
-  // following one link lands on the term
-  await page.goto('glossar.html');
-  await page.locator('dt#g-viewport + dd .refs a').first().click();
-  await expect(page).toHaveURL(/kapitel\/1\.html#term-viewport$/);
-  await expect(page.locator('dfn#term-viewport')).toBeInViewport();
+test.describe('built without script', () => {
+  // the glossary and its anchors are made at build time; without scripts no demo slows the ~20 page loads
+  test.use({ javaScriptEnabled: false });
+  test('glossary: every chapter term is listed alphabetically and every link resolves to its dfn', async ({ page, baseURL }) => {
+    // one visit per chapter page: its terms and the ids of its <dfn>s
+    const chapterTerms: string[] = [];
+    const dfnIds = new Map<string, Set<string>>();
+    for (const path of readingPages().filter((p) => p.startsWith('kapitel/'))) {
+      await page.goto(path);
+      const dfns = await page.locator('main dfn[id]').evaluateAll((ds) => ds.map((d) => [d.getAttribute('data-term')!, d.id] as const));
+      if (path === 'kapitel/1.html') {
+        expect(dfns.length).toBeGreaterThan(30);
+        for (const term of ['Viewport', 'Fragment', 'PPP', 'FFP', 'Vertex', 'Model-Matrix', 'View-Matrix', 'Projektionsmatrix', 'Shader', 'Clipping']) {
+          expect(dfns.map(([t]) => t)).toContain(term);
+        }
+      }
+      chapterTerms.push(...dfns.map(([t]) => t));
+      dfnIds.set(new URL(path, baseURL).pathname, new Set(dfns.map(([, id]) => id)));
+    }
+    await page.goto('glossar.html');
+    const listed = await page.locator('dl dt').allTextContents();
+    expect(new Set(listed)).toEqual(new Set(chapterTerms));
+    expect(listed).toEqual([...listed].sort(new Intl.Collator('de', { sensitivity: 'base', numeric: true }).compare));
+    const links = await page.locator('dd .refs a').evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href));
+    expect(links.length).toBeGreaterThanOrEqual(listed.length);
+    const unresolved = links.filter((href) => {
+      const url = new URL(href);
+      return !dfnIds.get(url.pathname)?.has(url.hash.slice(1));
+    });
+    expect(unresolved).toEqual([]);
+    // following one link lands on the term
+    await page.goto('glossar.html');
+    await page.locator('dt#g-viewport + dd .refs a').first().click();
+    await expect(page).toHaveURL(/kapitel\/1\.html#term-viewport$/);
+    await expect(page.locator('dfn#term-viewport')).toBeInViewport();
+  });
 });
 
 test('theme toggle cycles auto -> hell -> dunkel and is remembered; prefers-color-scheme is honoured', async ({ page }) => {
