@@ -14,6 +14,8 @@
 //   WebGL2RenderingContext.drawArrays/drawElements before any page script runs. Budget: 0 with
 //   prefers-reduced-motion (no animation runs by itself); the default column shows what visible
 //   autoplaying animations cost.
+// Run one part alone: npm run bench:site -- --only=pages (the first two tables) or --only=animation.
+//
 // - JavaScript per page: every script the page loaded while all its figures were shown,
 //   gzipped; CSS and fonts (mostly KaTeX) counted apart. Budget: JS under 80 kB gzip.
 import { spawn } from 'node:child_process';
@@ -24,6 +26,8 @@ import { chromium, type Browser, type Page } from '@playwright/test';
 import { chromiumArgs } from '../playwright.config';
 
 const port = Number(process.env.BENCH_PORT ?? 4490);
+const only = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length);
+if (only && only !== 'pages' && only !== 'animation') throw new Error(`--only=${only}: expected --only=pages or --only=animation`);
 const root = `http://127.0.0.1:${port}/lehrbuch/`;
 const dist = 'dist';
 
@@ -191,18 +195,20 @@ async function main(): Promise<void> {
 
     const firstRows: (string | number)[][] = [];
     const pageRows: (string | number)[][] = [];
-    for (const path of pages()) {
+    for (const path of only === 'animation' ? [] : pages()) {
       const { stats, jsKb, cssFontKb } = await firstFrames(browser, path);
       for (const s of stats) firstRows.push([s.demo, path, fmt(s.firstFrameMs), s.firstFrameMs !== null && s.firstFrameMs <= 100 ? 'ok' : 'MISS']);
       const idle = await idleDraws(browser, path, true);
       const idleDefault = await idleDraws(browser, path, false);
       pageRows.push([path, stats.length, idle.atLoad, fmt(idle.perSecond), fmt(idleDefault.perSecond), fmt(jsKb), jsKb < 80 ? 'ok' : 'MISS', fmt(cssFontKb)]);
     }
-    table('First frame after scrolling into view (budget 100 ms)', ['demo', 'page', 'ms', 'budget'], firstRows);
-    const ff = firstRows.map((r) => Number(r[2])).filter(Number.isFinite);
-    console.log(`all ${ff.length} figures: median ${fmt(median(ff))} ms, p95 ${fmt(quantile(ff, 0.95))} ms, max ${fmt(Math.max(...ff))} ms`);
-
-    table('Pages: idle GL draw calls per second, JavaScript loaded (gzip)', ['page', 'figures', 'draws at load', 'idle draws/s (reduced motion)', 'idle draws/s (default)', 'JS kB', 'budget 80', 'CSS+fonts kB'], pageRows);
+    if (only !== 'animation') {
+      table('First frame after scrolling into view (budget 100 ms)', ['demo', 'page', 'ms', 'budget'], firstRows);
+      const ff = firstRows.map((r) => Number(r[2])).filter(Number.isFinite);
+      console.log(`all ${ff.length} figures: median ${fmt(median(ff))} ms, p95 ${fmt(quantile(ff, 0.95))} ms, max ${fmt(Math.max(...ff))} ms`);
+      table('Pages: idle GL draw calls per second, JavaScript loaded (gzip)', ['page', 'figures', 'draws at load', 'idle draws/s (reduced motion)', 'idle draws/s (default)', 'JS kB', 'budget 80', 'CSS+fonts kB'], pageRows);
+    }
+    if (only === 'pages') return;
 
     const raf = await rafBaseline(browser);
     const animRows: (string | number)[][] = [['(browser rAF, no demo)', raf.length, fmt(median(raf)), fmt(quantile(raf, 0.95)), '', '', '']];

@@ -11,6 +11,9 @@ export interface GlDebug {
   readonly contexts: number;
   /** True while the shared context is lost. */
   readonly lost: boolean;
+  /** How often the context was lost, and how often it came back, since the page loaded. */
+  readonly losses: number;
+  readonly restores: number;
   /** Live GL objects by kind. */
   resources(): Record<string, number>;
   /** Advance every playing animation by n frames of 1/60 s; resolves after they drew. */
@@ -52,6 +55,8 @@ export function installDebugHook(): void {
     get frames() { return host.framesDrawn; },
     get contexts() { return host.contextsCreated; },
     get lost() { return host.lost; },
+    get losses() { return host.losses; },
+    get restores() { return host.restores; },
     resources: () => ({ ...host.counts }),
     step: (n) => host.step(n),
     nextPass: () => host.nextPass(),

@@ -90,6 +90,7 @@ export class Demo implements Client {
   private playButton: HTMLButtonElement | null = null;
   private resetButton: HTMLButtonElement | null = null;
   private isPlaying = false;
+  private readoutsShownAt = -Infinity;
   private started = false;
   private readonly options: DemoOptions;
 
@@ -305,7 +306,13 @@ export class Demo implements Client {
   /** Host: after each drawn frame. */
   afterFrame(): void {
     this.figure.dataset.frames = String(this.frames);
-    for (const u of this.updaters) u.update();
+    // While an animation plays, the readouts follow ten times a second: nobody reads faster,
+    // and each change of the page's text costs the browser a relayout and a repaint.
+    const now = performance.now();
+    if (!this.isPlaying || testMode || now - this.readoutsShownAt >= 100) {
+      this.readoutsShownAt = now;
+      for (const u of this.updaters) u.update();
+    }
     // A playing animation would flood screen readers: describe it when it stands still.
     if (this.description && !this.isPlaying) {
       const text = this.description();

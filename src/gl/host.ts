@@ -1,9 +1,11 @@
 // The shared WebGL2 context of a page. Browsers keep only a few live contexts per page
 // (Chromium: 16) and a chapter has more demos than that, so every demo of a page draws with
-// ONE context on an OffscreenCanvas. The OffscreenCanvas is as large as the largest demo and
-// never shrinks (reallocating a multisampled drawing buffer costs 10-30 ms in SwiftShader);
-// each demo draws into the lower left width x height pixels, which createImageBitmap cuts
-// out and hands to the demo's own <canvas> (a 'bitmaprenderer' context).
+// ONE context on an OffscreenCanvas. Resizing it costs 10-30 ms in SwiftShader, so while
+// demos of different sizes take turns it is as large as the largest of them: each draws into
+// the lower left width x height pixels, which are cut out of the finished buffer and handed
+// to the demo's own <canvas> (a 'bitmaprenderer' context). Cutting costs a copy, and per frame
+// of an animation that copy halves the frame rate; so a demo that draws frame after frame
+// (playing, or dragged) gets the buffer at exactly its size, and its frames leave uncopied.
 //
 // The host renders a demo only while it is visible (IntersectionObserver) and only when it is
 // dirty (a control changed) or playing (an animation). An idle page does no GL work.
@@ -88,11 +90,16 @@ class Host {
   };
   drawCalls = 0;
   framesDrawn = 0;
+  /** How often the context was lost and came back (a WEBGL_lose_context call or a GPU-process crash). */
+  losses = 0;
+  restores = 0;
   contextsCreated = 0;
   /** CPU milliseconds of the last 240 frames: whole frame, of it init (0 when none), of it display. */
   readonly frameMs: { total: number; init: number; display: number }[] = [];
   pendingMounts = 0;
   private raf = 0;
+  /** The demo drawn alone in the previous pass: drawn alone again, it gets the buffer at its size. */
+  private drawnAlone: Client | null = null;
   private passWaiters: (() => void)[] = [];
   private io: IntersectionObserver | null = null;
   private nearIo: IntersectionObserver | null = null;
@@ -141,6 +148,7 @@ class Host {
 
   remove(client: Client): void {
     this.clients.delete(client);
+    if (this.drawnAlone === client) this.drawnAlone = null;
     this.byCanvas.delete(client.canvas);
     this.io?.unobserve(client.canvas);
     this.nearIo?.unobserve(client.canvas);
@@ -181,8 +189,10 @@ class Host {
     if (gl && !this.lost) {
       const todo = [...this.clients].filter((c) => c.visible && !c.failed && c.width > 0 && c.height > 0
         && (c.dirty || c.pendingSteps > 0 || (c.playing && !testMode)));
+      const streak = todo.length === 1 && todo[0] === this.drawnAlone;
+      if (todo.length > 0) this.drawnAlone = todo.length === 1 ? todo[0]! : null;
       for (const c of todo) {
-        const frame = this.render(gl, c, now);
+        const frame = this.render(gl, c, now, streak);
         if (frame) landed.push(frame);
       }
       if ([...this.clients].some((c) => c.visible && c.playing && !c.failed && !testMode)) this.request();
@@ -203,10 +213,13 @@ class Host {
   }
 
   /** Draws one frame of `c`; resolves when the frame is on the demo's canvas. */
-  private render(gl: WebGL2RenderingContext, c: Client, now: number): Promise<void> | null {
+  private render(gl: WebGL2RenderingContext, c: Client, now: number, exactSize: boolean): Promise<void> | null {
     const t0 = performance.now();
     const canvas = this.canvas!;
-    if (canvas.width < c.width || canvas.height < c.height) {
+    if (exactSize && (canvas.width !== c.width || canvas.height !== c.height)) {
+      canvas.width = c.width;
+      canvas.height = c.height;
+    } else if (canvas.width < c.width || canvas.height < c.height) {
       canvas.width = Math.max(canvas.width, c.width);
       canvas.height = Math.max(canvas.height, c.height);
     }
@@ -251,10 +264,18 @@ class Host {
       return null;
     }
     this.owner = null;
-    if (this.lost) return null;   // lost during the frame: the restore redraws
+    // Lost during the frame (a GPU-process crash shows in isContextLost before the event
+    // arrives): nothing to show, the restore redraws.
+    if (this.lost || gl.isContextLost()) return null;
     const { width, height } = c;
-    // createImageBitmap copies the pixels now (image rows count from the top, GL's from the bottom).
-    const cut = createImageBitmap(canvas, 0, canvas.height - height, width, height);
+    // The whole drawing buffer leaves as a bitmap (without a copy); a larger one has the demo's
+    // part cut out (image rows count from the top, GL's from the bottom). Cutting straight from
+    // the OffscreenCanvas would do too, but after a real GPU-process crash Chromium hands out
+    // empty bitmaps there.
+    const whole = canvas.transferToImageBitmap();
+    const cut = whole.width === width && whole.height === height
+      ? Promise.resolve(whole)
+      : createImageBitmap(whole, 0, whole.height - height, width, height).finally(() => whole.close());
     this.frameMs.push({ total: performance.now() - t0, init: tInit, display: tDisplay });
     if (this.frameMs.length > 240) this.frameMs.shift();
     return cut.then((bitmap) => {
@@ -333,6 +354,7 @@ class Host {
 
   private onLost(): void {
     this.lost = true;
+    this.losses++;
     if (this.raf) cancelAnimationFrame(this.raf);
     this.raf = 0;
     this.objects.clear();
@@ -346,6 +368,7 @@ class Host {
 
   private onRestored(): void {
     this.lost = false;
+    this.restores++;
     for (const c of this.clients) {
       c.dirty = true;
       c.lastTick = null;

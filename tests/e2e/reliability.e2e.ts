@@ -101,9 +101,10 @@ for (const path of readingPages()) {
       expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);
     });
 
-    // fixme: after Browser.crashGpuProcess the first figure of kapitel/1.html (coordinate-systems)
-    // drew a blank frame once; the runtime's restore after a real GPU crash needs a look (issue 8).
-    test.fixme('a GPU-process crash: every demo draws again', async ({ page, browser }) => {
+    // After the crash Chromium restores the context; on an OffscreenCanvas it then hands out
+    // empty bitmaps from createImageBitmap(canvas), so the runtime cuts frames from
+    // transferToImageBitmap instead (host.ts). Every demo must draw its picture again.
+    test('a GPU-process crash: every demo draws again', async ({ page, browser }) => {
       await page.goto(`${path}?test`);
       await waitReady(page);
       const figures = await showEveryFigure(page);
@@ -112,7 +113,8 @@ for (const path of readingPages()) {
       const before = await Promise.all(figures.map(frameCount));
       const cdp = await browser.newBrowserCDPSession();
       await cdp.send('Browser.crashGpuProcess' as never);
-      await expect.poll(() => page.evaluate(() => window.__gl!.lost), { timeout: 20_000 }).toBe(false);
+      await expect.poll(() => page.evaluate(() => window.__gl!.restores), { timeout: 20_000 }).toBe(1);
+      expect(await page.evaluate(() => window.__gl!.losses)).toBe(1);
       for (const [i, figure] of figures.entries()) {
         await figure.scrollIntoViewIfNeeded();
         await expect.poll(() => frameCount(figure), { timeout: 20_000 }).toBeGreaterThan(before[i]!);
