@@ -12,6 +12,7 @@
 // Before each demo's frame the host resets the GL state (see resetState), so demos cannot
 // leak state into each other. GL objects a demo creates are recorded as its own and deleted
 // when the demo is disposed; after a context loss they are re-created by calling init again.
+import { beforeSnapshotEvent } from './print';
 import { clearShaderCache } from './shaders';
 import { testMode } from './testmode';
 
@@ -100,6 +101,7 @@ class Host {
   private raf = 0;
   /** The demo drawn alone in the previous pass: drawn alone again, it gets the buffer at its size. */
   private drawnAlone: Client | null = null;
+  private printHooked = false;
   private passWaiters: (() => void)[] = [];
   private io: IntersectionObserver | null = null;
   private nearIo: IntersectionObserver | null = null;
@@ -136,6 +138,10 @@ class Host {
   }
 
   add(client: Client): void {
+    if (this.clients.size === 0 && !this.printHooked) {
+      addEventListener(beforeSnapshotEvent, () => this.drawForPrint());
+      this.printHooked = true;
+    }
     this.clients.add(client);
     this.byCanvas.set(client.canvas, client);
     this.io ??= new IntersectionObserver((entries) => this.onIntersect(entries));
@@ -273,22 +279,40 @@ class Host {
     // the OffscreenCanvas would do too, but after a real GPU-process crash Chromium hands out
     // empty bitmaps there.
     const whole = canvas.transferToImageBitmap();
-    const cut = whole.width === width && whole.height === height
-      ? Promise.resolve(whole)
-      : createImageBitmap(whole, 0, whole.height - height, width, height).finally(() => whole.close());
     this.frameMs.push({ total: performance.now() - t0, init: tInit, display: tDisplay });
     if (this.frameMs.length > 240) this.frameMs.shift();
-    return cut.then((bitmap) => {
-      if (!this.clients.has(c) || c.width !== width || c.height !== height) {
-        bitmap.close();       // disposed or resized meanwhile: a newer frame follows
-        return;
-      }
-      c.bitmap.transferFromImageBitmap(bitmap);
-      c.frames++;
-      this.framesDrawn++;
-      if (c.firstFrameMs === null && c.visibleSince !== null) c.firstFrameMs = performance.now() - c.visibleSince;
-      c.afterFrame();
-    });
+    if (whole.width === width && whole.height === height) {
+      this.present(c, whole, width, height);   // on its canvas now
+      return Promise.resolve();
+    }
+    return createImageBitmap(whole, 0, whole.height - height, width, height)
+      .finally(() => whole.close())
+      .then((bitmap) => this.present(c, bitmap, width, height));
+  }
+
+  /** Hands a finished frame of width x height pixels to the demo's canvas. */
+  private present(c: Client, bitmap: ImageBitmap, width: number, height: number): void {
+    if (!this.clients.has(c) || c.width !== width || c.height !== height) {
+      bitmap.close();       // disposed or resized meanwhile: a newer frame follows
+      return;
+    }
+    c.bitmap.transferFromImageBitmap(bitmap);
+    c.frames++;
+    this.framesDrawn++;
+    if (c.firstFrameMs === null && c.visibleSince !== null) c.firstFrameMs = performance.now() - c.visibleSince;
+    c.afterFrame();
+  }
+
+  /**
+   * Before printing, every demo shows its current picture, also those never scrolled into
+   * view: each is drawn at exactly its size, so its frame is on its canvas before this returns.
+   */
+  private drawForPrint(): void {
+    const gl = this.gl;
+    if (!gl || this.lost) return;
+    for (const c of this.clients) {
+      if (!c.failed && c.width > 0 && c.height > 0 && (c.frames === 0 || c.dirty)) void this.render(gl, c, performance.now(), true);
+    }
   }
 
   private initAhead(gl: WebGL2RenderingContext, c: Client): void {

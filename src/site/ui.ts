@@ -2,6 +2,7 @@
 // snapshots of the live figures. Everything else on the page was built at build time.
 import 'katex/dist/katex.min.css';
 import './site.css';
+import { beforeSnapshotEvent } from '../gl/print';
 
 type Theme = 'auto' | 'light' | 'dark';
 
@@ -118,6 +119,7 @@ function initPrintSnapshots(doc: Document): void {
   const win = doc.defaultView;
   if (!win) return;
   win.addEventListener('beforeprint', () => {
+    win.dispatchEvent(new Event(beforeSnapshotEvent));   // demos never drawn draw now
     for (const figure of doc.querySelectorAll<HTMLElement>('figure.demo')) {
       const canvas = figure.querySelector('canvas');
       if (!canvas || canvas.width === 0) continue;
