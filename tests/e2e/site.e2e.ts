@@ -4,6 +4,7 @@
 import { readFileSync, existsSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import { readingPages } from './site-pages';
+import { waitReady } from './fixtures';
 
 const pages = ['index.html', 'kapitel/1.html', 'glossar.html'];
 
@@ -48,6 +49,8 @@ test('start page lists all 8 chapters; only written ones are links', async ({ pa
     }
   }
   await expect(page.locator('.interactive-note')).toContainText('Jede Abbildung');
+  const nav = page.getByRole('navigation', { name: 'Hauptnavigation' }).getByRole('link');
+  await expect(nav).toHaveText(['Kapitel', 'Glossar', 'Literatur']);
   // every link of the start page leads to an existing page
   for (const href of await page.locator('main a, header a').evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href))) {
     expect((await page.request.get(href)).status(), href).toBe(200);
@@ -216,22 +219,25 @@ test('phone layout: no horizontal scrolling, TOC above the text, wide formulas s
 test('print stylesheet hides navigation and code, keeps text, formulas and each figure as its picture', async ({ page }) => {
   test.setTimeout(120_000);
   await page.goto('kapitel/1.html?test');
-  // a figure draws once it has been on screen; look at each once
+  await waitReady(page);
   const figures = page.locator('figure.demo');
   const n = expectedFigures('ch1').length;
   await expect(figures).toHaveCount(n);
-  for (const fig of await figures.all()) {
-    await fig.scrollIntoViewIfNeeded();
-    await expect(fig).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 20_000 });
-  }
-  // before printing, every canvas is copied into an image (the current picture)
+  // Most figures were never on screen, so never drawn: printing draws them first, then every
+  // canvas is copied into an image, its current picture (a drawn frame is opaque).
+  expect(await page.locator('figure.demo[data-frames="0"]').count()).toBeGreaterThan(n / 2);
   await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
   const shots = page.locator('figure.demo.has-snapshot img.print-snapshot');
   await expect(shots).toHaveCount(n);
-  for (const src of await shots.evaluateAll((imgs) => imgs.map((i) => (i as HTMLImageElement).src))) {
-    expect(src.startsWith('data:image/png;base64,')).toBe(true);
-    expect(src.length).toBeGreaterThan(2000); // a real picture, not an empty canvas
-  }
+  const pictures = await shots.evaluateAll((imgs) => Promise.all(imgs.map(async (img) => {
+    const i = img as HTMLImageElement;
+    await i.decode();
+    const ctx = document.createElement('canvas').getContext('2d')!;
+    ctx.drawImage(i, 0, 0, 1, 1, 0, 0, 1, 1);
+    const demo = i.closest('figure')?.getAttribute('data-demo');
+    return `${demo}: ${i.src.startsWith('data:image/png;base64,') ? 'png' : i.src.slice(0, 20)} alpha ${ctx.getImageData(0, 0, 1, 1).data[3]}`;
+  })));
+  expect(pictures.filter((p) => !p.endsWith('png alpha 255'))).toEqual([]);
   await page.emulateMedia({ media: 'print' });
   for (const sel of ['.site-header', '.toc', '.prevnext', '.breadcrumbs']) await expect(page.locator(sel)).toBeHidden();
   const codes = page.locator('details.code');

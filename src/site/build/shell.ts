@@ -124,7 +124,7 @@ function document(p: DocumentParts): string {
 <a class="skip-link" href="#inhalt">Zum Inhalt springen</a>
 <header class="site-header">
 <a class="site-title" href="${p.href('index.html')}">${escapeHtml(siteTitle)}</a>
-<nav class="site-nav" aria-label="Hauptnavigation"><a href="${p.href('index.html')}">Kapitel</a> <a href="${p.href('glossar.html')}">Glossar</a></nav>
+<nav class="site-nav" aria-label="Hauptnavigation"><a href="${p.href('index.html')}">Kapitel</a> <a href="${p.href('glossar.html')}">Glossar</a> <a href="${p.href('literatur.html')}">Literatur</a></nav>
 <button type="button" class="theme-toggle" hidden>Farbschema</button>
 </header>
 <div class="page${p.toc ? ' has-toc' : ''}">
@@ -203,7 +203,7 @@ function startMain(site: Site, href: (t: string) => string): string {
 <ol class="chapter-list">
 ${items.join('\n')}
 </ol>
-<p>Die Fachbegriffe aller Kapitel stehen mit kurzer Erklärung im <a href="${href('glossar.html')}">Glossar</a>.</p>`;
+<p>Die Fachbegriffe aller Kapitel stehen mit kurzer Erklärung im <a href="${href('glossar.html')}">Glossar</a>, die Quellen unter <a href="${href('literatur.html')}">Literatur</a>.</p>`;
 }
 
 function glossaryMain(site: Site, href: (t: string) => string): string {
