@@ -21,24 +21,35 @@ interface GuardOptions {
   allowConsoleErrors: RegExp[];
 }
 
+/**
+ * Watches `page` for console errors (except those matching `allow`), uncaught exceptions and
+ * requests leaving `baseURL`'s origin; the returned check fails the test on any of them.
+ */
+export function guardPage(page: Page, baseURL: string | undefined, allow: RegExp[] = []): () => void {
+  const origin = new URL(baseURL ?? 'http://127.0.0.1/').origin;
+  const errors: string[] = [];
+  const foreign: string[] = [];
+  page.on('console', (m) => {
+    if (m.type() === 'error' && !allow.some((re) => re.test(m.text()))) errors.push(m.text());
+  });
+  page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
+  page.on('request', (r) => {
+    const url = new URL(r.url());
+    if (url.protocol === 'data:' || url.protocol === 'blob:') return;
+    if (url.origin !== origin) foreign.push(r.url());
+  });
+  return () => {
+    expect(foreign, 'requests that left the site').toEqual([]);
+    expect(errors, 'console errors').toEqual([]);
+  };
+}
+
 export const test = base.extend<GuardOptions>({
   allowConsoleErrors: [[], { option: true }],
   page: async ({ page, baseURL, allowConsoleErrors }, use) => {
-    const origin = new URL(baseURL ?? 'http://127.0.0.1/').origin;
-    const errors: string[] = [];
-    const foreign: string[] = [];
-    page.on('console', (m) => {
-      if (m.type() === 'error' && !allowConsoleErrors.some((re) => re.test(m.text()))) errors.push(m.text());
-    });
-    page.on('pageerror', (e) => errors.push(`uncaught: ${e.message}`));
-    page.on('request', (r) => {
-      const url = new URL(r.url());
-      if (url.protocol === 'data:' || url.protocol === 'blob:') return;
-      if (url.origin !== origin) foreign.push(r.url());
-    });
+    const check = guardPage(page, baseURL, allowConsoleErrors);
     await use(page);
-    expect(foreign, 'requests that left the site').toEqual([]);
-    expect(errors, 'console errors').toEqual([]);
+    check();
   },
 });
 

@@ -2,7 +2,7 @@
 // strict Content-Security-Policy: hygiene, every canvas draws, context loss and a GPU-process
 // crash are survived, number fields refuse garbage, mount/dispose leaks nothing.
 import { type Locator, type Page } from '@playwright/test';
-import { expect, test, waitReady } from './fixtures';
+import { expect, guardPage, test, waitReady } from './fixtures';
 import { readingPages, sitePages } from './site-pages';
 
 // A page holds up to ~25 figures, each drawn in SwiftShader: give each page test room.
@@ -73,65 +73,74 @@ for (const path of sitePages()) {
 
 for (const path of readingPages()) {
   test.describe(path, () => {
-    test('every canvas draws something in test mode', async ({ page }) => {
-      await page.goto(`${path}?test`);
-      await waitReady(page);
-      for (const figure of await showEveryFigure(page)) {
-        await expect(figure).not.toHaveAttribute('data-error');
-        expect(await drawsSomething(figure), await figure.getAttribute('data-demo') ?? '').toBe(true);
-      }
-    });
+    // One pass over the page for three gates, each figure checked after each step: it draws
+    // something in test mode; it draws again after WEBGL_lose_context and restore; and again
+    // after a real GPU-process crash, after which Chromium restores the context (on an
+    // OffscreenCanvas it then hands out empty bitmaps from createImageBitmap(canvas), which is
+    // why the runtime takes frames by transferToImageBitmap, see host.ts). Chromium restarts a
+    // crashed GPU process only a few times per browser, so each page gets a browser of its own.
+    test('every canvas draws something in test mode, again after a context loss, and again after a GPU-process crash', async ({ playwright, launchOptions, baseURL }) => {
+      const browser = await playwright.chromium.launch(launchOptions);
+      try {
+        const context = await browser.newContext({
+          baseURL, viewport: { width: 1200, height: 900 }, deviceScaleFactor: 1, colorScheme: 'light', locale: 'de-DE',
+        });
+        const page = await context.newPage();
+        const check = guardPage(page, baseURL);
+        await page.goto(`${path}?test`);
+        await waitReady(page);
+        const figures = await showEveryFigure(page);
+        for (const figure of figures) {
+          await expect(figure).not.toHaveAttribute('data-error');
+          expect(await drawsSomething(figure), await figure.getAttribute('data-demo') ?? '').toBe(true);
+        }
+        if (figures.length === 0) return check();
 
-    test('context loss and restore: every demo draws again', async ({ page, browser }) => {
-      await page.goto(`${path}?test`);
-      await waitReady(page);
-      const figures = await showEveryFigure(page);
-      if (figures.length === 0) return;
-      await page.evaluate(() => window.scrollTo(0, 0));
+        const drawsAgain = async (after: string, before: number[]) => {
+          for (const [i, figure] of figures.entries()) {
+            await figure.scrollIntoViewIfNeeded();
+            await expect.poll(() => frameCount(figure), { timeout: 20_000 }).toBeGreaterThan(before[i]!);
+            expect(await drawsSomething(figure), `${await figure.getAttribute('data-demo')} after ${after}`).toBe(true);
+          }
+        };
 
-      const before = await Promise.all(figures.map(frameCount));
-      await page.evaluate(() => window.__gl!.loseContext());
-      await page.evaluate(() => window.__gl!.restoreContext());
-      for (const [i, figure] of figures.entries()) {
-        await figure.scrollIntoViewIfNeeded();
-        await expect.poll(() => frameCount(figure), { timeout: 20_000 }).toBeGreaterThan(before[i]!);
-        expect(await drawsSomething(figure), `${await figure.getAttribute('data-demo')} after restore`).toBe(true);
-      }
+        await page.evaluate(() => window.scrollTo(0, 0));
+        let before = await Promise.all(figures.map(frameCount));
+        await page.evaluate(() => window.__gl!.loseContext());
+        await page.evaluate(() => window.__gl!.restoreContext());
+        await drawsAgain('the context loss', before);
+        expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);
 
-      expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);
-    });
-
-    // After the crash Chromium restores the context; on an OffscreenCanvas it then hands out
-    // empty bitmaps from createImageBitmap(canvas), so the runtime cuts frames from
-    // transferToImageBitmap instead (host.ts). Every demo must draw its picture again.
-    test('a GPU-process crash: every demo draws again', async ({ page, browser }) => {
-      await page.goto(`${path}?test`);
-      await waitReady(page);
-      const figures = await showEveryFigure(page);
-      if (figures.length === 0) return;
-      await page.evaluate(() => window.scrollTo(0, 0));
-      const before = await Promise.all(figures.map(frameCount));
-      const cdp = await browser.newBrowserCDPSession();
-      await cdp.send('Browser.crashGpuProcess' as never);
-      await expect.poll(() => page.evaluate(() => window.__gl!.restores), { timeout: 20_000 }).toBe(1);
-      expect(await page.evaluate(() => window.__gl!.losses)).toBe(1);
-      for (const [i, figure] of figures.entries()) {
-        await figure.scrollIntoViewIfNeeded();
-        await expect.poll(() => frameCount(figure), { timeout: 20_000 }).toBeGreaterThan(before[i]!);
-        expect(await drawsSomething(figure), `${await figure.getAttribute('data-demo')} after the GPU crash`).toBe(true);
+        await page.evaluate(() => window.scrollTo(0, 0));
+        before = await Promise.all(figures.map(frameCount));
+        const cdp = await browser.newBrowserCDPSession();
+        await cdp.send('Browser.crashGpuProcess' as never);
+        await expect.poll(() => page.evaluate(() => window.__gl!.restores), { timeout: 20_000 }).toBe(2);
+        expect(await page.evaluate(() => window.__gl!.losses)).toBe(2);
+        await drawsAgain('the GPU-process crash', before);
+        check();
+      } finally {
+        await browser.close();
       }
     });
 
     test('typing abc, 1e999, -, nothing or out-of-range values into every number field: demos keep drawing, no NaN anywhere', async ({ page }) => {
       await page.goto(`${path}?test`);
       await waitReady(page);
-      const fields = await page.locator('figure[data-demo] input.demo-number:visible:enabled').all();
-      for (const field of fields) {
-        for (const value of ['abc', '1e999', '-', '', '-1e9', '1e9']) {
-          await field.fill(value);
-          await field.press('Enter');
+      // Each value is committed as typing would: input, then change and Enter (in the page, as
+      // one batch; Playwright's fill and press per field cost minutes on the larger pages).
+      const fields = await page.locator('figure[data-demo] input.demo-number:visible:enabled').count();
+      if (path.startsWith('kapitel/')) expect(fields).toBeGreaterThan(0);
+      await page.locator('figure[data-demo] input.demo-number:visible:enabled').evaluateAll((inputs) => {
+        for (const input of inputs as HTMLInputElement[]) {
+          for (const value of ['abc', '1e999', '-', '', '-1e9', '1e9']) {
+            input.value = value;
+            input.dispatchEvent(new Event('input', { bubbles: true }));
+            input.dispatchEvent(new KeyboardEvent('keydown', { key: 'Enter', bubbles: true }));
+            input.dispatchEvent(new Event('change', { bubbles: true }));
+          }
         }
-      }
+      });
       for (const figure of await showEveryFigure(page)) {
         await expect(figure).not.toHaveAttribute('data-error');
         const text = await figure.locator('.demo-readouts, .demo-status').allTextContents();
