@@ -21,43 +21,42 @@ for (const path of sitePages()) {
 
 for (const path of readingPages()) {
   test.describe(path, () => {
-    // fixme: on every chapter page some controls are never reached by Tab (radio groups count
-    // as one stop, and on kapitel/1.html all of my-first-3d's controls were missed); to be
-    // investigated in the quality-gates issue before this gate is switched on.
-    test.fixme('every control is reached by Tab and shows a visible focus ring', async ({ page }) => {
+    // A radio group is one Tab stop (the arrow keys move inside it), so a group counts as
+    // reached when any of its radios took the focus.
+    test('every control is reached by Tab and shows a visible focus ring', async ({ page }) => {
       await page.goto(`${path}?test`);
       await waitReady(page);
-      const controls = page.locator('figure[data-demo] :is(input, button, select, textarea, [tabindex="0"]):visible');
-      const expected = await controls.count();
-      const reached = new Set<string>();
-      let unringed: string[] = [];
-      let first: string | undefined;
-      await page.locator('body').focus();
-      for (let i = 0; i < 4000 && reached.size < expected; i++) {
-        await page.keyboard.press('Tab');
-        const info = await page.evaluate(() => {
-          const el = document.activeElement as HTMLElement | null;
-          if (!el || el === document.body || !el.closest('figure[data-demo]')) return null;
-          el.dataset.a11yId ??= String(Math.random());
+      // Every element that takes the focus is numbered; those in figures are noted with their focus ring.
+      await page.evaluate(() => {
+        let n = 0;
+        const unringed: string[] = [];
+        (window as unknown as { __unringed: string[] }).__unringed = unringed;
+        document.addEventListener('focusin', (e) => {
+          const el = e.target as HTMLElement;
+          if (el.dataset.tabStop) return;
+          el.dataset.tabStop = String(++n);
           const s = getComputedStyle(el);
           const ring = (s.outlineStyle !== 'none' && parseFloat(s.outlineWidth) > 0) || s.boxShadow !== 'none';
-          return { id: el.dataset.a11yId, ring, what: `${el.tagName.toLowerCase()} ${el.getAttribute('aria-label') ?? el.textContent?.trim().slice(0, 30) ?? ''}` };
+          const figure = el.closest<HTMLElement>('figure[data-demo]');
+          if (figure && !ring) unringed.push(`${figure.dataset.demo}: ${el.tagName.toLowerCase()} ${el.getAttribute('aria-label') ?? ''}`);
         });
-        if (!info) continue;
-        if (reached.has(info.id)) {
-          if (info.id === first) break;   // focus came round again: every Tab stop was seen
-          continue;
-        }
-        first ??= info.id;
-        reached.add(info.id);
-        if (!info.ring) unringed.push(info.what);
+      });
+      // Tab through the whole page once: until the focus comes back to the first stop.
+      await page.locator('body').focus();
+      for (let i = 0; i < 3000; i++) {
+        await page.keyboard.press('Tab');
+        const stop = await page.evaluate(() => (document.activeElement as HTMLElement | null)?.dataset.tabStop);
+        if (i > 0 && stop === '1') break;
       }
-      const missed = await controls.evaluateAll((els) => els.filter((e) => !(e as HTMLElement).dataset.a11yId)
-        .map((e) => `${e.closest('figure')?.getAttribute('data-demo')}: ${e.tagName.toLowerCase()} ${e.getAttribute('aria-label') ?? e.id ?? ''}`));
+      const controls = page.locator('figure[data-demo] :is(input, button, select, textarea, summary, [tabindex="0"]):visible:not(:disabled)');
+      if (path.startsWith('kapitel/')) expect(await controls.count()).toBeGreaterThan(0);
+      const missed = await controls.evaluateAll((els) => els.filter((e) => {
+        const group = e instanceof HTMLInputElement && e.type === 'radio'
+          ? [...document.querySelectorAll<HTMLElement>(`input[type="radio"][name="${e.name}"]`)] : [e as HTMLElement];
+        return !group.some((g) => g.dataset.tabStop);
+      }).map((e) => `${e.closest('figure')?.getAttribute('data-demo')}: ${e.tagName.toLowerCase()} ${e.getAttribute('aria-label') ?? e.textContent?.trim().slice(0, 30) ?? ''}`));
       expect(missed, 'controls that Tab never reached').toEqual([]);
-      expect(reached.size).toBe(expected);
-      expect(unringed).toEqual([]);
-      unringed = [];
+      expect(await page.evaluate(() => (window as unknown as { __unringed: string[] }).__unringed), 'Tab stops without a visible focus ring').toEqual([]);
     });
 
     test('every canvas has an accessible name and a live description with its current values', async ({ page }) => {
