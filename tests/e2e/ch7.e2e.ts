@@ -69,6 +69,25 @@ test.describe('7.1-7.3 quaternion calculator', () => {
     for (const label of ['a₀', 'a₁', 'a₂', 'a₃']) await setSlider(figure, label, '0');
     await expect(readout(figure, 'a⁻¹')).toHaveText('a = 0 hat kein Inverses');
   });
+
+  test('the largest entries keep every arrow in the picture: the view and its depth grow with them', async ({ page }) => {
+    const figure = await openDemo(page, 'ch7/quaternion-calculator');
+    for (const label of ['a₀', 'a₁', 'a₂', 'a₃']) await setSlider(figure, label, '10');
+    await expect(readout(figure, 'a·b')).toHaveText('(−40; 60; 40; 20)');   // by hand with (7.2)
+    // Once the camera stood so far off that near and far clipped the whole scene: a black canvas.
+    const lit = await canvasOf(figure).evaluate((canvas: HTMLCanvasElement) => {
+      const copy = document.createElement('canvas');
+      copy.width = canvas.width;
+      copy.height = canvas.height;
+      const ctx = copy.getContext('2d')!;
+      ctx.drawImage(canvas, 0, 0);
+      const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
+      let n = 0;
+      for (let i = 0; i < data.length; i += 4) if (data[i]! + data[i + 1]! + data[i + 2]! > 150) n++;
+      return n;
+    });
+    expect(lit).toBeGreaterThan(1000);
+  });
 });
 
 test.describe('7.4 axis and angle', () => {

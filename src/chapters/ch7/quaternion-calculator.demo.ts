@@ -55,8 +55,9 @@ export function mount(figure: HTMLElement): Dispose {
       const ba = b().multiply(a()).vector();
       const vectors = [a().vector(), b().vector(), ab, ba];
       // The view grows with the longest arrow, so every vector part stays in the picture.
+      // The camera stands at 3r; near and far enclose the ball of radius r about the origin.
       const r = 1.15 * Math.max(1, ...vectors.map((v) => v.length()));
-      fitOrtho(gl, transform, size.width, size.height, r);
+      fitOrtho(gl, transform, size.width, size.height, r, 2 * r, 4 * r);
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);

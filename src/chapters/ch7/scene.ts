@@ -85,11 +85,15 @@ export function arcPoints(rotate: (angleDeg: number) => Mat4, p: Vec3, angleDeg:
   return points;
 }
 
-/** Orthographic projection of the cube [-r, r]^3 in the canvas's proportions (circles stay round). */
-export function fitOrtho(gl: WebGL2RenderingContext, transform: Transform, width: number, height: number, r: number): void {
+/**
+ * Orthographic projection of the cube [-r, r]^2 x [near, far] in the canvas's proportions
+ * (circles stay round). The default slab [-100, 100] holds every scene of this chapter seen
+ * from the usual camera distance 8; a scene that grows passes its own near and far.
+ */
+export function fitOrtho(gl: WebGL2RenderingContext, transform: Transform, width: number, height: number, r: number, near = -100, far = 100): void {
   const aspect = height / width;
-  if (aspect >= 1) transform.ortho(gl, -r, r, -r * aspect, r * aspect, -100, 100);
-  else transform.ortho(gl, -r / aspect, r / aspect, -r, r, -100, 100);
+  if (aspect >= 1) transform.ortho(gl, -r, r, -r * aspect, r * aspect, near, far);
+  else transform.ortho(gl, -r / aspect, r / aspect, -r, r, near, far);
 }
 
 /** Azimuth and elevation sliders (arrow keys, drag on the canvas) for the camera of a demo. */
