@@ -194,6 +194,8 @@ export class Demo implements Client {
   keys(bindings: Record<string, () => void>, hint?: string): void {
     for (const [key, action] of Object.entries(bindings)) this.keyBindings.set(key, action);
     this.canvas.tabIndex = 0;
+    // Announced by screen readers; the names are KeyboardEvent.key values, as ARIA asks.
+    this.canvas.setAttribute('aria-keyshortcuts', [...this.keyBindings.keys()].join(' '));
     if (hint) this.keyHints.push(hint);
     this.hint.textContent = `Tasten (Bild anklicken): ${this.keyHints.join(', ')}`;
     this.hint.hidden = this.keyHints.length === 0;

@@ -1,7 +1,7 @@
 // Accessibility over EVERY page: axe-core (figures included), keyboard reachability with a
 // visible focus ring, accessible names and live descriptions of the canvases, reduced motion.
 import AxeBuilder from '@axe-core/playwright';
-import { expect, test, waitReady } from './fixtures';
+import { expect, guardPage, redrawn, test, waitReady } from './fixtures';
 import { readingPages, sitePages } from './site-pages';
 
 // A page holds up to ~25 figures, each drawn in SwiftShader: give each page test room.
@@ -12,8 +12,9 @@ for (const path of sitePages()) {
     await page.goto(`${path}?test`);
     await waitReady(page);
     // KaTeX's visual HTML is aria-hidden (assistive technology reads its MathML, which is
-    // checked); leaving it out saves most of axe's time on formula-heavy pages.
-    const axe = await new AxeBuilder({ page }).exclude('.katex-html').analyze();
+    // checked); leaving it out, and asking for violations only, saves most of axe's time on
+    // formula-heavy pages (kapitel/2: 23 s -> 13 s).
+    const axe = await new AxeBuilder({ page }).exclude('.katex-html').options({ resultTypes: ['violations'] }).analyze();
     const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
     expect(serious.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
   });
@@ -23,7 +24,7 @@ for (const path of readingPages()) {
   test.describe(path, () => {
     // A radio group is one Tab stop (the arrow keys move inside it), so a group counts as
     // reached when any of its radios took the focus.
-    test('every control is reached by Tab and shows a visible focus ring', async ({ page }) => {
+    test('every control is reached by Tab with a visible focus ring, and sliders and canvases answer their keys', async ({ page }) => {
       await page.goto(`${path}?test`);
       await waitReady(page);
       // Every element that takes the focus is numbered; those in figures are noted with their focus ring.
@@ -57,11 +58,42 @@ for (const path of readingPages()) {
       }).map((e) => `${e.closest('figure')?.getAttribute('data-demo')}: ${e.tagName.toLowerCase()} ${e.getAttribute('aria-label') ?? e.textContent?.trim().slice(0, 30) ?? ''}`));
       expect(missed, 'controls that Tab never reached').toEqual([]);
       expect(await page.evaluate(() => (window as unknown as { __unringed: string[] }).__unringed), 'Tab stops without a visible focus ring').toEqual([]);
+    
+      // Usable, not only reachable: in every figure the first slider moves by an arrow key, and a
+      // canvas with key bindings (aria-keyshortcuts) reacts to its first key; each time the demo redraws.
+      const unusable: string[] = [];
+      for (const figure of await page.locator('figure[data-demo]').all()) {
+        const name = await figure.getAttribute('data-demo');
+        await figure.scrollIntoViewIfNeeded();
+        await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
+        const slider = figure.locator('input[type="range"]:visible:enabled').first();
+        if (await slider.count()) {
+          const atMax = await slider.evaluate((el: HTMLInputElement) => Number(el.value) >= Number(el.max));
+          const before = await slider.inputValue();
+          await redrawn(figure, async () => {
+            await slider.focus();
+            await page.keyboard.press(atMax ? 'ArrowLeft' : 'ArrowRight');
+          });
+          if (await slider.inputValue() === before) unusable.push(`${name}: slider did not move`);
+        }
+        const canvas = figure.locator('canvas.demo-canvas[aria-keyshortcuts]');
+        if (await canvas.count()) {
+          const key = (await canvas.getAttribute('aria-keyshortcuts'))!.split(' ')[0]!;
+          await redrawn(figure, async () => {
+            await canvas.focus();
+            await page.keyboard.press(key);
+          });
+        }
+      }
+      expect(unusable).toEqual([]);
     });
 
-    test('every canvas has an accessible name and a live description with its current values', async ({ page }) => {
-      await page.goto(`${path}?test`);
-      await waitReady(page);
+    // One pass over the page in normal mode, as a reader who asked for reduced motion sees it.
+    test('every canvas has an accessible name and a live description with its current values; with prefers-reduced-motion no animation starts by itself', async ({ browser, baseURL }) => {
+      const context = await browser.newContext({ reducedMotion: 'reduce' });
+      const page = await context.newPage();
+      const check = guardPage(page, baseURL);
+      await page.goto(path);
       for (const figure of await page.locator('figure[data-demo]').all()) {
         const name = await figure.getAttribute('data-demo');
         const canvas = figure.locator('canvas.demo-canvas');
@@ -71,28 +103,20 @@ for (const path of readingPages()) {
         const status = page.locator(`[id="${describedBy}"]`);
         await expect(status).toHaveAttribute('aria-live', /polite|assertive/);
         await figure.scrollIntoViewIfNeeded();
+        await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 20_000 });
         await expect(status, `${name}: description`).not.toBeEmpty();
         // A figure with sliders names their current values, so its description carries numbers.
         if (await figure.locator('input[type="range"]').count() > 0) {
           expect(await status.textContent(), `${name}: description with its current values`).toMatch(/\d/);
         }
-      }
-    });
-
-    test('with prefers-reduced-motion no animation starts by itself', async ({ browser }) => {
-      const context = await browser.newContext({ reducedMotion: 'reduce' });
-      const page = await context.newPage();
-      await page.goto(path);
-      for (const figure of await page.locator('figure[data-demo]').all()) {
-        await figure.scrollIntoViewIfNeeded();
-        await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 20_000 });
         const play = figure.locator('.demo-play');
-        if (await play.count()) await expect(play).toHaveAttribute('aria-pressed', 'false');
+        if (await play.count()) await expect(play, `${name}: play button`).toHaveAttribute('aria-pressed', 'false');
       }
       const counts = () => page.locator('figure[data-demo]').evaluateAll((fs) => fs.map((f) => f.getAttribute('data-frames')));
       const before = await counts();
       await page.waitForTimeout(1000);
       expect(await counts()).toEqual(before);
+      check();
       await context.close();
     });
   });
