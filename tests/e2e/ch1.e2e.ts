@@ -2,7 +2,7 @@
 // Every demo: a strict screenshot of its canvas in test mode (the HTML labels over the canvas are
 // hidden there, so fonts do not enter the baselines), and behaviour tests of its main controls.
 import { type Locator, type Page } from '@playwright/test';
-import { canvasOf, expect, openDemo, openPage, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
   'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud', 'homogeneous',
@@ -340,8 +340,7 @@ test('labels sit at their projected points, also when a taller demo has grown th
 
 // ------------------------------------------------------------------ the chapter page
 
-test('kapitel/1.html: all 15 figures mount and draw in place, formulas are typeset, no console errors or foreign requests', async ({ page }) => {
-  test.setTimeout(180_000);   // 15 first frames, each compiling its program on SwiftShader
+test('kapitel/1.html: all 15 figures mount in place, formulas are typeset, no console errors or foreign requests', async ({ page }) => {
   await openPage(page, 'kapitel/1.html');
   const figures = page.locator('figure.demo[data-demo]');
   const names = await figures.evaluateAll((fs) => fs.map((f) => (f as HTMLElement).dataset.demo));
@@ -350,13 +349,7 @@ test('kapitel/1.html: all 15 figures mount and draw in place, formulas are types
     'ch1/primitives', 'ch1/pipeline', 'ch1/my-first-gl', 'ch1/my-first-2d', 'ch1/transform-order', 'ch1/rotating-triangle',
     'ch1/my-first-3d', 'ch1/phong-gouraud', 'ch1/homogeneous',
   ]);
-  for (let i = 0; i < names.length; i++) {
-    const figure = figures.nth(i);
-    await figure.scrollIntoViewIfNeeded();
-    await expect(figure, names[i]).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 15_000 });
-    await expect(figure, names[i]).not.toHaveAttribute('data-error');
-    await expect(figure.locator('canvas.demo-canvas')).toBeVisible();
-  }
+  await expectEveryFigureMounted(page, names.length);
   // KaTeX at build time: the equations (1.1) and (1.2) with their anchors, and no typesetting errors.
   expect(await page.locator('.katex').count()).toBeGreaterThan(20);
   await expect(page.locator('.katex-error')).toHaveCount(0);

@@ -1,7 +1,7 @@
 // Chapter 2 "Vektoren": every figure's picture in test mode (strict baselines), the main control
 // of each demo, the Cheops exercise, and the page as a whole.
 import type { Locator, Page } from '@playwright/test';
-import { canvasOf, expect, openDemo, openPage, parseGerman, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = [
   'vector-algebra', 'segment-points', 'trace-points', 'dot-angle', 'cheops', 'orthogonal-decomposition',
@@ -247,21 +247,11 @@ test.describe('chapter 2 demos: behaviour', () => {
 });
 
 test('chapter 2 page: every figure mounted, formulas typeset, no errors', async ({ page }) => {
-  test.setTimeout(240_000);   // twelve figures, each drawn when scrolled into view
   await openPage(page, 'kapitel/2.html');
-  const figures = page.locator('figure.demo');
-  await expect(figures).toHaveCount(DEMOS.length);
-  for (const name of DEMOS) {
-    const figure = page.locator(`figure[data-demo="ch2/${name}"]`);
-    await figure.locator('canvas').scrollIntoViewIfNeeded({ timeout: 30_000 });
-    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 30_000 });
-    await expect(figure).not.toHaveAttribute('data-error', /.*/);
-    await expect(figure.locator('details.code')).toHaveCount(1);
-  }
+  await expectEveryFigureMounted(page, DEMOS.length);
+  for (const name of DEMOS) await expect(page.locator(`figure[data-demo="ch2/${name}"] details.code`)).toHaveCount(1);
   for (let n = 1; n <= 18; n++) await expect(page.locator(`#eq-2-${n}`)).toHaveCount(1);
   expect(await page.locator('.katex').count()).toBeGreaterThan(200);
   await expect(page.locator('.katex-error')).toHaveCount(0);
   await expect(page.locator('aside.erratum')).toContainText('Richtig ist');
-  await page.evaluate(() => window.scrollTo(0, 0));
-  await page.screenshot({ path: 'test-results/ch2-page.png', fullPage: true });
 });

@@ -1,7 +1,7 @@
 // Chapter 3 "Matrix-Algebra": every demo's picture in test mode, its main control, the Falk
 // scheme's refusal of incompatible sizes, and the page as a whole.
 import { type Locator } from '@playwright/test';
-import { canvasOf, expect, frames, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, frames, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 /**
  * Runs `action` (which may scroll the canvas out of view, e.g. typing into a table below it), then
@@ -122,20 +122,11 @@ test('planes: x = A^-1 b for the example, singular A says "singulär"', async ({
 });
 
 test('page: chapter 3 has all figures mounted, formulas typeset, no errors', async ({ page }) => {
-  test.setTimeout(240_000);   // a whole page of figures in SwiftShader on a shared machine
   await openPage(page, 'kapitel/3.html');
-  const figures = page.locator('figure.demo');
-  await expect(figures).toHaveCount(DEMOS.length);
-  for (const figure of await figures.all()) {
-    await figure.scrollIntoViewIfNeeded();
-    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
-    await expect(figure).not.toHaveAttribute('data-error');
-  }
+  await expectEveryFigureMounted(page, DEMOS.length);
   expect(await page.locator('.katex').count()).toBeGreaterThan(40);
   await expect(page.locator('.katex-error')).toHaveCount(0);
   for (const tag of ['3.1', '3.2', '3.3', '3.4', '3.5', '3.6', '3.7', '3.8']) {
     await expect(page.locator(`#eq-${tag.replace('.', '-')}`)).toHaveCount(1);
   }
-  await page.evaluate(() => window.scrollTo(0, 0));
-  await page.screenshot({ path: '/tmp/ch34/page3.png', fullPage: true });
 });

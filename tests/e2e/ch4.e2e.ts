@@ -1,7 +1,7 @@
 // Chapter 4 "Lineare Abbildungen": every demo's picture in test mode, its main control with
 // the numbers it must show, and the page as a whole.
 import { type Locator } from '@playwright/test';
-import { canvasOf, expect, frames, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, frames, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 /**
  * Runs `action` (which may scroll the canvas out of view, e.g. typing into a table below it), then
@@ -186,15 +186,8 @@ test('affine: a point moves, a normal does not; the rotation about an axis throu
 });
 
 test('page: chapter 4 has all figures mounted, formulas typeset, no errors', async ({ page }) => {
-  test.setTimeout(240_000);   // a whole page of figures in SwiftShader on a shared machine
   await openPage(page, 'kapitel/4.html');
-  const figures = page.locator('figure.demo');
-  await expect(figures).toHaveCount(DEMOS.length);
-  for (const figure of await figures.all()) {
-    await figure.scrollIntoViewIfNeeded();
-    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
-    await expect(figure).not.toHaveAttribute('data-error');
-  }
+  await expectEveryFigureMounted(page, DEMOS.length);
   expect(await page.locator('.katex').count()).toBeGreaterThan(60);
   await expect(page.locator('.katex-error')).toHaveCount(0);
   for (let n = 1; n <= 16; n++) await expect(page.locator(`#eq-4-${n}`)).toHaveCount(1);

@@ -3,7 +3,7 @@
 // controls, and the chapter page as a whole.
 import { type Locator, type Page } from '@playwright/test';
 import { Mat4 } from '../../src/math';
-import { canvasOf, expect, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = ['ortsbasis', 'erde', 'absolut-relativ', 'view-matrix', 'flugzeug', 'kamera', 'fernrohr'];
 
@@ -158,14 +158,7 @@ test('the chapter page: formulas typeset, every figure mounted, no console error
   expect(await formulas.count()).toBeGreaterThan(40);
   await expect(page.locator('main .katex-error')).toHaveCount(0);
   for (const n of [1, 2, 3, 4]) await expect(page.locator(`#eq-5-${n} .katex-display`)).toContainText(`(5.${n})`);
-  const figures = page.locator('figure[data-demo]');
-  await expect(figures).toHaveCount(DEMOS.length);
-  for (const name of DEMOS) {
-    const figure = page.locator(`figure[data-demo="ch5/${name}"]`);
-    await expect(figure.locator('canvas.demo-canvas')).toHaveCount(1);
-    await figure.scrollIntoViewIfNeeded();
-    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
-    await expect(figure).not.toHaveAttribute('data-error', /.*/);
-  }
+  await expectEveryFigureMounted(page, DEMOS.length);
+  for (const name of DEMOS) await expect(page.locator(`figure[data-demo="ch5/${name}"]`)).toHaveCount(1);
   await expect(page.locator('aside.erratum')).toContainText('14.34');
 });

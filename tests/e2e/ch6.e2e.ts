@@ -2,7 +2,7 @@
 // hidden), behaviour tests of the main controls, and the chapter page as a whole.
 import { type Locator, type Page } from '@playwright/test';
 import { Mat4 } from '../../src/math';
-import { canvasOf, expect, openDemo, openPage, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
 
 const DEMOS = ['fenstermodell', 'perspektive-division', 'frustum-clipping', 'tiefe', 'ortho-perspektive', 'viewport', 'stereo'];
 
@@ -154,12 +154,6 @@ test('the chapter page: formulas typeset, every figure mounted, no console error
   expect(await page.locator('main .katex').count()).toBeGreaterThan(40);
   await expect(page.locator('main .katex-error')).toHaveCount(0);
   for (const n of [1, 2]) await expect(page.locator(`#eq-6-${n} .katex-display`)).toContainText(`(6.${n})`);
-  await expect(page.locator('figure[data-demo]')).toHaveCount(DEMOS.length);
-  for (const name of DEMOS) {
-    const figure = page.locator(`figure[data-demo="ch6/${name}"]`);
-    await expect(figure.locator('canvas.demo-canvas')).toHaveCount(1);
-    await figure.scrollIntoViewIfNeeded();
-    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
-    await expect(figure).not.toHaveAttribute('data-error', /.*/);
-  }
+  await expectEveryFigureMounted(page, DEMOS.length);
+  for (const name of DEMOS) await expect(page.locator(`figure[data-demo="ch6/${name}"]`)).toHaveCount(1);
 });

@@ -1,6 +1,5 @@
 // Chapter 8 "Ergänzungen" (fog, textures) and the references page: strict baselines in test
 // mode, behaviour of the main controls, textures surviving a context loss, and the pages.
-import AxeBuilder from '@axe-core/playwright';
 import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, expect, openDemo as open, openPage, parseGerman, redrawn, sliderOf, test } from './fixtures';
 
@@ -149,14 +148,10 @@ test('references page: the notes\' four books and the sources of the additions',
 });
 
 for (const path of ['kapitel/7.html', 'kapitel/8.html', 'literatur.html']) {
-  test(`${path}: one h1, German, no serious accessibility violations`, async ({ page }) => {
-    test.setTimeout(180_000);
+  // axe runs over every page in a11y.e2e.ts.
+  test(`${path}: one h1, German`, async ({ page }) => {
     await openPage(page, path);
     await expect(page.locator('html')).toHaveAttribute('lang', 'de');
     await expect(page.locator('h1')).toHaveCount(1);
-    // As in site.e2e.ts: the demos' own controls are the runtime's; the text, math and links are ours.
-    const axe = await new AxeBuilder({ page }).exclude('figure.demo').exclude('.katex-html').analyze();
-    const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
-    expect(serious.map((v) => `${v.id}: ${v.nodes.map((n) => n.target.join(' ')).slice(0, 3).join(', ')}`)).toEqual([]);
   });
 }

@@ -53,6 +53,17 @@ export const test = base.extend<GuardOptions>({
   },
 });
 
+/**
+ * Every figure of the page is mounted: its canvas is in place and it reported no error. Whether
+ * each one also draws (scrolled into view, after a context loss, after a GPU crash) is checked
+ * once per page by the reliability suite, since drawing every figure is what costs the time.
+ */
+export async function expectEveryFigureMounted(page: Page, count: number): Promise<void> {
+  await expect(page.locator('figure[data-demo]')).toHaveCount(count);
+  await expect(page.locator('figure[data-demo][data-mounted] canvas.demo-canvas')).toHaveCount(count);
+  await expect(page.locator('figure[data-demo][data-error]')).toHaveCount(0);
+}
+
 /** Waits until the page in test mode reports every visible demo drawn (<html data-ready="true">). */
 export async function waitReady(page: Page): Promise<void> {
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
