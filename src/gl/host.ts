@@ -222,13 +222,7 @@ class Host {
   private render(gl: WebGL2RenderingContext, c: Client, now: number, exactSize: boolean): Promise<void> | null {
     const t0 = performance.now();
     const canvas = this.canvas!;
-    if (exactSize && (canvas.width !== c.width || canvas.height !== c.height)) {
-      canvas.width = c.width;
-      canvas.height = c.height;
-    } else if (canvas.width < c.width || canvas.height < c.height) {
-      canvas.width = Math.max(canvas.width, c.width);
-      canvas.height = Math.max(canvas.height, c.height);
-    }
+    this.sizeBufferFor(c, exactSize);
     let dt = 0;
     if (testMode) {
       dt = c.pendingSteps / 60;
@@ -315,7 +309,24 @@ class Host {
     }
   }
 
+  /**
+   * Makes the shared drawing buffer exactly as large as `c`, or at least as large. Growing a
+   * multisampled buffer costs SwiftShader 100-300 ms (bench/site.bench.ts), which is why demos
+   * about to come into view get it ahead of their first frame (initAhead).
+   */
+  private sizeBufferFor(c: Client, exactly: boolean): void {
+    const canvas = this.canvas!;
+    if (exactly && (canvas.width !== c.width || canvas.height !== c.height)) {
+      canvas.width = c.width;
+      canvas.height = c.height;
+    } else if (canvas.width < c.width || canvas.height < c.height) {
+      canvas.width = Math.max(canvas.width, c.width);
+      canvas.height = Math.max(canvas.height, c.height);
+    }
+  }
+
   private initAhead(gl: WebGL2RenderingContext, c: Client): void {
+    this.sizeBufferFor(c, false);
     this.owner = c;
     try {
       resetState(gl, c.width, c.height);
