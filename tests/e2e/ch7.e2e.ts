@@ -1,7 +1,7 @@
 // Chapter 7 "Quaternionen": every demo's picture (strict baselines in test mode), the notes'
 // worked examples reproduced by the demos, and the page as a whole.
 import { type Locator, type Page } from '@playwright/test';
-import { canvasOf, expect, openDemo as open, openPage, parseGerman, readMatrix, redrawn, sliderOf, step, test } from './fixtures';
+import { canvasOf, canvasPixels, expect, openDemo as open, openPage, parseGerman, readMatrix, redrawn, sliderOf, step, test } from './fixtures';
 
 /** The text of the readout `label` of a demo. */
 /** Opens the demo in test mode with its text labels hidden, so fonts stay out of the baselines. */
@@ -75,18 +75,7 @@ test.describe('7.1-7.3 quaternion calculator', () => {
     for (const label of ['a₀', 'a₁', 'a₂', 'a₃']) await setSlider(figure, label, '10');
     await expect(readout(figure, 'a·b')).toHaveText('(−40; 60; 40; 20)');   // by hand with (7.2)
     // Once the camera stood so far off that near and far clipped the whole scene: a black canvas.
-    const lit = await canvasOf(figure).evaluate((canvas: HTMLCanvasElement) => {
-      const copy = document.createElement('canvas');
-      copy.width = canvas.width;
-      copy.height = canvas.height;
-      const ctx = copy.getContext('2d')!;
-      ctx.drawImage(canvas, 0, 0);
-      const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
-      let n = 0;
-      for (let i = 0; i < data.length; i += 4) if (data[i]! + data[i + 1]! + data[i + 2]! > 150) n++;
-      return n;
-    });
-    expect(lit).toBeGreaterThan(1000);
+    expect((await canvasPixels(canvasOf(figure))).bright).toBeGreaterThan(1000);
   });
 });
 

@@ -64,6 +64,34 @@ export async function expectEveryFigureMounted(page: Page, count: number): Promi
   await expect(page.locator('figure[data-demo][data-error]')).toHaveCount(0);
 }
 
+/** What a demo's canvas shows, read back through a 2D canvas. */
+export interface CanvasPixels {
+  /** The top-left pixel is opaque (a drawn frame is; an empty canvas is transparent). */
+  opaque: boolean;
+  /** More than one colour. */
+  varied: boolean;
+  /** Pixels whose r + g + b exceeds 150 (of 765): what stands out on a black background. */
+  bright: number;
+}
+
+export async function canvasPixels(canvas: Locator): Promise<CanvasPixels> {
+  return canvas.evaluate((el: HTMLCanvasElement) => {
+    const copy = document.createElement('canvas');
+    copy.width = el.width;
+    copy.height = el.height;
+    const ctx = copy.getContext('2d')!;
+    ctx.drawImage(el, 0, 0);
+    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
+    let varied = false;
+    let bright = 0;
+    for (let i = 0; i < data.length; i += 4) {
+      if (data[i] !== data[0] || data[i + 1] !== data[1] || data[i + 2] !== data[2]) varied = true;
+      if (data[i]! + data[i + 1]! + data[i + 2]! > 150) bright++;
+    }
+    return { opaque: data[3] !== 0, varied, bright };
+  });
+}
+
 /** Waits until the page in test mode reports every visible demo drawn (<html data-ready="true">). */
 export async function waitReady(page: Page): Promise<void> {
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');

@@ -2,7 +2,7 @@
 // strict Content-Security-Policy: hygiene, every canvas draws, context loss and a GPU-process
 // crash are survived, number fields refuse garbage, mount/dispose leaks nothing.
 import { type Locator, type Page } from '@playwright/test';
-import { expect, test, waitReady } from './fixtures';
+import { canvasPixels, expect, test, waitReady } from './fixtures';
 import { readingPages, sitePages } from './site-pages';
 
 // A page holds up to ~25 figures, each drawn in SwiftShader: give each page test room.
@@ -26,21 +26,9 @@ const UNIFORM_BY_DESIGN = new Set(['ch1/my-first-gl']);
  * figure is one colour by design (read back through a 2D canvas).
  */
 async function drawsSomething(figure: Locator): Promise<boolean> {
-  const uniform = UNIFORM_BY_DESIGN.has((await figure.getAttribute('data-demo')) ?? '');
-  return figure.locator('canvas.demo-canvas').evaluate((canvas: HTMLCanvasElement, uniformOk) => {
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const ctx = copy.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0);
-    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
-    if (data[3] === 0) return false;
-    if (uniformOk) return true;
-    for (let i = 4; i < data.length; i += 4) {
-      if (data[i] !== data[0] || data[i + 1] !== data[1] || data[i + 2] !== data[2]) return true;
-    }
-    return false;
-  }, uniform);
+  const uniformOk = UNIFORM_BY_DESIGN.has((await figure.getAttribute('data-demo')) ?? '');
+  const { opaque, varied } = await canvasPixels(figure.locator('canvas.demo-canvas'));
+  return opaque && (varied || uniformOk);
 }
 
 const frameCount = async (figure: Locator) => Number(await figure.getAttribute('data-frames'));
