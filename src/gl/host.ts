@@ -138,7 +138,7 @@ class Host {
   }
 
   add(client: Client): void {
-    if (this.clients.size === 0 && !this.printHooked) {
+    if (!this.printHooked) {
       addEventListener(beforeSnapshotEvent, () => this.drawForPrint());
       this.printHooked = true;
     }

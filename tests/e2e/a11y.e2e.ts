@@ -58,7 +58,7 @@ for (const path of readingPages()) {
       }).map((e) => `${e.closest('figure')?.getAttribute('data-demo')}: ${e.tagName.toLowerCase()} ${e.getAttribute('aria-label') ?? e.textContent?.trim().slice(0, 30) ?? ''}`));
       expect(missed, 'controls that Tab never reached').toEqual([]);
       expect(await page.evaluate(() => (window as unknown as { __unringed: string[] }).__unringed), 'Tab stops without a visible focus ring').toEqual([]);
-    
+
       // Usable, not only reachable: in every figure the first slider moves by an arrow key, and a
       // canvas with key bindings (aria-keyshortcuts) reacts to its first key; each time the demo redraws.
       const unusable: string[] = [];

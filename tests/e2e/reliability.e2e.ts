@@ -2,7 +2,7 @@
 // strict Content-Security-Policy: hygiene, every canvas draws, context loss and a GPU-process
 // crash are survived, number fields refuse garbage, mount/dispose leaks nothing.
 import { type Locator, type Page } from '@playwright/test';
-import { canvasPixels, expect, test, waitReady } from './fixtures';
+import { canvasPixels, expect, frames, test, waitReady } from './fixtures';
 import { readingPages, sitePages } from './site-pages';
 
 // A page holds up to ~25 figures, each drawn in SwiftShader: give each page test room.
@@ -30,8 +30,6 @@ async function drawsSomething(figure: Locator): Promise<boolean> {
   const { opaque, varied } = await canvasPixels(figure.locator('canvas.demo-canvas'));
   return opaque && (varied || uniformOk);
 }
-
-const frameCount = async (figure: Locator) => Number(await figure.getAttribute('data-frames'));
 
 /**
  * Collects what must not happen on any page: console errors and warnings, uncaught exceptions,
@@ -133,7 +131,7 @@ for (const path of readingPages()) {
         for (const [i, figure] of figures.entries()) {
           const name = await figure.getAttribute('data-demo');
           await figure.scrollIntoViewIfNeeded();
-          await expect.poll(() => frameCount(figure), { timeout: 20_000, message: `${name} after ${after}` }).toBeGreaterThan(before[i]!);
+          await expect.poll(() => frames(figure), { timeout: 20_000, message: `${name} after ${after}` }).toBeGreaterThan(before[i]!);
           await expect(figure, `${name} after ${after}`).not.toHaveAttribute('data-error');
           expect(await drawsSomething(figure), `${name} after ${after}`).toBe(true);
           const text = await figure.locator('.demo-readouts, .demo-status').allTextContents();
@@ -142,14 +140,14 @@ for (const path of readingPages()) {
       };
 
       await page.evaluate(() => window.scrollTo(0, 0));
-      let before = await Promise.all(figures.map(frameCount));
+      let before = await Promise.all(figures.map(frames));
       await page.evaluate(() => window.__gl!.loseContext());
       await page.evaluate(() => window.__gl!.restoreContext());
       await drawsAgain('garbage input and a context loss', before);
       expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);
 
       await page.evaluate(() => window.scrollTo(0, 0));
-      before = await Promise.all(figures.map(frameCount));
+      before = await Promise.all(figures.map(frames));
       const cdp = await browser.newBrowserCDPSession();
       await cdp.send('Browser.crashGpuProcess' as never);
       await expect.poll(() => page.evaluate(() => window.__gl!.restores), { timeout: 20_000 }).toBe(2);
