@@ -133,7 +133,6 @@ function initPrintSnapshots(doc: Document): void {
       img.className = 'print-snapshot';
       img.alt = canvas.getAttribute('aria-label') ?? '';
       img.src = url;
-      img.style.width = `${canvas.clientWidth}px`;
       canvas.after(img);
       figure.classList.add('has-snapshot');
     }

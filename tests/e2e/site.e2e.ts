@@ -249,6 +249,12 @@ test('print stylesheet hides navigation and code, keeps text, formulas and each 
     await expect(fig.locator('img.print-snapshot')).toBeVisible();
     await expect(fig.locator('canvas')).toBeHidden();
   }
+  // Each picture fills its stage as the canvas did, so the HTML labels over it (placed in %) stay on their points.
+  const misfit = await page.locator('figure.demo .demo-stage').evaluateAll((stages) => stages.flatMap((stage) => {
+    const img = stage.querySelector('img.print-snapshot')!;
+    return Math.abs(img.getBoundingClientRect().width - stage.clientWidth) > 1 ? [stage.closest('figure')!.id] : [];
+  }));
+  expect(misfit).toEqual([]);
   await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
   await expect(page.locator('img.print-snapshot')).toHaveCount(0);
 });
