@@ -33,14 +33,18 @@ describe('lighting helpers', () => {
     fc.assert(
       fc.property(nonZeroVec3, nonZeroVec3, nonZeroVec3, (l, e, n) => {
         fc.pre(l.normalize().add(e.normalize()).length() > 1e-3);
+        // The sign conditions are those of the unit vectors, which the functions (like the
+        // shader) use: with the raw vectors a dot product near 0 can round to the other sign
+        // (fast-check seed -1321100958 found such a case).
+        const [ln, en] = [l, e].map((v) => v.normalize().dot(n.normalize())) as [number, number];
         const d = diffuseIntensity(SHADING_DEFAULTS.diffuse, l, n);
         expect(d).toBeGreaterThanOrEqual(0);
         expect(d).toBeLessThanOrEqual(SHADING_DEFAULTS.diffuse + 1e-15);
-        if (l.dot(n) < 0) expect(d).toBe(0);
+        if (ln < 0) expect(d).toBe(0);
         const s = specularIntensity(SHADING_DEFAULTS.specular, SHADING_DEFAULTS.specExp, l, e, n);
         expect(s).toBeGreaterThanOrEqual(0);
         expect(s).toBeLessThanOrEqual(SHADING_DEFAULTS.specular + 1e-15);
-        if (l.dot(n) * e.dot(n) < 0) expect(s).toBe(0); // (2.18)
+        if (ln * en < 0) expect(s).toBe(0); // (2.18)
       }),
     );
   });
