@@ -22,7 +22,7 @@ export default defineConfig({
   timeout: 60_000,
   workers: 2,
   fullyParallel: true,
-  forbidOnly: !!process.env.CI,
+  forbidOnly: true,
   retries: 0,
   reporter: [['list']],
   snapshotPathTemplate: 'tests/e2e/__screenshots__/{testFileName}/{arg}{ext}',
@@ -35,6 +35,16 @@ export default defineConfig({
     locale: 'de-DE',
     launchOptions: { executablePath, args: chromiumArgs },
   },
+  projects: [
+    // The browser's own choice: in Chromium the shared context on an OffscreenCanvas, frames as ImageBitmaps.
+    { name: 'chromium', testIgnore: '**/engines/**' },
+    // The path WebKit takes (no WebGL2 on an OffscreenCanvas): the same baselines must hold on it.
+    {
+      name: 'chromium-element',
+      testMatch: ['**/ch[1-8].e2e.ts', '**/programs.e2e.ts'],
+      metadata: { glPath: 'element+2d' },
+    },
+  ],
   webServer: {
     command: `node scripts/serve.mjs --port=${port} --base=/lehrbuch/`,
     url: `http://127.0.0.1:${port}/lehrbuch/`,

@@ -9,6 +9,8 @@ export interface GlDebug {
   readonly frames: number;
   /** WebGL contexts this page created (1 when any demo drew). */
   readonly contexts: number;
+  /** How frames reach the figures (host.ts GlPath); null before the first demo starts. */
+  readonly path: string | null;
   /** True while the shared context is lost. */
   readonly lost: boolean;
   /** How often the context was lost, and how often it came back, since the page loaded. */
@@ -54,6 +56,7 @@ export function installDebugHook(): void {
     get drawCalls() { return host.drawCalls; },
     get frames() { return host.framesDrawn; },
     get contexts() { return host.contextsCreated; },
+    get path() { return host.path; },
     get lost() { return host.lost; },
     get losses() { return host.losses; },
     get restores() { return host.restores; },

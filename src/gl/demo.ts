@@ -53,7 +53,6 @@ export const NO_WEBGL_MESSAGE =
  */
 export class Demo implements Client {
   readonly canvas: HTMLCanvasElement;
-  readonly bitmap: ImageBitmapRenderingContext;
   readonly owned = new Set<object>();
   readonly aspect: number;
   listener: GLEventListener = { init() {}, display() {} };
@@ -109,7 +108,6 @@ export class Demo implements Client {
     this.canvas.setAttribute('role', 'img');
     const label = options.label ?? captionText(figure) ?? figure.dataset.demo ?? 'Abbildung';
     this.canvas.setAttribute('aria-label', label);
-    this.bitmap = this.canvas.getContext('bitmaprenderer')!;
     this.message = div('demo-message');
     this.message.hidden = true;
     this.stage.append(this.canvas, this.message);

@@ -1,11 +1,18 @@
 // The shared WebGL2 context of a page. Browsers keep only a few live contexts per page
 // (Chromium: 16) and a chapter has more demos than that, so every demo of a page draws with
-// ONE context on an OffscreenCanvas. Resizing it costs 10-30 ms in SwiftShader, so while
-// demos of different sizes take turns it is as large as the largest of them: each draws into
-// the lower left width x height pixels, which are cut out of the finished buffer and handed
-// to the demo's own <canvas> (a 'bitmaprenderer' context). Cutting costs a copy, and per frame
-// of an animation that copy halves the frame rate; so a demo that draws frame after frame
-// (playing, or dragged) gets the buffer at exactly its size, and its frames leave uncopied.
+// ONE context, on an OffscreenCanvas where the browser offers WebGL2 there, else on a <canvas>
+// that is never put into the document (WebKitGTK, Safari before 17). Resizing it costs
+// 10-30 ms in SwiftShader, so while demos of different sizes take turns it is as large as the
+// largest of them: each draws into the lower left width x height pixels, which are cut out of
+// the finished buffer and handed to the demo's own <canvas>.
+//
+// How a frame reaches that canvas is chosen once per page, by asking the browser (see
+// choosePath): as an ImageBitmap on a 'bitmaprenderer' context, or by drawImage into a '2d'
+// context. The bitmap way needs an OffscreenCanvas (transferToImageBitmap) and a browser that
+// shows a cropped ImageBitmap cropped (Firefox 153 shows its whole source). Cutting costs a
+// copy, and per frame of an animation that copy halves the frame rate; so a demo that draws
+// frame after frame (playing, or dragged) gets the buffer at exactly its size, and on the
+// bitmap way its frames leave uncopied.
 //
 // The host renders a demo only while it is visible (IntersectionObserver) and only when it is
 // dirty (a control changed) or playing (an animation). An idle page does no GL work.
@@ -14,7 +21,7 @@
 // when the demo is disposed; after a context loss they are re-created by calling init again.
 import { beforeSnapshotEvent } from './print';
 import { clearShaderCache } from './shaders';
-import { testMode } from './testmode';
+import { forcedGlPath, testMode } from './testmode';
 
 /** What `display` gets each frame. */
 export interface Frame {
@@ -40,8 +47,6 @@ export interface GLEventListener {
 /** One demo as the host sees it (implemented by Demo in demo.ts). */
 export interface Client {
   readonly canvas: HTMLCanvasElement;
-  /** The canvas's 'bitmaprenderer' context that receives each finished frame. */
-  readonly bitmap: ImageBitmapRenderingContext;
   readonly listener: GLEventListener;
   /** Width / height; the pixel height is the pixel width divided by it, rounded. */
   readonly aspect: number;
@@ -77,10 +82,22 @@ const KINDS: [string, Kind][] = [
 ];
 const DRAWS = ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements'];
 
+/**
+ * Where the shared context lives and how frames reach the figures:
+ * - 'offscreen+bitmap': OffscreenCanvas, frames as ImageBitmaps on 'bitmaprenderer' canvases;
+ * - 'offscreen+2d': OffscreenCanvas, frames drawn into '2d' canvases;
+ * - 'element+2d': an off-document <canvas>, frames drawn into '2d' canvases.
+ */
+export type GlPath = 'offscreen+bitmap' | 'offscreen+2d' | 'element+2d';
+
 class Host {
-  private canvas: OffscreenCanvas | null = null;
+  private canvas: OffscreenCanvas | HTMLCanvasElement | null = null;
   private gl: WebGL2RenderingContext | null = null;
   private unavailable = false;
+  /** Chosen with the context; null until the browser has answered whether bitmap crops show. */
+  path: GlPath | null = null;
+  private pathChosen: Promise<void> | null = null;
+  private readonly targets = new WeakMap<Client, ImageBitmapRenderingContext | CanvasRenderingContext2D>();
   lost = false;
   readonly clients = new Set<Client>();
   private owner: Client | null = null;
@@ -119,12 +136,12 @@ class Host {
   /** The shared context, created on first use; null when the browser has no WebGL2. */
   context(): WebGL2RenderingContext | null {
     if (this.gl || this.unavailable) return this.gl;
-    const canvas = typeof OffscreenCanvas === 'function' && webgl2Enabled() ? new OffscreenCanvas(1, 1) : null;
-    const gl = canvas?.getContext('webgl2', { alpha: false, antialias: true, preserveDrawingBuffer: false }) ?? null;
-    if (!canvas || !gl) {
+    const found = webgl2Enabled() ? createSharedContext(forcedGlPath === 'element+2d') : null;
+    if (!found) {
       this.unavailable = true;
       return null;
     }
+    const { canvas, gl } = found;
     this.canvas = canvas;
     this.gl = gl;
     this.contextsCreated++;
@@ -134,6 +151,10 @@ class Host {
       this.onLost();
     });
     canvas.addEventListener('webglcontextrestored', () => this.onRestored());
+    this.pathChosen = choosePath(canvas).then((path) => {
+      this.path = path;
+      this.request();
+    });
     return gl;
   }
 
@@ -192,7 +213,10 @@ class Host {
     this.raf = 0;
     const gl = this.gl;
     const landed: Promise<void>[] = [];
-    if (gl && !this.lost) {
+    if (gl && !this.path) {
+      // The browser has not answered yet how frames may reach the figures: ask again after it did.
+      void this.pathChosen?.then(() => this.request());
+    } else if (gl && !this.lost) {
       const todo = [...this.clients].filter((c) => c.visible && !c.failed && c.width > 0 && c.height > 0
         && (c.dirty || c.pendingSteps > 0 || (c.playing && !testMode)));
       const streak = todo.length === 1 && todo[0] === this.drawnAlone;
@@ -268,29 +292,62 @@ class Host {
     // arrives): nothing to show, the restore redraws.
     if (this.lost || gl.isContextLost()) return null;
     const { width, height } = c;
-    // The whole drawing buffer leaves as a bitmap (without a copy); a larger one has the demo's
-    // part cut out (image rows count from the top, GL's from the bottom). Cutting straight from
-    // the OffscreenCanvas would do too, but after a real GPU-process crash Chromium hands out
-    // empty bitmaps there.
-    const whole = canvas.transferToImageBitmap();
     this.frameMs.push({ total: performance.now() - t0, init: tInit, display: tDisplay });
     if (this.frameMs.length > 240) this.frameMs.shift();
-    if (whole.width === width && whole.height === height) {
-      this.present(c, whole, width, height);   // on its canvas now
+    // Image rows count from the top, GL's from the bottom: the demo's part starts at this row.
+    const top = canvas.height - height;
+    const target = this.target(c);
+    if (target instanceof CanvasRenderingContext2D) {
+      // An OffscreenCanvas leaves as a bitmap (after a GPU-process crash Chromium reads an
+      // OffscreenCanvas itself as empty); a <canvas> is read as it is.
+      const source = canvas instanceof HTMLCanvasElement ? canvas : canvas.transferToImageBitmap();
+      target.drawImage(source, 0, top, width, height, 0, 0, width, height);
+      if (source instanceof ImageBitmap) source.close();
+      this.shown(c);
       return Promise.resolve();
     }
-    return createImageBitmap(whole, 0, whole.height - height, width, height)
+    // The whole drawing buffer leaves as a bitmap (without a copy); a larger one has the demo's
+    // part cut out. Cutting straight from the OffscreenCanvas would do too, but after a real
+    // GPU-process crash Chromium hands out empty bitmaps there.
+    const whole = (canvas as OffscreenCanvas).transferToImageBitmap();
+    if (whole.width === width && whole.height === height) {
+      this.present(c, target, whole, width, height);   // on its canvas now
+      return Promise.resolve();
+    }
+    return createImageBitmap(whole, 0, top, width, height)
       .finally(() => whole.close())
-      .then((bitmap) => this.present(c, bitmap, width, height));
+      .then((bitmap) => this.present(c, target, bitmap, width, height), () => this.present(c, target, null, width, height));
   }
 
-  /** Hands a finished frame of width x height pixels to the demo's canvas. */
-  private present(c: Client, bitmap: ImageBitmap, width: number, height: number): void {
-    if (!this.clients.has(c) || c.width !== width || c.height !== height) {
-      bitmap.close();       // disposed or resized meanwhile: a newer frame follows
+  /** The context of the demo's canvas that receives its frames (its kind follows the path). */
+  private target(c: Client): ImageBitmapRenderingContext | CanvasRenderingContext2D {
+    let target = this.targets.get(c);
+    if (!target) {
+      target = this.path === 'offscreen+bitmap' ? c.canvas.getContext('bitmaprenderer')! : c.canvas.getContext('2d')!;
+      this.targets.set(c, target);
+    }
+    return target;
+  }
+
+  /**
+   * Hands a finished frame of width x height pixels to the demo's canvas; null when the browser
+   * refused to cut it out (the demo stays dirty and draws again on the next pass).
+   */
+  private present(c: Client, target: ImageBitmapRenderingContext, bitmap: ImageBitmap | null, width: number, height: number): void {
+    if (!bitmap || !this.clients.has(c) || c.width !== width || c.height !== height) {
+      bitmap?.close();       // disposed or resized meanwhile: a newer frame follows
+      if (!bitmap && this.clients.has(c)) {
+        c.dirty = true;
+        this.request();
+      }
       return;
     }
-    c.bitmap.transferFromImageBitmap(bitmap);
+    target.transferFromImageBitmap(bitmap);
+    this.shown(c);
+  }
+
+  /** Bookkeeping once a frame is on the demo's canvas. */
+  private shown(c: Client): void {
     c.frames++;
     this.framesDrawn++;
     if (c.firstFrameMs === null && c.visibleSince !== null) c.firstFrameMs = performance.now() - c.visibleSince;
@@ -303,7 +360,7 @@ class Host {
    */
   private drawForPrint(): void {
     const gl = this.gl;
-    if (!gl || this.lost) return;
+    if (!gl || this.lost || !this.path) return;
     for (const c of this.clients) {
       if (!c.failed && c.width > 0 && c.height > 0 && (c.frames === 0 || c.dirty)) void this.render(gl, c, performance.now(), true);
     }
@@ -465,6 +522,65 @@ function webgl2Enabled(): boolean {
   const probe = document.createElement('canvas').getContext('webgl2');
   probe?.getExtension('WEBGL_lose_context')?.loseContext();
   return probe !== null;
+}
+
+/**
+ * The shared context: on an OffscreenCanvas where the browser has WebGL2 there, else (WebKitGTK,
+ * Safari before 17, or `onElement`) on a <canvas> that never enters the document.
+ */
+function createSharedContext(onElement: boolean): { canvas: OffscreenCanvas | HTMLCanvasElement; gl: WebGL2RenderingContext } | null {
+  const attributes: WebGLContextAttributes = { alpha: false, antialias: true, preserveDrawingBuffer: false };
+  if (!onElement && typeof OffscreenCanvas === 'function') {
+    const canvas = new OffscreenCanvas(1, 1);
+    let gl: WebGL2RenderingContext | null = null;
+    try {
+      gl = canvas.getContext('webgl2', attributes) as WebGL2RenderingContext | null;
+    } catch {
+      gl = null;      // an engine without WebGL on OffscreenCanvas may throw instead of answering null
+    }
+    if (gl) return { canvas, gl };
+  }
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = 1;
+  const gl = canvas.getContext('webgl2', attributes);
+  return gl ? { canvas, gl } : null;
+}
+
+/** Chooses how frames reach the figures (see GlPath); test mode may force a path (`?glpath=`). */
+async function choosePath(canvas: OffscreenCanvas | HTMLCanvasElement): Promise<GlPath> {
+  if (canvas instanceof HTMLCanvasElement) return 'element+2d';
+  if (forcedGlPath === 'offscreen+2d') return 'offscreen+2d';
+  return (await bitmapCropsShow()) ? 'offscreen+bitmap' : 'offscreen+2d';
+}
+
+/**
+ * Whether a cropped ImageBitmap shows cropped on a 'bitmaprenderer' canvas: the lower row of a
+ * red-over-blue 2 x 2 picture must come out blue. (Firefox 153 shows the uncropped source.)
+ */
+async function bitmapCropsShow(): Promise<boolean> {
+  try {
+    const red = [255, 0, 0, 255], blue = [0, 0, 255, 255];
+    const pixels = new ImageData(new Uint8ClampedArray([...red, ...red, ...blue, ...blue]), 2, 2);
+    const whole = await createImageBitmap(pixels);
+    const lowerRow = await createImageBitmap(whole, 0, 1, 2, 1);
+    whole.close();
+    const shown = document.createElement('canvas');
+    shown.width = 2;
+    shown.height = 1;
+    const renderer = shown.getContext('bitmaprenderer');
+    if (!renderer) return false;
+    renderer.transferFromImageBitmap(lowerRow);
+    const reader = document.createElement('canvas');
+    reader.width = 2;
+    reader.height = 1;
+    const read = reader.getContext('2d', { willReadFrequently: true });
+    if (!read) return false;
+    read.drawImage(shown, 0, 0);
+    const [r, , b] = read.getImageData(0, 0, 1, 1).data;
+    return b! > 128 && r! < 128;
+  } catch {
+    return false;     // whatever failed, the '2d' way works everywhere
+  }
 }
 
 /**

@@ -10,3 +10,14 @@ export const testMode: boolean =
 export function prefersReducedMotion(): boolean {
   return typeof matchMedia === 'function' && matchMedia('(prefers-reduced-motion: reduce)').matches;
 }
+
+/**
+ * Test mode only: `?glpath=element+2d` or `?glpath=offscreen+2d` forces the way the shared
+ * context reaches the figures that another engine takes (host.ts), so Chromium runs each path
+ * under the screenshot baselines. Unknown values are ignored.
+ */
+export const forcedGlPath: 'element+2d' | 'offscreen+2d' | null = (() => {
+  if (!testMode) return null;
+  const asked = new URLSearchParams(location.search).get('glpath');
+  return asked === 'element+2d' || asked === 'offscreen+2d' ? asked : null;
+})();

@@ -97,9 +97,18 @@ export async function waitReady(page: Page): Promise<void> {
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
 }
 
+/**
+ * The runtime path this Playwright project forces (`metadata.glPath` in playwright.config.ts,
+ * e.g. 'element+2d'), as the query parameter test mode reads; '' for the browser's own choice.
+ */
+export function glPathParam(): string {
+  const path = test.info().project.metadata?.glPath as string | undefined;
+  return path ? `&glpath=${encodeURIComponent(path)}` : '';
+}
+
 /** Opens a site page (e.g. 'kapitel/1.html') in test mode and waits until its visible demos drew. */
 export async function openPage(page: Page, path: string): Promise<void> {
-  await page.goto(path + (path.includes('?') ? '&test' : '?test'));
+  await page.goto(path + (path.includes('?') ? '&test' : '?test') + glPathParam());
   await waitReady(page);
 }
 
