@@ -35,6 +35,8 @@ export default defineConfig({
     locale: 'de-DE',
     launchOptions: { executablePath, args: chromiumArgs },
   },
+  // Firefox and WebKitGTK need a display for WebGL2: started here when there is none.
+  globalSetup: './tests/e2e/engines/xvfb.ts',
   projects: [
     // The browser's own choice: in Chromium the shared context on an OffscreenCanvas, frames as ImageBitmaps.
     { name: 'chromium', testIgnore: '**/engines/**' },
@@ -43,7 +45,10 @@ export default defineConfig({
       name: 'chromium-element',
       testMatch: ['**/ch[1-8].e2e.ts', '**/programs.e2e.ts'],
       metadata: { glPath: 'element+2d' },
+      grepInvert: /glossary term|one h1/,     // page-shell checks, the same on every path
     },
+    // Every reading page in Firefox and WebKitGTK against Chromium's pictures (tests/e2e/engines).
+    { name: 'engines', testMatch: '**/engines/*.e2e.ts' },
   ],
   webServer: {
     command: `node scripts/serve.mjs --port=${port} --base=/lehrbuch/`,

@@ -11,6 +11,8 @@ const args = Object.fromEntries(
 const port = Number(args.port ?? 4400);
 const base = (args.base ?? '/lehrbuch/').replace(/\/?$/, '/');
 const dir = resolve(args.dir ?? 'dist');
+// --log: one line per answer that is not a success ("404 /lehrbuch/x.png"), for test drivers that see no network.
+const logFailures = args.log === 'true';
 
 const types = {
   '.html': 'text/html; charset=utf-8', '.js': 'text/javascript', '.css': 'text/css',
@@ -23,11 +25,16 @@ const csp = "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inl
 createServer(async (req, res) => {
   const url = new URL(req.url ?? '/', 'http://localhost');
   if (!url.pathname.startsWith(base)) {
+    if (logFailures) console.log(`302 ${url.pathname}`);   // outside the site: a request the site should not make
     res.writeHead(302, { location: base }).end();
     return;
   }
   let path = normalize(decodeURIComponent(url.pathname.slice(base.length)));
-  if (path.startsWith('..')) { res.writeHead(400).end(); return; }
+  if (path.startsWith('..')) {
+    if (logFailures) console.log(`400 ${url.pathname}`);
+    res.writeHead(400).end();
+    return;
+  }
   let file = join(dir, path);
   try {
     if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
@@ -39,6 +46,7 @@ createServer(async (req, res) => {
     });
     res.end(body);
   } catch {
+    if (logFailures) console.log(`404 ${url.pathname}`);
     res.writeHead(404, { 'content-type': 'text/plain' }).end(`not found: ${url.pathname}`);
   }
 }).listen(port, '127.0.0.1', () => {

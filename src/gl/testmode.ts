@@ -21,3 +21,35 @@ export const forcedGlPath: 'element+2d' | 'offscreen+2d' | null = (() => {
   const asked = new URLSearchParams(location.search).get('glpath');
   return asked === 'element+2d' || asked === 'offscreen+2d' ? asked : null;
 })();
+
+declare global {
+  interface Window {
+    /** Test mode: every script error, console error or warning and CSP violation of the page. */
+    __pageErrors?: string[];
+  }
+}
+
+/**
+ * Test mode: records what would otherwise reach only the browser's console, so a test driver
+ * without console access (WebDriver) can read it from `window.__pageErrors`.
+ */
+export function recordPageErrors(): void {
+  if (!testMode || window.__pageErrors) return;
+  const errors: string[] = (window.__pageErrors = []);
+  const text = (args: unknown[]) => args.map((a) => (a instanceof Error ? `${a.name}: ${a.message}` : String(a))).join(' ');
+  for (const level of ['error', 'warn'] as const) {
+    const original = console[level].bind(console);
+    console[level] = (...args: unknown[]) => {
+      errors.push(`console.${level}: ${text(args)}`);
+      original(...args);
+    };
+  }
+  addEventListener('error', (e) => {
+    const target = e.target as Element | null;
+    // A resource that failed to load (img, script, link) reports on its element, not as a script error.
+    if (target && target !== (window as unknown) && 'tagName' in target) errors.push(`failed to load: <${target.tagName.toLowerCase()}>`);
+    else errors.push(`uncaught: ${e.message}`);
+  }, true);
+  addEventListener('unhandledrejection', (e) => errors.push(`unhandled rejection: ${text([e.reason])}`));
+  document.addEventListener('securitypolicyviolation', (e) => errors.push(`CSP: ${e.violatedDirective} ${e.blockedURI}`));
+}

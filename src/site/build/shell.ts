@@ -119,6 +119,9 @@ function document(p: DocumentParts): string {
 <meta http-equiv="Content-Security-Policy" content="${contentSecurityPolicy}">
 <meta name="description" content="${escapeHtml(p.description)}">
 <title>${escapeHtml(p.title)}</title>
+<link rel="icon" href="${p.href('favicon.svg')}" type="image/svg+xml">
+<link rel="icon" href="${p.href('favicon-32.png')}" sizes="32x32" type="image/png">
+<link rel="apple-touch-icon" href="${p.href('apple-touch-icon.png')}">
 </head>
 <body data-page="${p.pageId}" class="${p.bodyClass}">
 <a class="skip-link" href="#inhalt">Zum Inhalt springen</a>

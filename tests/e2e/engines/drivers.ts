@@ -1,0 +1,173 @@
+// Drivers for the engines Playwright cannot bring here: Debian's Firefox over WebDriver BiDi
+// (puppeteer-core) and WebKitGTK's MiniBrowser over W3C WebDriver (selenium-webdriver and
+// WebKitWebDriver). Both need a display for WebGL2 (Mesa llvmpipe): see xvfb.ts. The suite
+// talks to both through one small interface, so every check is written once.
+import { type ChildProcess, spawn } from 'node:child_process';
+import { existsSync } from 'node:fs';
+import { createServer } from 'node:net';
+import puppeteer, { type Browser as PuppeteerBrowser, type Page as PuppeteerPage } from 'puppeteer-core';
+import { Builder, By, Key, type WebDriver } from 'selenium-webdriver';
+
+export type EngineName = 'firefox' | 'webkit';
+
+export interface Engine {
+  readonly name: EngineName;
+  /** Loads `url` and waits for the load event. */
+  open(url: string): Promise<void>;
+  /**
+   * Runs `fn` in the page with JSON arguments and returns its (awaited) JSON result. `fn` must
+   * not refer to anything outside itself: it is sent as source text.
+   */
+  run<T>(fn: (...args: never[]) => T | Promise<T>, ...args: unknown[]): Promise<T>;
+  /** Presses a key on the element `selector` (focused first) as the reader would. */
+  press(selector: string, key: 'ArrowLeft' | 'ArrowRight'): Promise<void>;
+  /** Console errors and warnings the browser itself reported since the last `open` (Firefox only; WebKit has none to read). */
+  consoleProblems(): string[];
+  close(): Promise<void>;
+}
+
+export const FIREFOX_PATH = process.env.FIREFOX_PATH ?? '/usr/bin/firefox-esr';
+export const WEBKIT_DRIVER = process.env.WEBKIT_DRIVER ?? '/usr/bin/WebKitWebDriver';
+export const MINIBROWSER = process.env.MINIBROWSER_PATH ?? '/usr/lib/x86_64-linux-gnu/webkit2gtk-4.1/MiniBrowser';
+
+/** Why an engine cannot run here, or null when it can. */
+export function missing(name: EngineName): string | null {
+  if (!process.env.DISPLAY) return 'no DISPLAY (Xvfb not installed?)';
+  if (name === 'firefox') return existsSync(FIREFOX_PATH) ? null : `${FIREFOX_PATH} not installed`;
+  if (!existsSync(WEBKIT_DRIVER)) return `${WEBKIT_DRIVER} not installed`;
+  return existsSync(MINIBROWSER) ? null : `${MINIBROWSER} not installed`;
+}
+
+export const VIEWPORT = { width: 1200, height: 900 };
+
+function source(fn: (...args: never[]) => unknown, args: unknown[]): string {
+  return `(${fn.toString()})(...${JSON.stringify(args)})`;
+}
+
+class Firefox implements Engine {
+  readonly name = 'firefox';
+  private problems: string[] = [];
+  constructor(private readonly browser: PuppeteerBrowser, private readonly page: PuppeteerPage) {
+    page.on('console', (m) => {
+      if (m.type() === 'error' || m.type() === 'warn') this.problems.push(`${m.type()}: ${m.text()}`);
+    });
+    page.on('pageerror', (e) => this.problems.push(`uncaught: ${e instanceof Error ? e.message : String(e)}`));
+  }
+
+  async open(url: string): Promise<void> {
+    this.problems = [];
+    await this.page.goto(url, { waitUntil: 'load' });
+  }
+
+  async run<T>(fn: (...args: never[]) => T | Promise<T>, ...args: unknown[]): Promise<T> {
+    return (await this.page.evaluate(source(fn, args))) as T;
+  }
+
+  async press(selector: string, key: 'ArrowLeft' | 'ArrowRight'): Promise<void> {
+    await this.page.focus(selector);
+    await this.page.keyboard.press(key);
+  }
+
+  consoleProblems(): string[] {
+    return [...this.problems];
+  }
+
+  async close(): Promise<void> {
+    await this.browser.close();
+  }
+}
+
+export async function launchFirefox(): Promise<Engine> {
+  const browser = await puppeteer.launch({
+    browser: 'firefox',
+    executablePath: FIREFOX_PATH,
+    headless: false,            // headless Firefox gets no WebGL here; under Xvfb it does
+    defaultViewport: VIEWPORT,
+    extraPrefsFirefox: {
+      'browser.shell.checkDefaultBrowser': false,
+      'ui.prefersReducedMotion': 0,
+      'layout.css.devPixelsPerPx': '1.0',
+    },
+  });
+  const page = await browser.newPage();
+  return new Firefox(browser, page);
+}
+
+class WebKit implements Engine {
+  readonly name = 'webkit';
+  constructor(private readonly driver: WebDriver, private readonly server: ChildProcess) {}
+
+  async open(url: string): Promise<void> {
+    await this.driver.get(url);
+  }
+
+  async run<T>(fn: (...args: never[]) => T | Promise<T>, ...args: unknown[]): Promise<T> {
+    const answer = (await this.driver.executeAsyncScript(
+      `const done = arguments[arguments.length - 1];
+       Promise.resolve().then(() => ${source(fn, args)})
+         .then((value) => done({ value }), (error) => done({ error: String(error && error.stack || error) }));`,
+    )) as { value?: T; error?: string };
+    if (answer.error !== undefined) throw new Error(`in WebKit: ${answer.error}`);
+    return answer.value as T;
+  }
+
+  async press(selector: string, key: 'ArrowLeft' | 'ArrowRight'): Promise<void> {
+    const element = await this.driver.findElement(By.css(selector));
+    await this.driver.executeScript('arguments[0].focus()', element);
+    await element.sendKeys(key === 'ArrowLeft' ? Key.ARROW_LEFT : Key.ARROW_RIGHT);
+  }
+
+  consoleProblems(): string[] {
+    return [];
+  }
+
+  async close(): Promise<void> {
+    try {
+      await this.driver.quit();
+    } finally {
+      this.server.kill();
+    }
+  }
+}
+
+async function freePort(): Promise<number> {
+  return new Promise((resolve, reject) => {
+    const s = createServer();
+    s.once('error', reject);
+    s.listen(0, '127.0.0.1', () => {
+      const address = s.address();
+      s.close(() => resolve(typeof address === 'object' && address ? address.port : 0));
+    });
+  });
+}
+
+export async function launchWebKit(): Promise<Engine> {
+  const port = await freePort();
+  const server = spawn(WEBKIT_DRIVER, [`--port=${port}`], { stdio: 'ignore' });
+  const url = `http://127.0.0.1:${port}`;
+  for (let i = 0; i < 100; i++) {
+    try {
+      if ((await fetch(`${url}/status`)).ok) break;
+    } catch {
+      await new Promise((r) => setTimeout(r, 100));
+    }
+  }
+  const capabilities = {
+    browserName: 'MiniBrowser',
+    'webkitgtk:browserOptions': { binary: MINIBROWSER, args: ['--automation'] },  // --headless hangs
+  };
+  const driver = await new Builder().usingServer(url).withCapabilities(capabilities).build();
+  await driver.manage().setTimeouts({ script: 60_000, pageLoad: 60_000 });
+  // The window includes MiniBrowser's toolbar: size it so the page gets the suite's viewport.
+  await driver.manage().window().setRect({ width: VIEWPORT.width, height: VIEWPORT.height });
+  const inner = (await driver.executeScript('return [innerWidth, innerHeight]')) as [number, number];
+  await driver.manage().window().setRect({
+    width: VIEWPORT.width + (VIEWPORT.width - inner[0]),
+    height: VIEWPORT.height + (VIEWPORT.height - inner[1]),
+  });
+  return new WebKit(driver, server);
+}
+
+export function launch(name: EngineName): Promise<Engine> {
+  return name === 'firefox' ? launchFirefox() : launchWebKit();
+}

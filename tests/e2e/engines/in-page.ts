@@ -1,0 +1,118 @@
+// Functions that run inside the page, the same in Chromium (Playwright's page.evaluate), Firefox
+// and WebKit (drivers.ts): each takes one JSON argument and refers to nothing outside itself.
+
+export interface FigureShot {
+  demo: string;
+  error: string | null;
+  frames: number;
+  width: number;
+  height: number;
+  /** The canvas as a PNG data URL, read back through a 2D canvas. */
+  png: string;
+  /** Visible labels: text, anchor (the labelled point) and the drawn box, in CSS px from the canvas's top left. */
+  labels: { text: string; x: number; y: number; box: [number, number, number, number] }[];
+}
+
+/** The demo names of the page's figures, in page order. */
+export function figureNames(): string[] {
+  return [...document.querySelectorAll<HTMLElement>('figure[data-demo]')].map((f) => f.dataset.demo ?? '');
+}
+
+/** Waits until test mode reports every visible demo drawn. */
+export async function ready(): Promise<void> {
+  const t0 = performance.now();
+  while (document.documentElement.dataset.ready !== 'true') {
+    if (performance.now() - t0 > 60_000) throw new Error('the page never became ready');
+    await new Promise((r) => setTimeout(r, 20));
+  }
+}
+
+/** The runtime path the page took (host.ts GlPath); null before any figure drew. */
+export function glPath(): string | null {
+  return window.__gl?.path ?? null;
+}
+
+/** Scrolls figure `index` into view, waits for a frame beyond `after` and returns its picture and labels. */
+export async function shootFigure({ index, after }: { index: number; after: number }): Promise<FigureShot> {
+  const figure = document.querySelectorAll<HTMLElement>('figure[data-demo]')[index]!;
+  const canvas = figure.querySelector<HTMLCanvasElement>('canvas.demo-canvas')!;
+  canvas.scrollIntoView({ block: 'center' });
+  const t0 = performance.now();
+  while (Number(figure.dataset.frames) <= after && figure.dataset.error === undefined) {
+    if (performance.now() - t0 > 60_000) throw new Error(`${figure.dataset.demo}: no frame after ${after} in 60 s`);
+    await new Promise((r) => setTimeout(r, 20));
+  }
+  // Whatever was scheduled with that frame (readouts, labels) has run after one more frame.
+  await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
+  const copy = document.createElement('canvas');
+  copy.width = canvas.width;
+  copy.height = canvas.height;
+  copy.getContext('2d')!.drawImage(canvas, 0, 0);
+  const at = canvas.getBoundingClientRect();
+  const labels = [...figure.querySelectorAll<HTMLElement>('.gl-label:not([hidden])')].map((label) => {
+    const layer = label.offsetParent as HTMLElement;
+    const origin = layer.getBoundingClientRect();
+    const r = label.getBoundingClientRect();
+    return {
+      text: label.textContent ?? '',
+      x: origin.left - at.left + label.offsetLeft,
+      y: origin.top - at.top + label.offsetTop,
+      box: [r.left - at.left, r.top - at.top, r.width, r.height] as [number, number, number, number],
+    };
+  });
+  return {
+    demo: figure.dataset.demo ?? '',
+    error: figure.dataset.error ?? null,
+    frames: Number(figure.dataset.frames),
+    width: canvas.width,
+    height: canvas.height,
+    png: copy.toDataURL('image/png'),
+    labels,
+  };
+}
+
+/** The frames each figure has drawn so far. */
+export function frameCounts(): number[] {
+  return [...document.querySelectorAll<HTMLElement>('figure[data-demo]')].map((f) => Number(f.dataset.frames));
+}
+
+/**
+ * A selector for the first range slider of figure `index` and the key that moves it (left at
+ * its maximum, else right); null when the figure has no slider.
+ */
+export function firstSlider({ index }: { index: number }): { selector: string; key: 'ArrowLeft' | 'ArrowRight' } | null {
+  const figure = document.querySelectorAll<HTMLElement>('figure[data-demo]')[index]!;
+  const range = figure.querySelector<HTMLInputElement>('input[type="range"]:not(:disabled)');
+  if (!range || range.closest('[hidden]')) return null;
+  range.id ||= `engine-slider-${index}`;
+  range.scrollIntoView({ block: 'center' });
+  return { selector: `#${CSS.escape(range.id)}`, key: Number(range.value) >= Number(range.max) ? 'ArrowLeft' : 'ArrowRight' };
+}
+
+/** Loses the shared WebGL context and gets it back (WEBGL_lose_context). */
+export async function loseAndRestore(): Promise<{ losses: number; restores: number }> {
+  await window.__gl!.loseContext();
+  await window.__gl!.restoreContext();
+  return { losses: window.__gl!.losses, restores: window.__gl!.restores };
+}
+
+/** What test mode recorded: script errors, console errors and warnings, CSP violations. */
+export function pageErrors(): string[] {
+  return [...(window.__pageErrors ?? ['window.__pageErrors missing: not in test mode?'])];
+}
+
+/**
+ * MathML elements with the wrong number of children (what screen readers read, and what
+ * Firefox reports as "Invalid markup"): mover, munder, mfrac, msub, msup, mroot take 2,
+ * munderover and msubsup 3.
+ */
+export function mathmlProblems(): string[] {
+  const arity: Record<string, number> = { mover: 2, munder: 2, mfrac: 2, msub: 2, msup: 2, mroot: 2, munderover: 3, msubsup: 3 };
+  const problems: string[] = [];
+  for (const [tag, n] of Object.entries(arity)) {
+    for (const e of document.getElementsByTagNameNS('http://www.w3.org/1998/Math/MathML', tag)) {
+      if (e.children.length !== n) problems.push(`<${tag}> with ${e.children.length} children: ${(e.closest('math')?.getAttribute('alttext') ?? e.textContent ?? '').slice(0, 60)}`);
+    }
+  }
+  return problems;
+}
