@@ -1,5 +1,6 @@
 // Number formatting for readouts and number fields: German decimal comma, a real minus sign,
-// and no "-0,00".
+// and no "-0,00". Vectors and quaternions are written "(x; y; z)": the comma is taken.
+import type { Quaternion, Vec3 } from '../math';
 
 const formats = new Map<number, Intl.NumberFormat>();
 
@@ -14,6 +15,26 @@ export function formatNumber(value: number, decimals = 2): string {
   const text = f.format(value);
   // Rounds to zero: show it without sign.
   return /^-0(,0*)?$/.test(text) ? text.slice(1) : text.replace('-', '−');
+}
+
+/** At most `decimals` decimals, trailing zeros dropped: 3 -> '3', -0.5 -> '−0,5', 0.05882 -> '0,0588'. */
+export function formatShort(value: number, decimals = 4): string {
+  const s = formatNumber(value, decimals);
+  return s.includes(',') ? s.replace(/0+$/, '').replace(/,$/, '') : s;
+}
+
+/**
+ * "(x; y; z)" for readouts: each component with `decimals` decimals (formatNumber), or at most
+ * that many when `style` is 'short' (formatShort); `dims: 2` shows (x; y) only.
+ */
+export function formatVector(v: Vec3, decimals = 2, style: 'fixed' | 'short' = 'fixed', dims: 2 | 3 = 3): string {
+  const f = style === 'short' ? formatShort : formatNumber;
+  return `(${[v.x, v.y, v.z].slice(0, dims).map((c) => f(c, decimals)).join('; ')})`;
+}
+
+/** "(q0; q1; q2; q3)", each component with at most `decimals` decimals (formatShort). */
+export function formatQuaternion(q: Quaternion, decimals = 4): string {
+  return `(${[q.q0, q.q1, q.q2, q.q3].map((c) => formatShort(c, decimals)).join('; ')})`;
 }
 
 /** Parses a typed number: "1,5", "1.5", "−2", " 3 " are numbers; "", "abc", "1,2,3" are not (null). */

@@ -10,7 +10,7 @@ export { VertexArray } from './vertex-array';
 export { Transform } from './transform';
 export { Texture, checkerboard, loadTextureImage, type MagFilter, type MinFilter, type Pixels, type TextureOptions, type TextureSource, type Wrap } from './texture';
 export { Choice, MatrixReadout, Slider, TextReadout, Toggle, type MatrixLike } from './controls';
-export { formatNumber, parseNumber } from './format';
+export { formatNumber, formatQuaternion, formatShort, formatVector, parseNumber } from './format';
 export { testMode } from './testmode';
 export * from './shapes';
 export { Labels, type LabelOptions } from './labels';

@@ -1,6 +1,6 @@
 // The Cheops exercise of 2.2.2: the angle at the apex S of a side face of a square pyramid,
 // between the edges SA and SB to two neighbouring corners of the base (2.9).
-import { parseNumber } from '../../gl/format';
+import { parseNumber } from '../../gl';
 import { Vec3 } from '../../math';
 
 /** Height and base edge of the Cheops pyramid in metres (2.2.2). */

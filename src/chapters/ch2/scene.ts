@@ -5,8 +5,8 @@
 // through VertexArray and Transform, as in the notes' programs.
 import { Mat4, Vec3, Vec4 } from '../../math';
 import { type Demo, formatNumber, initShaders, MyShaders, parseNumber, type Slider, Transform, VertexArray } from '../../gl';
-import { Labels } from '../../gl/labels';
-import { arcPoints } from '../../gl/shapes';
+import { Labels } from '../../gl';
+import { arcPoints } from '../../gl';
 
 /** An RGB colour (0..1) with optional opacity. */
 export type Color = readonly [number, number, number, number?];

@@ -2,9 +2,9 @@
 // x -> a x x with its antisymmetric matrix (4.6), and the orthogonal projection onto the
 // direction a, x -> (x · a) a, with the matrix a a^τ. Each image is computed both ways.
 import { crossProductMatrix, projectionMatrix, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, formatVector, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
 import { COLORS, drawArrow, drawDashed } from './draw';
-import { beginScene, direction, orbit, vecText } from './scene';
+import { beginScene, direction, orbit } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -19,7 +19,7 @@ export function mount(figure: HTMLElement): Dispose {
   const x = () => new Vec3(x1.value, x2.value, x3.value);
   const matrix = () => (map.value === 'kreuz' ? crossProductMatrix(a()) : projectionMatrix(a()));   // (4.6) / a a^τ
   const byFormula = () => (map.value === 'kreuz' ? a().cross(x()) : a().scale(x().dot(a())));
-  const f = (v: Vec3) => vecText(v, 3, formatNumber);
+  const f = (v: Vec3) => formatVector(v, 3);
   demo.matrix({ label: 'A', size: 3, decimals: 3, value: matrix });
   demo.readout({ label: 'a', value: () => f(a()) });
   demo.readout({ label: 'mit der Matrix: A · x', value: () => f(matrix().transform(x())) });

@@ -3,10 +3,10 @@
 // the right, 4.7). The line k where the xz-plane meets the turned x'z'-plane; the undo sequence
 // -gamma, -beta, -alpha in reverse order, since (AB)^-1 = B^-1 A^-1 (3.7).
 import { eulerYZY, Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, formatVector, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
 import { COLORS, drawArrow, drawLine, drawOutline, drawPolygon, shade } from './draw';
 import { note, slot } from './panel';
-import { beginScene, orbit, vecText } from './scene';
+import { beginScene, orbit } from './scene';
 
 const STEPS = [
   'Ausgangslage',
@@ -38,7 +38,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'R₂(γ)R₃(β)R₂(α)', size: 3, decimals: 3, value: R });
   const stepNote = note();
   slot(figure, 'readouts').prepend(stepNote);
-  demo.readout({ label: 'Gerade k', value: () => (k().length() < 1e-6 ? 'unbestimmt (die Ebenen fallen zusammen)' : `Richtung ${vecText(k().normalize(), 3, formatNumber)}`) });
+  demo.readout({ label: 'Gerade k', value: () => (k().length() < 1e-6 ? 'unbestimmt (die Ebenen fallen zusammen)' : `Richtung ${formatVector(k().normalize(), 3)}`) });
   demo.describe(() => `Euler-Winkel α ${formatNumber(alpha.value, 0)}°, β ${formatNumber(beta.value, 0)}°, γ ${formatNumber(gamma.value, 0)}°; ${STEPS[step.value]}`);
 
   let vArray: VertexArray;

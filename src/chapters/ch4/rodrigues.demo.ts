@@ -3,10 +3,10 @@
 // + sin phi v lies on the circle about the axis. x' is computed by (4.9) and by the matrix
 // (4.11); the trace gives the angle back (4.12).
 import { Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, formatVector, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
 import { circlePoints, COLORS, drawArrow, drawDashed, drawDot, drawPoints } from './draw';
 import { angleFromTrace, decompose, rodrigues } from './rodrigues';
-import { beginScene, direction, orbit, vecText } from './scene';
+import { beginScene, direction, orbit } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -20,7 +20,7 @@ export function mount(figure: HTMLElement): Dispose {
   const a = () => direction(aAz.value, aEl.value);
   const x = () => new Vec3(x1.value, x2.value, x3.value);
   const R = () => Mat3.rotate(phi.value, a());   // (4.11)
-  const f = (v: Vec3) => vecText(v, 3, formatNumber);
+  const f = (v: Vec3) => formatVector(v, 3);
   demo.matrix({ label: 'R(φ, a)', size: 3, decimals: 4, value: R });
   demo.readout({ label: 'a', value: () => f(a()) });
   demo.readout({ label: "x' nach (4.9)", value: () => f(rodrigues(x(), a(), phi.value)) });

@@ -2,7 +2,7 @@
 // coordinate axis, a translation along one) and the Lage-Matrix M that a sequence of them
 // builds when every step is absolute (M = S·M) or relative (M = M·S), Satz 5.3.1.
 import { Mat4 } from '../../math';
-import { formatNumber } from '../../gl/format';
+import { formatNumber } from '../../gl';
 
 export type Axis = 'x' | 'y' | 'z';
 export type Mode = 'absolut' | 'relativ';

@@ -2,8 +2,7 @@
 // The body is turned with the matrix of q (7.16). The toggle uses -q instead: the matrix has
 // only products of two components, so -q gives the same matrix and the same picture.
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { formatQuaternion, formatVector, num } from './format';
+import { Demo, type Dispose, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, YELLOW } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -23,11 +22,11 @@ export function mount(figure: HTMLElement): Dispose {
     const p = Quaternion.fromAxisAngle(phi.value, axis());
     return minus.value ? p.negate() : p;
   };
-  demo.readout({ label: 'n⃗ = Achse / |Achse|', value: () => (valid() ? formatVector(axis().normalize()) : 'Die Achse (0; 0; 0) hat keine Richtung – keine Drehung') });
+  demo.readout({ label: 'n⃗ = Achse / |Achse|', value: () => (valid() ? formatVector(axis().normalize(), 4, 'short') : 'Die Achse (0; 0; 0) hat keine Richtung – keine Drehung') });
   demo.readout({ label: 'Quaternion (q bzw. −q)', value: () => formatQuaternion(q()) });
-  demo.readout({ label: '|q|', value: () => num(q().norm(), 6) });
+  demo.readout({ label: '|q|', value: () => formatShort(q().norm(), 6) });
   demo.matrix({ label: 'R (7.16)', size: 3, decimals: 4, value: () => q().toMat3() });
-  demo.describe(() => `Drehung um ${num(phi.value, 0)}° um die Achse ${formatVector(axis(), 2)}, Quaternion ${minus.value ? '−q' : 'q'} = ${formatQuaternion(q())}`);
+  demo.describe(() => `Drehung um ${formatShort(phi.value, 0)}° um die Achse ${formatVector(axis(), 2, 'short')}, Quaternion ${minus.value ? '−q' : 'q'} = ${formatQuaternion(q())}`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;

@@ -3,8 +3,7 @@
 // that does both at once. The slider "Anteil" turns the body about that axis only part of the
 // way: at 100 % it stands exactly where R1 followed by R2 put it.
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { formatQuaternion, formatVector, num } from './format';
+import { Demo, type Dispose, formatQuaternion, formatShort, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { BLUE, cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, RED, YELLOW } from './scene';
 
 type AxisName = 'x' | 'y' | 'z';
@@ -30,10 +29,10 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'q₂', value: () => formatQuaternion(q2()) });
   demo.readout({ label: 'q = q₂·q₁', value: () => formatQuaternion(q()) });
   demo.readout({ label: 'φ = 2·arccos(q₀)', value: () => `${formatNumber(result().angle, 2)}°` });
-  demo.readout({ label: 'n⃗', value: () => formatVector(result().axis) });
+  demo.readout({ label: 'n⃗', value: () => formatVector(result().axis, 4, 'short') });
   demo.readout({ label: 'q₁·q₂ (umgekehrte Reihenfolge)', value: () => formatQuaternion(q1().multiply(q2())) });
   demo.matrix({ label: 'R₂·R₁', size: 3, decimals: 4, value: () => q().toMat3() });
-  demo.describe(() => `Erst ${num(phi1.value, 0)}° um die ${axis1.value}-Achse, dann ${num(phi2.value, 0)}° um die ${axis2.value}-Achse: zusammen ${num(result().angle, 2)}° um ${formatVector(result().axis, 4)}`);
+  demo.describe(() => `Erst ${formatShort(phi1.value, 0)}° um die ${axis1.value}-Achse, dann ${formatShort(phi2.value, 0)}° um die ${axis2.value}-Achse: zusammen ${formatShort(result().angle, 2)}° um ${formatVector(result().axis, 4, 'short')}`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;

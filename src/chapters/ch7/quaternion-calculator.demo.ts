@@ -2,8 +2,7 @@
 // side (7.2), conjugate, norm and inverse (7.8). The picture shows the vector parts as arrows:
 // a·b and b·a have the same scalar part and differ only by 2 a×b in the vector part (7.3).
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { formatQuaternion, num } from './format';
+import { Demo, type Dispose, formatQuaternion, formatShort, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { BLUE, cameraSliders, drawArrow, drawAxes, fitOrtho, GREEN, RED, WHITE, YELLOW } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -23,16 +22,16 @@ export function mount(figure: HTMLElement): Dispose {
   const inverse = (q: Quaternion, name: string) => {
     const n2 = q.dot(q);
     if (n2 === 0) return `${name} = 0 hat kein Inverses`;
-    return `${formatQuaternion(q.conjugate(), 3)} / ${num(n2, 3)} = ${formatQuaternion(q.inverse(), 4)}`;
+    return `${formatQuaternion(q.conjugate(), 3)} / ${formatShort(n2, 3)} = ${formatQuaternion(q.inverse(), 4)}`;
   };
   demo.readout({ label: 'a·b', value: () => formatQuaternion(a().multiply(b()), 3) });
   demo.readout({ label: 'b·a', value: () => formatQuaternion(b().multiply(a()), 3) });
   demo.readout({ label: 'a·b − b·a = (0; 2 a⃗×b⃗)', value: () => formatQuaternion(a().multiply(b()).add(b().multiply(a()).scale(-1)), 3) });
   demo.readout({ label: 'ā', value: () => formatQuaternion(a().conjugate(), 3) });
-  demo.readout({ label: '|a|', value: () => num(a().norm(), 4) });
+  demo.readout({ label: '|a|', value: () => formatShort(a().norm(), 4) });
   demo.readout({ label: 'a⁻¹', value: () => inverse(a(), 'a') });
   demo.readout({ label: 'b̄', value: () => formatQuaternion(b().conjugate(), 3) });
-  demo.readout({ label: '|b|', value: () => num(b().norm(), 4) });
+  demo.readout({ label: '|b|', value: () => formatShort(b().norm(), 4) });
   demo.readout({ label: 'b⁻¹', value: () => inverse(b(), 'b') });
   demo.describe(() => `a = ${formatQuaternion(a(), 3)}, b = ${formatQuaternion(b(), 3)}, a·b = ${formatQuaternion(a().multiply(b()), 3)}, b·a = ${formatQuaternion(b().multiply(a()), 3)}`);
 

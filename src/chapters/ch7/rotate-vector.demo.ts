@@ -2,8 +2,7 @@
 // angle and axis (7.11); the vector x is turned three ways, by the quaternion product
 // q·x·q̄ (7.12), by Rodrigues' formula (7.14) and by the matrix of q (7.16): the same numbers.
 import { Mat4, Quaternion, toRadians, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { formatQuaternion, formatVector, num } from './format';
+import { Demo, type Dispose, formatQuaternion, formatShort, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { arcPoints, cameraSliders, drawArrow, drawAxes, drawPath, fitOrtho, GREEN, RED, WHITE, YELLOW } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -30,16 +29,16 @@ export function mount(figure: HTMLElement): Dispose {
     return x().scale(c).add(n.cross(x()).scale(s)).add(n.scale((1 - c) * n.dot(x())));
   };
 
-  demo.readout({ label: '|q|', value: () => (valid() ? num(typed().norm(), 6) : 'q = 0 stellt keine Drehung dar') });
+  demo.readout({ label: '|q|', value: () => (valid() ? formatShort(typed().norm(), 6) : 'q = 0 stellt keine Drehung dar') });
   demo.readout({ label: 'q / |q|', value: () => formatQuaternion(q()) });
   demo.readout({ label: 'φ = 2·arccos(q₀)', value: () => `${formatNumber(angleAxis().angle, 2)}°` });
-  demo.readout({ label: 'n⃗ = q⃗ / |q⃗|', value: () => formatVector(angleAxis().axis) });
-  demo.readout({ label: 'q·x·q̄ (7.12)', value: () => formatVector(byProduct()) });
-  demo.readout({ label: 'Rodrigues (7.14)', value: () => formatVector(byRodrigues()) });
-  demo.readout({ label: 'R·x (7.16)', value: () => formatVector(byMatrix()) });
-  demo.readout({ label: 'größte Abweichung', value: () => num(Math.max(byProduct().distance(byMatrix()), byProduct().distance(byRodrigues())), 12) });
+  demo.readout({ label: 'n⃗ = q⃗ / |q⃗|', value: () => formatVector(angleAxis().axis, 4, 'short') });
+  demo.readout({ label: 'q·x·q̄ (7.12)', value: () => formatVector(byProduct(), 4, 'short') });
+  demo.readout({ label: 'Rodrigues (7.14)', value: () => formatVector(byRodrigues(), 4, 'short') });
+  demo.readout({ label: 'R·x (7.16)', value: () => formatVector(byMatrix(), 4, 'short') });
+  demo.readout({ label: 'größte Abweichung', value: () => formatShort(Math.max(byProduct().distance(byMatrix()), byProduct().distance(byRodrigues())), 12) });
   demo.matrix({ label: 'R (7.16)', size: 3, decimals: 4, value: () => q().toMat3() });
-  demo.describe(() => `Drehung um ${num(angleAxis().angle, 2)}° um ${formatVector(angleAxis().axis, 3)}; x = ${formatVector(x(), 2)} wird zu ${formatVector(byProduct(), 3)}`);
+  demo.describe(() => `Drehung um ${formatShort(angleAxis().angle, 2)}° um ${formatVector(angleAxis().axis, 3, 'short')}; x = ${formatVector(x(), 2, 'short')} wird zu ${formatVector(byProduct(), 3, 'short')}`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;

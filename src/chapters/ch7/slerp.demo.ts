@@ -4,8 +4,7 @@
 // the unit circle, the SLERP arc (7.17) with its points at even angles, the chord of the linear
 // interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
 import { Mat4, Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { formatQuaternion, num } from './format';
+import { Demo, type Dispose, formatQuaternion, formatShort, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import {
   angleBetween, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpEuler, type EulerAngles, type Method, nlerp, planeCoordinates,
   rotationAngleBetween,
@@ -47,18 +46,18 @@ export function mount(figure: HTMLElement): Dispose {
 
   demo.readout({ label: 'q₀', value: () => formatQuaternion(key().q0) });
   demo.readout({ label: 'q₁', value: () => formatQuaternion(key().q1) });
-  demo.readout({ label: 'φ = arccos(q₀·q₁)', value: () => (collinear() ? 'q₀, q₁ kollinear (sin φ = 0): R(t) = R₀ für alle t' : `${num(angleBetween(key().q0, key().q1), 2)}°`) });
+  demo.readout({ label: 'φ = arccos(q₀·q₁)', value: () => (collinear() ? 'q₀, q₁ kollinear (sin φ = 0): R(t) = R₀ für alle t' : `${formatShort(angleBetween(key().q0, key().q1), 2)}°`) });
   demo.readout({ label: 'q(t)', value: () => { const q = quaternionAt(method.value, t.value); return q ? formatQuaternion(q) : 'keine Drehung, kein Quaternion'; } });
-  demo.readout({ label: '|(1−t)·q₀ + t·q₁|', value: () => num(lerp(key().q0, key().q1, t.value).norm(), 4) });
+  demo.readout({ label: '|(1−t)·q₀ + t·q₁|', value: () => formatShort(lerp(key().q0, key().q1, t.value).norm(), 4) });
   demo.readout({ label: 'Drehwinkel seit Lage 0', value: () => {
     const a = turned(t.value);
     const total = turned(1);
     if (a === null || total === null) return '– (R(t) ist keine Drehung)';
-    return total > 1e-9 ? `${num(a, 2)}° = ${num(a / total, 3)} · ${num(total, 2)}°` : `${num(a, 2)}°`;
+    return total > 1e-9 ? `${formatShort(a, 2)}° = ${formatShort(a / total, 3)} · ${formatShort(total, 2)}°` : `${formatShort(a, 2)}°`;
   } });
-  demo.readout({ label: 'det R(t)', value: () => num(matrixAt(method.value, t.value).determinant(), 4) });
+  demo.readout({ label: 'det R(t)', value: () => formatShort(matrixAt(method.value, t.value).determinant(), 4) });
   demo.matrix({ label: 'R(t)', size: 3, decimals: 3, value: () => matrixAt(method.value, t.value) });
-  demo.describe(() => `${METHODS[method.value]} bei t = ${num(t.value, 2)}: Drehwinkel gegenüber Lage 0 ${turned(t.value) === null ? 'nicht definiert' : `${num(turned(t.value)!, 1)}°`}, det R(t) = ${num(matrixAt(method.value, t.value).determinant(), 3)}`);
+  demo.describe(() => `${METHODS[method.value]} bei t = ${formatShort(t.value, 2)}: Drehwinkel gegenüber Lage 0 ${turned(t.value) === null ? 'nicht definiert' : `${formatShort(turned(t.value)!, 1)}°`}, det R(t) = ${formatShort(matrixAt(method.value, t.value).determinant(), 3)}`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;

@@ -3,9 +3,8 @@
 // the factor s(z) = exp(-(d z)^2), or with linear fog s = 1 - z / z_end. The right half plots
 // s over the distance z; the background is the fog colour, so far objects dissolve into it.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatShort, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import fShaderFog from './fShaderFog.frag?raw';
-import { num } from '../ch7/format';
 import { type FogMode, fogFactor } from './fog';
 import { putCube } from './geometry';
 
@@ -22,9 +21,9 @@ export function mount(figure: HTMLElement): Dispose {
   const b = demo.slider({ label: 'Blau', min: 0, max: 1, step: 0.05, value: 0.8 });
 
   const s = (z: number) => fogFactor(mode.value, z, d.value, end.value);
-  for (const z of [10, 50, 100]) demo.readout({ label: `s bei z = ${z}`, value: () => num(s(z), 3) });
-  demo.readout({ label: 'Nebelfarbe', value: () => `(${[r, g, b].map((c) => num(c.value, 2)).join('; ')})` });
-  demo.describe(() => `Allee aus Säulen im Nebel (${MODES[mode.value]}, d = ${num(d.value, 3)}); s bei z = 50: ${num(s(50), 2)}, bei z = 100: ${num(s(100), 2)}`);
+  for (const z of [10, 50, 100]) demo.readout({ label: `s bei z = ${z}`, value: () => formatShort(s(z), 3) });
+  demo.readout({ label: 'Nebelfarbe', value: () => `(${[r, g, b].map((c) => formatShort(c.value, 2)).join('; ')})` });
+  demo.describe(() => `Allee aus Säulen im Nebel (${MODES[mode.value]}, d = ${formatShort(d.value, 3)}); s bei z = 50: ${formatShort(s(50), 2)}, bei z = 100: ${formatShort(s(100), 2)}`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;

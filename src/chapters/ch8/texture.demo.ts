@@ -3,10 +3,9 @@
 // the integer part (periodic), MIRRORED_REPEAT mirrors every other copy, CLAMP_TO_EDGE repeats
 // the edge texels. The filters decide what a pixel between texels gets: NEAREST the closest
 // texel, LINEAR a blend of the four nearest; mipmaps are smaller copies for distant surfaces.
-import { Demo, type Dispose, initShaders, type MagFilter, type MinFilter, Texture, Transform, VertexArray, checkerboard, loadTextureImage, type Wrap } from '../../gl';
+import { Demo, type Dispose, formatShort, initShaders, type MagFilter, type MinFilter, Texture, Transform, VertexArray, checkerboard, loadTextureImage, type Wrap } from '../../gl';
 import vShaderTex from './vShaderTex.vert?raw';
 import fShaderTex from './fShaderTex.frag?raw';
-import { num } from '../ch7/format';
 import { type Corners, putCube, putSquare } from './geometry';
 
 const WRAPS: Record<Wrap, string> = { REPEAT: 'REPEAT', MIRRORED_REPEAT: 'MIRRORED_REPEAT', CLAMP_TO_EDGE: 'CLAMP_TO_EDGE' };
@@ -42,10 +41,10 @@ export function mount(figure: HTMLElement): Dispose {
   let photo: ImageBitmap | null = null;
   const size = () => (picture.value === 'checker' ? board : photo!);
   demo.readout({ label: 'Textur', value: () => `${size().width} × ${size().height} Texel` });
-  demo.readout({ label: '(s, t) der Ecken A, B, C, D', value: () => corners().map(([s, t]) => `(${num(s, 2)}; ${num(t, 2)})`).join('  ') });
-  demo.readout({ label: 'Texel pro Kante', value: () => `${num(size().width * Math.abs(corners()[1][0] - corners()[0][0]), 1)} (von A nach B)` });
+  demo.readout({ label: '(s, t) der Ecken A, B, C, D', value: () => corners().map(([s, t]) => `(${formatShort(s, 2)}; ${formatShort(t, 2)})`).join('  ') });
+  demo.readout({ label: 'Texel pro Kante', value: () => `${formatShort(size().width * Math.abs(corners()[1][0] - corners()[0][0]), 1)} (von A nach B)` });
   demo.matrix({ label: 'M', value: () => transform.getM() });
-  demo.describe(() => `${picture.value === 'checker' ? 'Schachbrett' : 'Bild eines Hauses'} auf ${body.value === 'square' ? 'einem Quadrat' : 'einem Würfel'}, Wrap-Modus ${wrap.value}, Filter ${mag.value} / ${min.value}, Zoom ${num(zoom.value, 1)}`);
+  demo.describe(() => `${picture.value === 'checker' ? 'Schachbrett' : 'Bild eines Hauses'} auf ${body.value === 'square' ? 'einem Quadrat' : 'einem Würfel'}, Wrap-Modus ${wrap.value}, Filter ${mag.value} / ${min.value}, Zoom ${formatShort(zoom.value, 1)}`);
 
   let vArray: VertexArray;
   let transform: Transform;

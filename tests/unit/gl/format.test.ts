@@ -1,5 +1,6 @@
 import { describe, expect, it } from 'vitest';
-import { decimalsOf, formatNumber, parseNumber } from '../../../src/gl/format';
+import { Quaternion, Vec3 } from '../../../src/math';
+import { decimalsOf, formatNumber, formatQuaternion, formatShort, formatVector, parseNumber } from '../../../src/gl/format';
 import { excerpt } from '../../../src/gl/shaders';
 
 describe('formatNumber (German readouts)', () => {
@@ -12,6 +13,19 @@ describe('formatNumber (German readouts)', () => {
   it('shows values that round to zero without a sign', () => {
     expect(formatNumber(-0.001, 2)).toBe('0,00');
     expect(formatNumber(-0, 0)).toBe('0');
+  });
+});
+
+describe('formatShort, formatVector, formatQuaternion', () => {
+  it('drop trailing zeros and the minus of a zero (short style)', () => {
+    expect([3, -0.5, 0.05882, 10, -1e-9].map((x) => formatShort(x, 4))).toEqual(['3', '−0,5', '0,0588', '10', '0']);
+    expect(formatQuaternion(new Quaternion(-11, 14, 24, 5))).toBe('(−11; 14; 24; 5)');
+  });
+  it('write vectors with semicolons, fixed or short, in 3 or 2 dimensions', () => {
+    const v = new Vec3(1, -0.25, 0.5);
+    expect(formatVector(v)).toBe('(1,00; −0,25; 0,50)');
+    expect(formatVector(v, 3, 'short')).toBe('(1; −0,25; 0,5)');
+    expect(formatVector(v, 1, 'fixed', 2)).toBe('(1,0; −0,3)');
   });
 });
 

@@ -4,7 +4,6 @@ import { Mat3, Quaternion, Vec3 } from '../../../../src/math';
 import {
   angleBetween, eulerMatrix, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpMatrix, nlerp, planeCoordinates, rotationAngleBetween,
 } from '../../../../src/chapters/ch7/interpolation';
-import { formatQuaternion, num } from '../../../../src/chapters/ch7/format';
 
 const A = { x: 20, y: -35, z: 10 };
 const B = { x: 80, y: 40, z: 150 };
@@ -95,9 +94,3 @@ describe('the plane of q0 and q1', () => {
   });
 });
 
-describe('readout format', () => {
-  it('German decimals, trailing zeros dropped, no minus zero', () => {
-    expect([3, -0.5, 0.05882, 10, -1e-9].map((x) => num(x, 4))).toEqual(['3', '−0,5', '0,0588', '10', '0']);
-    expect(formatQuaternion(new Quaternion(-11, 14, 24, 5))).toBe('(−11; 14; 24; 5)');
-  });
-});
