@@ -13,6 +13,9 @@ export { Choice, MatrixReadout, Slider, TextReadout, Toggle, type MatrixLike } f
 export { formatNumber, formatQuaternion, formatShort, formatVector, parseNumber } from './format';
 export { testMode } from './testmode';
 export * from './shapes';
+export * from './views';
+export * from './plane';
+export { MatrixEditor, MatrixView, note, slot, type Matrix } from './matrix-panel';
 export { Labels, type LabelOptions } from './labels';
 
 installDebugHook();

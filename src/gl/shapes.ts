@@ -19,6 +19,9 @@ import type { Labels } from './labels';
 import type { Transform } from './transform';
 import type { VertexArray } from './vertex-array';
 
+/** A colour as red, green, blue in 0..1. */
+export type RGB = readonly [number, number, number];
+
 /** Vertices with outward normals, three per triangle (for gl.TRIANGLES). */
 export interface Mesh {
   readonly positions: readonly Vec3[];
@@ -89,23 +92,39 @@ export function coneMesh(base: Vec3, tip: Vec3, radius: number, segments = 16): 
 }
 
 export interface ArrowOptions {
-  /** Length of the cone head; default 0.18 * |AB|, at most |AB|. */
+  /** Length of the cone head; default 0.18 * |AB|, at most maxHead * |AB|. */
   headLength?: number;
-  /** Radius of the cone head; default 0.4 * headLength. */
+  /** The largest part of the arrow the head may take (a short arrow gets a shorter head); default 1. */
+  maxHead?: number;
+  /** Radius of the cone head; default headWidth * head length. */
   headRadius?: number;
-  /** Radius of the shaft; default 0.3 * headRadius. 0: the shaft is a line (see drawArrow). */
+  /** Head radius per head length, used when headRadius is not given; default 0.4. */
+  headWidth?: number;
+  /** Radius of the shaft; default shaftWidth * head length, or 0.3 * headRadius. 0: the shaft is a line (see drawArrow). */
   shaftRadius?: number;
+  /** Shaft radius per head length, used when shaftRadius is not given. */
+  shaftWidth?: number;
   /** Segments around the axis; default 16. */
   segments?: number;
+  /** drawArrow only: the colour (default the VertexArray's current colour). */
+  color?: RGB;
+  /** drawArrow only: an arrow shorter than this draws nothing; default 0 (only a zero arrow). */
+  minLength?: number;
+}
+
+/** Head length, head radius and shaft radius of an arrow of length len > 0 (see ArrowOptions). */
+function arrowSizes(len: number, options: ArrowOptions): { head: number; headRadius: number; shaftRadius: number } {
+  const head = Math.min(options.headLength ?? 0.18 * len, (options.maxHead ?? 1) * len);
+  const headRadius = options.headRadius ?? (options.headWidth ?? 0.4) * head;
+  const shaftRadius = options.shaftRadius ?? (options.shaftWidth !== undefined ? options.shaftWidth * head : 0.3 * headRadius);
+  return { head, headRadius, shaftRadius };
 }
 
 /** Arrow from A to B: a cylinder shaft and a cone head whose tip is B. A zero arrow has no vertices. */
 export function arrowMesh(A: Vec3, B: Vec3, options: ArrowOptions = {}): Mesh {
   const len = B.distance(A);
   if (len === 0) return { positions: [], normals: [] };
-  const head = Math.min(options.headLength ?? 0.18 * len, len);
-  const headRadius = options.headRadius ?? 0.4 * head;
-  const shaftRadius = options.shaftRadius ?? 0.3 * headRadius;
+  const { head, headRadius, shaftRadius } = arrowSizes(len, options);
   const segments = options.segments ?? 16;
   const d = B.subtract(A).scale(1 / len);
   const neck = B.subtract(d.scale(head));
@@ -254,16 +273,64 @@ export function drawLines(gl: WebGL2RenderingContext, vArray: VertexArray, point
   vArray.drawArrays(gl, mode);
 }
 
-/** The segment AB as a line (the notes' zeichneStrecke). */
-export function drawSegment(gl: WebGL2RenderingContext, vArray: VertexArray, A: Vec3, B: Vec3): void {
+/** The segment AB as a line (the notes' zeichneStrecke), in `color` if given. */
+export function drawSegment(gl: WebGL2RenderingContext, vArray: VertexArray, A: Vec3, B: Vec3, color?: RGB): void {
+  if (color) vArray.setColor(color[0], color[1], color[2]);
   drawLines(gl, vArray, [A, B], gl.LINES, 'drawSegment');
 }
 
-/** An arrow from A to B (shaft + cone head, see arrowMesh); `shaftRadius: 0` draws the shaft as a line. */
+/**
+ * Puts `points` and draws them as `mode` (gl.LINES pairs, gl.LINE_STRIP, gl.LINE_LOOP,
+ * gl.TRIANGLES, ...) in one colour; alpha < 1 is translucent when the demo enables blending.
+ */
+export function drawVertices(gl: WebGL2RenderingContext, vArray: VertexArray, mode: GLenum, points: readonly Vec3[], color: RGB, alpha = 1): void {
+  if (points.length === 0) return;
+  requireRoom(vArray, points.length, 'drawVertices');
+  vArray.rewindBuffer(gl);
+  vArray.setColor(color[0], color[1], color[2], alpha);
+  for (const p of points) vArray.putVertex(p.x, p.y, p.z);
+  vArray.copyBuffer(gl);
+  vArray.drawArrays(gl, mode);
+}
+
+/** A filled convex polygon (a triangle fan from the first corner) in one colour; alpha < 1 as in drawVertices. */
+export function drawPolygon(gl: WebGL2RenderingContext, vArray: VertexArray, corners: readonly Vec3[], color: RGB, alpha = 1): void {
+  if (corners.length < 3) return;
+  const triangles: Vec3[] = [];
+  for (let k = 1; k + 1 < corners.length; k++) triangles.push(corners[0]!, corners[k]!, corners[k + 1]!);
+  drawVertices(gl, vArray, gl.TRIANGLES, triangles, color, alpha);
+}
+
+/** The closed outline of a polygon in one colour. */
+export function drawOutline(gl: WebGL2RenderingContext, vArray: VertexArray, corners: readonly Vec3[], color: RGB): void {
+  drawVertices(gl, vArray, gl.LINE_LOOP, corners, color);
+}
+
+/** A point as a small octahedron of radius r in one colour: a filled square in a plane figure, visible from every side. */
+export function drawDot(gl: WebGL2RenderingContext, vArray: VertexArray, p: Vec3, color: RGB, r = 0.06): void {
+  const ax = [new Vec3(r, 0, 0), new Vec3(0, r, 0), new Vec3(0, 0, r)];
+  const triangles: Vec3[] = [];
+  for (const sx of [1, -1]) for (const sy of [1, -1]) for (const sz of [1, -1]) {
+    triangles.push(p.add(ax[0]!.scale(sx)), p.add(ax[1]!.scale(sy)), p.add(ax[2]!.scale(sz)));
+  }
+  drawVertices(gl, vArray, gl.TRIANGLES, triangles, color);
+}
+
+/** `color` darkened (k < 1) or brightened (k > 1), each channel at most 1. */
+export function shade(color: RGB, k: number): RGB {
+  return [Math.min(1, color[0] * k), Math.min(1, color[1] * k), Math.min(1, color[2] * k)];
+}
+
+/**
+ * An arrow from A to B (shaft + cone head, see arrowMesh) in `options.color` or the current
+ * colour; `shaftRadius: 0` draws the shaft as a line.
+ */
 export function drawArrow(gl: WebGL2RenderingContext, vArray: VertexArray, A: Vec3, B: Vec3, options: ArrowOptions = {}): void {
-  if (options.shaftRadius === 0 && B.distance(A) > 0) {
-    const len = B.distance(A);
-    const head = Math.min(options.headLength ?? 0.18 * len, len);
+  const len = B.distance(A);
+  if (len === 0 || len < (options.minLength ?? 0)) return;
+  if (options.color) vArray.setColor(options.color[0], options.color[1], options.color[2]);
+  if (options.shaftRadius === 0) {
+    const { head } = arrowSizes(len, options);
     drawSegment(gl, vArray, A, B.subtract(B.subtract(A).scale(head / len)));
   }
   drawMesh(gl, vArray, arrowMesh(A, B, options), 'drawArrow');
@@ -330,9 +397,16 @@ export function drawSphere(gl: WebGL2RenderingContext, vArray: VertexArray, cent
   drawMesh(gl, vArray, sphereMesh(center, radius, slices, stacks), 'drawSphere');
 }
 
-/** A solid box with face normals (see boxMesh). */
-export function drawBox(gl: WebGL2RenderingContext, vArray: VertexArray, min: Vec3, max: Vec3): void {
+/** A solid box with face normals (see boxMesh), in `color` if given. */
+export function drawBox(gl: WebGL2RenderingContext, vArray: VertexArray, min: Vec3, max: Vec3, color?: RGB): void {
+  if (color) vArray.setColor(color[0], color[1], color[2]);
   drawMesh(gl, vArray, boxMesh(min, max), 'drawBox');
+}
+
+/** A solid cube of edge 2 * half around `center`, in `color` if given. */
+export function drawCube(gl: WebGL2RenderingContext, vArray: VertexArray, center: Vec3, half: number, color?: RGB): void {
+  const d = new Vec3(half, half, half);
+  drawBox(gl, vArray, center.subtract(d), center.add(d), color);
 }
 
 /** A point marker: a small sphere of radius r around p (a round dot when not lit). */
@@ -348,6 +422,53 @@ export function drawCircle(gl: WebGL2RenderingContext, vArray: VertexArray, cent
 /** The arc showing the angle between u and v at `center` (see arcPoints). */
 export function drawArc(gl: WebGL2RenderingContext, vArray: VertexArray, center: Vec3, u: Vec3, v: Vec3, radius: number): void {
   drawLines(gl, vArray, arcPoints(center, u, v, radius), gl.LINE_STRIP, 'drawArc');
+}
+
+export interface CameraGlyphOptions {
+  /** A box as the camera's body, lit, in this colour; default none. */
+  body?: RGB;
+  /** Colours of the axes x', y', z' (see drawTripod); default AXIS_COLORS. */
+  axisColors?: Vec3 | readonly [Vec3, Vec3, Vec3];
+  /** Light the axes (shading level 1); default true. */
+  litAxes?: boolean;
+  /** Length of the axes; default 1.2. */
+  axisLength?: number;
+  /** Names of the axes at their tips, drawn when `labels` is given; default x′, y′, z′. */
+  names?: readonly [string, string, string];
+  labels?: Labels;
+  /** The projection whose viewing volume is drawn at the camera; default a short frustum 4 : 3; null: none. */
+  volume?: Mat4 | null;
+  /** Colour of the viewing volume's edges; default yellow (1, 0.85, 0.2). */
+  volumeColor?: RGB;
+}
+
+/**
+ * A camera seen from outside, drawn in its Kamera-System, whose Lage-Matrix (= V⁻¹) is `lage`:
+ * its body, its axes x', y', z' and a piece of its viewing volume. M is as before afterwards,
+ * shading level 0.
+ */
+export function drawCameraGlyph(gl: WebGL2RenderingContext, vArray: VertexArray, transform: Transform, lage: Mat4, options: CameraGlyphOptions = {}): void {
+  transform.pushM();
+  transform.multM(gl, lage);
+  if (options.body) {
+    transform.setShadingLevel(gl, 1);
+    drawBox(gl, vArray, new Vec3(-0.3, -0.22, 0.05), new Vec3(0.3, 0.22, 0.6), options.body);
+  }
+  transform.setShadingLevel(gl, options.litAxes === false ? 0 : 1);
+  const labels = options.labels;
+  drawTripod(gl, vArray, Vec3.ZERO, [Vec3.E1, Vec3.E2, Vec3.E3], {
+    length: options.axisLength ?? 1.2,
+    ...(options.axisColors ? { colors: options.axisColors } : {}),
+    ...(labels ? { names: options.names ?? ['x′', 'y′', 'z′'], labels, transform } : {}),
+  });
+  transform.setShadingLevel(gl, 0);
+  const volume = options.volume === undefined ? Mat4.perspective(-0.3, 0.3, -0.225, 0.225, 0.5, 2.5) : options.volume;
+  if (volume) {
+    const c = options.volumeColor ?? [1, 0.85, 0.2];
+    vArray.setColor(c[0], c[1], c[2]);
+    drawViewingVolume(gl, vArray, volume);
+  }
+  transform.popM(gl);
 }
 
 /** The point p of the current Objekt-System in clip coordinates: P · V · M · (p, 1) (1.1, 1.2). */

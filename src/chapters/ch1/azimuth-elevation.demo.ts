@@ -3,10 +3,9 @@
 // z-axis; the elevation lifts it above the xz-plane. V = T(0, 0, -r) · Rx(elevation) · Ry(-azimuth).
 import { Mat4, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, formatNumber, initShaders, Labels, MyShaders,
-  Transform, VertexArray,
+  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, fitWindow, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
 } from '../../gl';
-import { CAMERA_COLOR, drawCamera, drawObject, drawWorld, GRID_COLOR, observerProjection, observerView, orthoBounds } from './scene';
+import { CAMERA_COLOR, drawCamera, drawObject, drawWorld, GRID_COLOR, observerProjection, observerView } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });
@@ -42,7 +41,7 @@ export function mount(figure: HTMLElement): Dispose {
 
       // Left: from outside, the camera on its sphere and the two angles.
       gl.viewport(0, 0, half, frame.height);
-      transform.setP(gl, observerProjection(frame.height / half));
+      transform.setP(gl, observerProjection({ width: half, height: frame.height }));
       transform.setV(gl, observerView(110, 25, 12.5));
       transform.resetM(gl);
       transform.setLightPosition(gl, 4, 8, 6);
@@ -71,14 +70,9 @@ export function mount(figure: HTMLElement): Dispose {
       drawCamera(gl, vArray, transform, V(), null, undefined, 0.8);
 
       // Right: what the camera sees (orthographic, M = I).
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(half + 2, 0, frame.width - half - 2, frame.height);
-      gl.clearColor(0, 0, 0, 1);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      gl.disable(gl.SCISSOR_TEST);
-      const w = frame.width - half - 2;
-      gl.viewport(half + 2, 0, w, frame.height);
-      const b = orthoBounds(3, frame.height / w);
+      const right = { x: half + 2, y: 0, width: frame.width - half - 2, height: frame.height };
+      beginView(gl, right, [0, 0, 0], { clip: false });
+      const b = fitWindow(right, 3);
       transform.setP(gl, Mat4.ortho(b.left, b.right, b.bottom, b.top, -10, 20));
       transform.setV(gl, V());
       transform.resetM(gl);

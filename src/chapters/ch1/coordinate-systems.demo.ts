@@ -3,8 +3,8 @@
 // (placed by V with azimuth, elevation and distance). Seen either by an outside observer, who
 // also sees the camera and its viewing volume, or through the camera itself.
 import { Mat4 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { drawCamera, drawObject, drawWorld, observerProjection, observerView, orthoBounds } from './scene';
+import { Demo, type Dispose, fitWindow, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { drawCamera, drawObject, drawWorld, observerProjection, observerView } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -16,13 +16,13 @@ export function mount(figure: HTMLElement): Dispose {
   const elevation = demo.slider({ label: 'Kamera: Elevation', min: -89, max: 89, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
   const dist = demo.slider({ label: 'Kamera: Distanz', min: 3, max: 10, step: 0.1, value: 6 });
   const labels = new Labels(demo.overlay);
-  let aspect = 0.75;
+  let size = { width: 4, height: 3 };              // the canvas, set by reshape
 
   // M: the Objekt-System is moved to (tx, 0, tz) and turned about its own y-axis.
   const modelMatrix = () => Mat4.translate(tx.value, 0, tz.value).postMultiply(Mat4.rotate(phi.value, 0, 1, 0));
   const viewMatrix = () => Mat4.lookAt2(dist.value, azimut.value, elevation.value);
   const cameraProjection = () => {
-    const b = orthoBounds(3.5, aspect);
+    const b = fitWindow(size, 3.5);
     return Mat4.ortho(b.left, b.right, b.bottom, b.top, 0.5, 12);
   };
 
@@ -41,7 +41,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(_gl, width, height) {
-      aspect = height / width;
+      size = { width, height };
     },
     display(gl) {
       gl.clearColor(0.05, 0.05, 0.08, 1);
@@ -49,7 +49,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       labels.clear();
       const observer = view.value === 'observer';
-      transform.setP(gl, observer ? observerProjection(aspect) : cameraProjection());
+      transform.setP(gl, observer ? observerProjection(size) : cameraProjection());
       transform.setV(gl, observer ? observerView(35, 25, 18) : viewMatrix());
       transform.resetM(gl);
       transform.setLightPosition(gl, 4, 8, 6);            // light in the Welt-System

@@ -3,7 +3,7 @@
 // the xy-plane, so z does not change the picture, as long as the figure stays inside the cube.
 import { Mat4, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawAxes, drawWireBox, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawWireBox, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
 } from '../../gl';
 import { observerProjection, observerView, VOLUME_COLOR } from './scene';
 
@@ -55,7 +55,7 @@ export function mount(figure: HTMLElement): Dispose {
 
       // Left: from outside, the cube [-1, 1]^3 and the figure in it.
       gl.viewport(0, 0, half, frame.height);
-      transform.setP(gl, observerProjection(frame.height / half));
+      transform.setP(gl, observerProjection({ width: half, height: frame.height }));
       transform.setV(gl, observerView(40, 25, 5.5));
       transform.resetM(gl);
       drawAxes(gl, vArray, { length: 1.5, names: ['x', 'y', 'z'], labels, transform });
@@ -65,12 +65,8 @@ export function mount(figure: HTMLElement): Dispose {
       zeichneDreieck(gl);
 
       // Right: the picture with M = V = P = I.
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(half + 2, 0, frame.width - half - 2, frame.height);
-      gl.clearColor(0, 0, 0, 1);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      gl.disable(gl.SCISSOR_TEST);
-      gl.viewport(half + 2, 0, frame.width - half - 2, frame.height);
+      const right = { x: half + 2, y: 0, width: frame.width - half - 2, height: frame.height };
+      beginView(gl, right, [0, 0, 0], { clip: false });
       transform.setP(gl, I);
       transform.setV(gl, I);
       transform.resetM(gl);

@@ -64,7 +64,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      transform.setP(gl, observerProjection(height / width));
+      transform.setP(gl, observerProjection({ width, height }));
     },
     display(gl) {
       gl.clearColor(0.05, 0.05, 0.08, 1);

@@ -3,8 +3,9 @@
 // normals (model of 2.4). Sliders for the four parameters, the light's position by azimuth and
 // elevation (drag the picture to move it) and lighting on/off (shading level 1 / 0).
 import { Mat4, SHADING_DEFAULTS, Vec3 } from '../../math';
-import { Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { orthoBounds } from './scene';
+import {
+  Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, fitWindow, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -39,7 +40,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      const b = orthoBounds(3.2, height / width);
+      const b = fitWindow({ width, height }, 3.2);
       transform.ortho(gl, b.left, b.right, b.bottom, b.top, -10, 30);
     },
     display(gl) {

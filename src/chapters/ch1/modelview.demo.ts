@@ -2,8 +2,8 @@
 // x in the Objekt-System, X = M·x in the Welt-System (1.1) and x' = V·X in the Kamera-System
 // (1.2). The point does not move: only its coordinates change with the systems.
 import { Mat4, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, drawPoint, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { drawCamera, drawObject, drawWorld, observerProjection, observerView, orthoBounds } from './scene';
+import { Demo, type Dispose, drawPoint, fitWindow, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { drawCamera, drawObject, drawWorld, observerProjection, observerView } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -15,7 +15,7 @@ export function mount(figure: HTMLElement): Dispose {
   const azimut = demo.slider({ label: 'Kamera: Azimut', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
   const elevation = demo.slider({ label: 'Kamera: Elevation', min: -89, max: 89, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
   const labels = new Labels(demo.overlay);
-  let aspect = 0.75;
+  let size = { width: 4, height: 3 };              // the canvas, set by reshape
 
   const M = () => Mat4.translate(tx.value, 0, 0).postMultiply(Mat4.rotate(phi.value, 0, 1, 0));
   const V = () => Mat4.lookAt2(6, azimut.value, elevation.value);
@@ -41,14 +41,14 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(_gl, width, height) {
-      aspect = height / width;
+      size = { width, height };
     },
     display(gl) {
       gl.clearColor(0.05, 0.05, 0.08, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       labels.clear();
-      transform.setP(gl, observerProjection(aspect));       // seen from outside
+      transform.setP(gl, observerProjection(size));       // seen from outside
       transform.setV(gl, observerView(35, 25, 18));
       transform.resetM(gl);
       transform.setLightPosition(gl, 4, 8, 6);
@@ -62,7 +62,7 @@ export function mount(figure: HTMLElement): Dispose {
       drawPoint(gl, vArray, p, 0.09);
       labels.put(gl, transform, 'P', p, { color: new Vec3(1, 0.45, 0.85) });
 
-      const b = orthoBounds(3.5, aspect);
+      const b = fitWindow(size, 3.5);
       drawCamera(gl, vArray, transform, V(), Mat4.ortho(b.left, b.right, b.bottom, b.top, 0.5, 12), labels);
     },
   });

@@ -49,9 +49,9 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      const aspect = height / width;         // y-bounds in the window's proportions: no distortion
-      ybottom = aspect * xleft;
-      ytop = aspect * xright;
+      const heightToWidth = height / width;  // y-bounds in the window's proportions: no distortion
+      ybottom = heightToWidth * xleft;
+      ytop = heightToWidth * xright;
       transform.ortho(gl, xleft, xright, ybottom, ytop, znear, zfar);   // orthographic projection
     },
     display(gl) {

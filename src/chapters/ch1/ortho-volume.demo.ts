@@ -2,7 +2,9 @@
 // znear <= -z <= zfar of the Kamera-System. Left: an outside observer sees the camera and the
 // box; right: the camera's picture, where everything outside the box is cut off (clipping).
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, drawBox, drawSphere, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  beginView, Demo, type Dispose, drawBox, drawSphere, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
 import { drawCamera, drawWorld, observerProjection } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -61,7 +63,7 @@ export function mount(figure: HTMLElement): Dispose {
 
       // Left: the outside observer sees the scene, the camera and its viewing volume.
       gl.viewport(0, 0, half, frame.height);
-      transform.setP(gl, observerProjection(frame.height / half));
+      transform.setP(gl, observerProjection({ width: half, height: frame.height }));
       transform.setV(gl, Mat4.lookAt(new Vec3(12, 7, 11), new Vec3(0, 0, 1.5), Vec3.E2));
       transform.resetM(gl);
       transform.setLightPosition(gl, 4, 8, 6);
@@ -70,13 +72,9 @@ export function mount(figure: HTMLElement): Dispose {
       if (valid()) drawCamera(gl, vArray, transform, V, P(), labels);
 
       // Right: the camera's picture, M = I, V, P; the box fills the whole viewport.
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(half + 2, 0, frame.width - half - 2, frame.height);
-      gl.clearColor(0, 0, 0, 1);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      gl.disable(gl.SCISSOR_TEST);
+      const right = { x: half + 2, y: 0, width: frame.width - half - 2, height: frame.height };
+      beginView(gl, right, [0, 0, 0], { clip: false });
       if (!valid()) return;
-      gl.viewport(half + 2, 0, frame.width - half - 2, frame.height);
       transform.setP(gl, P());
       transform.setV(gl, V);
       transform.resetM(gl);

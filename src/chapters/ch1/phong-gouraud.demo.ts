@@ -4,8 +4,9 @@
 // interpolated (vShader2/fShader2, Gouraud shading). A sharp highlight between vertices
 // disappears with Gouraud; with a finer subdivision the two pictures approach each other.
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, drawSphere, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { orthoBounds } from './scene';
+import {
+  beginView, Demo, type Dispose, drawSphere, fitWindow, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray,
+} from '../../gl';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });
@@ -37,21 +38,16 @@ export function mount(figure: HTMLElement): Dispose {
       gouraud = make(gl, MyShaders.vShader2, MyShaders.fShader2);
     },
     display(gl, frame) {
-      const half = Math.floor(frame.width / 2);
       gl.clearColor(0.3, 0.3, 0.33, 1);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       gl.enable(gl.DEPTH_TEST);
       labels.clear();
       const L = light();
+      const views = sideBySide(frame.width, frame.height);
       for (const [side, { vArray, transform }] of [['Phong', phong], ['Gouraud', gouraud]] as const) {
-        const x0 = side === 'Phong' ? 0 : half + 2, w = side === 'Phong' ? half - 2 : frame.width - half - 2;
-        gl.viewport(x0, 0, w, frame.height);
-        gl.enable(gl.SCISSOR_TEST);
-        gl.scissor(x0, 0, w, frame.height);
-        gl.clearColor(0, 0, 0, 1);
-        gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-        gl.disable(gl.SCISSOR_TEST);
-        const b = orthoBounds(1.5, frame.height / w);
+        const view = views[side === 'Phong' ? 0 : 1];
+        beginView(gl, view, [0, 0, 0], { clip: false });
+        const b = fitWindow(view, 1.5);
         transform.ortho(gl, b.left, b.right, b.bottom, b.top, 1, 20);
         transform.setV(gl, V);
         transform.resetM(gl);

@@ -3,7 +3,9 @@
 // division -> NDC -> viewport transformation -> fragment. The crosshair is drawn at the computed
 // window position: it meets the corner the GPU drew, so the computation is the GPU's.
 import { Mat4, Vec3, type Vec4 } from '../../math';
-import { Demo, type Dispose, drawLines, drawPoint, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  beginView, Demo, type Dispose, drawLines, drawPoint, formatNumber, initShaders, MyShaders, Transform, VertexArray,
+} from '../../gl';
 import { followVertex } from './pipeline';
 
 const STEPS = 7;
@@ -80,13 +82,8 @@ export function mount(figure: HTMLElement): Dispose {
     display(gl, frame) {
       gl.clearColor(0.18, 0.18, 0.2, 1);                  // the window outside the viewport
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      const vp = viewport();
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(vp.x0, vp.y0, vp.width, vp.height);
-      gl.clearColor(0, 0, 0, 1);
-      gl.clear(gl.COLOR_BUFFER_BIT);
-      gl.disable(gl.SCISSOR_TEST);
-      gl.viewport(vp.x0, vp.y0, vp.width, vp.height);     // (6) the viewport transformation
+      const vp = viewport();                              // (6) the viewport transformation
+      beginView(gl, { x: vp.x0, y: vp.y0, width: vp.width, height: vp.height }, [0, 0, 0], { depth: false, clip: false });
 
       gl.enable(gl.DEPTH_TEST);
       transform.setP(gl, P);

@@ -3,7 +3,9 @@
 // Objekt-System (M = M · R, M = M · T): left the translation goes along the turned x-axis,
 // right the rotation turns about the moved origin A.
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, drawAxes, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  beginView, Demo, type Dispose, drawAxes, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray,
+} from '../../gl';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });
@@ -45,21 +47,16 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const half = Math.floor(frame.width / 2);
       gl.clearColor(0.3, 0.3, 0.33, 1);                // shows as the gap between the halves
       gl.clear(gl.COLOR_BUFFER_BIT);
       labels.clear();
       const white = new Vec3(0.9, 0.9, 0.9);
+      const views = sideBySide(frame.width, frame.height);
       for (const side of ['left', 'right'] as const) {
-        const x0 = side === 'left' ? 0 : half + 2, w = side === 'left' ? half - 2 : frame.width - half - 2;
-        gl.viewport(x0, 0, w, frame.height);
-        gl.enable(gl.SCISSOR_TEST);
-        gl.scissor(x0, 0, w, frame.height);
-        gl.clearColor(0.05, 0.05, 0.08, 1);
-        gl.clear(gl.COLOR_BUFFER_BIT);
-        gl.disable(gl.SCISSOR_TEST);
-        const a = frame.height / w;
-        const bottom = -1.4, top = bottom + 4.8 * a;
+        const view = views[side === 'left' ? 0 : 1];
+        beginView(gl, view, [0.05, 0.05, 0.08], { depth: false, clip: false });
+        const heightToWidth = view.height / view.width;
+        const bottom = -1.4, top = bottom + 4.8 * heightToWidth;
         transform.ortho(gl, -1.6, 3.2, bottom, top, -1, 1);
         transform.resetM(gl);
         vArray.setColor(0.45, 0.45, 0.45);

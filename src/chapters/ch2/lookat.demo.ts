@@ -2,7 +2,7 @@
 // e3' = -AB (negative view direction), e1' = up x e3', e2' = e3' x e1' (right-handed), all normalised.
 // Beside the outside view, an inset shows what this camera sees (V = Mat4.lookAt(A, B, up)).
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose } from '../../gl';
+import { beginView, Demo, type Dispose, fitPerspective } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 /** The camera basis of 2.3, or null when up is parallel to the view direction (or A = B). */
@@ -84,16 +84,11 @@ export function mount(figure: HTMLElement): Dispose {
 
       // The inset: the same world seen by the camera (A, B, up), with a perspective projection.
       const w = Math.round(frame.width * 0.4), h = Math.round(frame.height * 0.4);
-      const x = frame.width - w, y = frame.height - h;
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(x, y, w, h);
-      gl.viewport(x, y, w, h);
-      gl.clearColor(0.12, 0.13, 0.18, 1);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+      const view = { x: frame.width - w, y: frame.height - h, width: w, height: h };
+      beginView(gl, view, [0.12, 0.13, 0.18]);
       if (e) {
-        const t = 0.5, r = (t * w) / h;
         scene.transform.setV(gl, Mat4.lookAt(a, b, up()));
-        scene.transform.setP(gl, Mat4.perspective(-r, r, -t, t, 1, 100));
+        scene.transform.setP(gl, fitPerspective(view, 0.5, 1, 100, 'height'));
         scene.transform.setLightPosition(gl, 5, 8, 6);
         world(gl);
       }

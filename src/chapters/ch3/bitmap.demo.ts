@@ -1,9 +1,8 @@
 // A bitmap as a matrix (3.1): an 8 x 10 grayscale picture drawn pixel by pixel from its matrix
 // A = (a_ij), and the same matrix as numbers. Hovering a pixel or a number picks a_ij.
+import './tables.css';
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { drawOutline, drawPolygon } from '../ch4/draw';
-import { slot } from '../ch4/panel';
+import { Demo, type Dispose, drawOutline, drawPolygon, initShaders, MyShaders, slot, Transform, VertexArray } from '../../gl';
 import { COLS, IMAGES, type ImageName, ROWS } from './images';
 
 export function mount(figure: HTMLElement): Dispose {

@@ -1,10 +1,11 @@
 // The Falk scheme (3.3): A at the lower left, B at the upper right, and each element of
 // C = A · B where its row of A and its column of B cross, computed by (3.2). The picture shows
 // the three matrices as blocks of coloured cells (red positive, blue negative).
+import './tables.css';
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { drawOutline, drawPolygon, type RGB } from '../ch4/draw';
-import { MatrixEditor, note, slot } from '../ch4/panel';
+import {
+  Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MatrixEditor, MyShaders, note, type RGB, slot, Transform, VertexArray,
+} from '../../gl';
 import { canMultiply, describe, type Matrix, multiply, productTerms, resize } from './matrix';
 
 // The example of 3.3: (2 x 2) · (2 x 3) -> 2 x 3.

@@ -1,9 +1,9 @@
 // The laws of the matrix product (3.3), checked on the reader's own 2 x 2 matrices: AB next to
 // BA (no commutative law), (AB)^τ = B^τ A^τ (3.4), and powers A^n. The picture shows what AB
 // and BA do to the letter F.
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { COLORS, drawPoints, embed2, gridLines, LETTER_F, LETTER_F_TRIANGLES, planeView } from '../ch4/draw';
-import { MatrixEditor, MatrixView, note, slot } from '../ch4/panel';
+import {
+  Demo, type Dispose, drawVertices, embed2, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixEditor, MatrixView, MyShaders, note, planeView, slot, Transform, VertexArray,
+} from '../../gl';
 import { equal, multiply, power, transpose } from './matrix';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -70,12 +70,12 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
-      drawPoints(gl, vArray, gl.LINES, gridLines(embed2([[1, 0], [0, 1]]), 4), COLORS.gridImage);
-      drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F, COLORS.original);
-      for (const [M, color] of [[AB(), COLORS.image], [BA(), COLORS.accent]] as const) {
+      drawVertices(gl, vArray, gl.LINES, mappedGridLines(embed2([[1, 0], [0, 1]]), 4), MAP_COLORS.gridImage);
+      drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F, MAP_COLORS.original);
+      for (const [M, color] of [[AB(), MAP_COLORS.image], [BA(), MAP_COLORS.accent]] as const) {
         const T = embed2(M);
-        drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => T.transform(p)), color, 0.55);
-        drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => T.transform(p)), color);
+        drawVertices(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => T.transform(p)), color, 0.55);
+        drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => T.transform(p)), color);
       }
     },
   });

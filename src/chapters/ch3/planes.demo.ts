@@ -2,9 +2,9 @@
 // a_i1 x1 + a_i2 x2 + a_i3 x3 = b_i. If A is invertible they meet in the one point x = A^-1 b
 // (3.8); if A is singular they do not meet in one point.
 import { Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { COLORS, drawArrow, drawDot, drawLine, drawOutline, drawPolygon, type RGB, shade } from '../ch4/draw';
-import { MatrixEditor, MatrixView, note, slot } from '../ch4/panel';
+import {
+  Demo, type Dispose, drawArrow, drawDot, drawOutline, drawPolygon, drawSegment, formatNumber, initShaders, MAP_COLORS, MatrixEditor, MatrixView, MyShaders, note, type RGB, shade, slot, thinArrow, Transform, VertexArray,
+} from '../../gl';
 import { planeInCube, planeLineInCube, solve } from './planes';
 
 // The coefficient matrix of 3.3 with a right-hand side chosen so that x = (1, 2, -1).
@@ -89,17 +89,17 @@ export function mount(figure: HTMLElement): Dispose {
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       transform.lookAt2(gl, 10, azimut.value, elevation.value);
-      for (const [e, color] of [[new Vec3(4, 0, 0), COLORS.e1], [new Vec3(0, 4, 0), COLORS.e2], [new Vec3(0, 0, 4), COLORS.e3]] as const) {
-        drawArrow(gl, vArray, new Vec3(0, 0, 0), e, shade(color, 0.6));
+      for (const [e, color] of [[new Vec3(4, 0, 0), MAP_COLORS.e1], [new Vec3(0, 4, 0), MAP_COLORS.e2], [new Vec3(0, 0, 4), MAP_COLORS.e3]] as const) {
+        drawArrow(gl, vArray, new Vec3(0, 0, 0), e, thinArrow(shade(color, 0.6)));
       }
       const rows = [0, 1, 2].map((i) => new Vec3(A.get(i, 0), A.get(i, 1), A.get(i, 2)));
       const rhs = [b.x, b.y, b.z];
       // Where two planes meet: for a regular A the three lines run through the solution.
       for (const [i, j] of [[0, 1], [1, 2], [2, 0]] as const) {
         const seg = planeLineInCube(rows[i]!, rhs[i]!, rows[j]!, rhs[j]!, H);
-        if (seg) drawLine(gl, vArray, seg[0], seg[1], COLORS.accent);
+        if (seg) drawSegment(gl, vArray, seg[0], seg[1], MAP_COLORS.accent);
       }
-      if (solution.kind === 'unique') drawDot(gl, vArray, solution.x, COLORS.point, 0.2);
+      if (solution.kind === 'unique') drawDot(gl, vArray, solution.x, MAP_COLORS.point, 0.2);
       // Translucent planes last, without writing depth, so that each shows through the others.
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);

@@ -3,9 +3,10 @@
 // that misses the origin: first T(-p), then the rotation about the parallel axis through the
 // origin, then T(p); the whole map is T(p) R T(-p) (the first map on the right).
 import { Mat4, rotationAboutPoint, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { COLORS, drawArrow, drawDashed, drawDot, drawPoints, LETTER_F, LETTER_F_TRIANGLES, shade } from './draw';
-import { note, slot } from './panel';
+import {
+  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, MyShaders, note, shade, slot, thinArrow, Transform, VertexArray,
+} from '../../gl';
+import { drawDashed } from './draw';
 import { beginScene, orbit } from './scene';
 
 const STEPS = ['Ausgangslage', '1. T(−p): die Achse geht durch den Nullpunkt', '2. Drehung um die Achse durch den Nullpunkt', '3. T(p): die Achse zurück an ihren Ort'];
@@ -63,24 +64,24 @@ export function mount(figure: HTMLElement): Dispose {
         const moved = A.transform(point);
         const n = A.transform(normal);
         text.textContent = `A·(x, 1) = ${f4(moved)}: der Punkt wandert um v.  A·(n, 0) = ${f4(n)}: die Normale bleibt, wie sie ist.`;
-        drawDot(gl, vArray, xyz(point), shade(COLORS.point, 0.5), 0.06);
-        drawArrow(gl, vArray, xyz(point), xyz(point).add(xyz(normal)), shade(COLORS.accent, 0.5), 0.1);
-        drawDashed(gl, vArray, xyz(point), xyz(moved), COLORS.gridImage);
-        drawArrow(gl, vArray, O, new Vec3(v1.value, v2.value, v3.value), COLORS.violet, 0.1);   // v
-        drawDot(gl, vArray, xyz(moved), COLORS.point, 0.07);
-        drawArrow(gl, vArray, xyz(moved), xyz(moved).add(xyz(n)), COLORS.accent, 0.12);
+        drawDot(gl, vArray, xyz(point), shade(MAP_COLORS.point, 0.5), 0.06);
+        drawArrow(gl, vArray, xyz(point), xyz(point).add(xyz(normal)), thinArrow(shade(MAP_COLORS.accent, 0.5), 0.1));
+        drawDashed(gl, vArray, xyz(point), xyz(moved), MAP_COLORS.gridImage);
+        drawArrow(gl, vArray, O, new Vec3(v1.value, v2.value, v3.value), thinArrow(MAP_COLORS.violet, 0.1));   // v
+        drawDot(gl, vArray, xyz(moved), MAP_COLORS.point, 0.07);
+        drawArrow(gl, vArray, xyz(moved), xyz(moved).add(xyz(n)), thinArrow(MAP_COLORS.accent, 0.12));
         return;
       }
       text.textContent = `Schritt ${step.value}: ${STEPS[step.value]}`;
       // Where the axis is after the steps done so far (it moves with T(-p) and back with T(p)).
       const through = step.value === 1 || step.value === 2 ? O : p;
-      drawDashed(gl, vArray, through.add(axis.scale(-1.8)), through.add(axis.scale(1.8)), COLORS.accent);
-      drawDot(gl, vArray, p, COLORS.accent, 0.05);
-      drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map(place), COLORS.original);
+      drawDashed(gl, vArray, through.add(axis.scale(-1.8)), through.add(axis.scale(1.8)), MAP_COLORS.accent);
+      drawDot(gl, vArray, p, MAP_COLORS.accent, 0.05);
+      drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F.map(place), MAP_COLORS.original);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
-      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((q) => A.transform(place(q))), COLORS.image, 0.7);
-      drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((q) => A.transform(place(q))), COLORS.image);
+      drawVertices(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((q) => A.transform(place(q))), MAP_COLORS.image, 0.7);
+      drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F.map((q) => A.transform(place(q))), MAP_COLORS.image);
     },
   });
 }

@@ -2,8 +2,10 @@
 // The rotated basis vectors are the columns of the matrix; an arc around the axis shows the
 // sense of a positive angle.
 import { Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { circlePoints, COLORS, drawArrow, drawPoints, shade } from './draw';
+import {
+  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, MAP_COLORS, MyShaders, shade, thinArrow, Transform, VertexArray,
+} from '../../gl';
+import { circlePoints } from './draw';
 
 const AXES = { x1: 'x₁-Achse (R₁)', x2: 'x₂-Achse (R₂)', x3: 'x₃-Achse (R₃)' } as const;
 type Axis = keyof typeof AXES;
@@ -40,10 +42,10 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       transform.lookAt2(gl, 5, azimut.value, elevation.value);
       const M = R();
-      const colors = [COLORS.e1, COLORS.e2, COLORS.e3];
+      const colors = [MAP_COLORS.e1, MAP_COLORS.e2, MAP_COLORS.e3];
       for (let j = 0; j < 3; j++) {
-        drawArrow(gl, vArray, O, [UNIT.x1, UNIT.x2, UNIT.x3][j]!.scale(1.5), shade(colors[j]!, 0.4), 0.12);   // e_j
-        drawArrow(gl, vArray, O, M.column(j).scale(1.5), colors[j]!, 0.14);                                   // e_j' = column j
+        drawArrow(gl, vArray, O, [UNIT.x1, UNIT.x2, UNIT.x3][j]!.scale(1.5), thinArrow(shade(colors[j]!, 0.4), 0.12));   // e_j
+        drawArrow(gl, vArray, O, M.column(j).scale(1.5), thinArrow(colors[j]!, 0.14));                                   // e_j' = column j
       }
       // Right-hand rule: thumb along the axis, fingers along the arc (positive sense).
       const a = UNIT[axis.value];
@@ -51,12 +53,12 @@ export function mount(figure: HTMLElement): Dispose {
       const v = a.cross(u);
       const c = a.scale(1.2);
       const arc = circlePoints(c, u.scale(0.35), v.scale(0.35), 0, 300, 60);
-      drawPoints(gl, vArray, gl.LINE_STRIP, arc, COLORS.accent);
-      drawArrow(gl, vArray, arc[arc.length - 9]!, arc[arc.length - 1]!, COLORS.accent, 0.12);
+      drawVertices(gl, vArray, gl.LINE_STRIP, arc, MAP_COLORS.accent);
+      drawArrow(gl, vArray, arc[arc.length - 9]!, arc[arc.length - 1]!, thinArrow(MAP_COLORS.accent, 0.12));
       // The angle phi in the plane of rotation, from e_u to its image.
       const sector = circlePoints(O, u.scale(0.8), v.scale(0.8), 0, phi.value, 40);
-      drawPoints(gl, vArray, gl.LINE_STRIP, sector, shade(COLORS.accent, 0.7));
-      drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(O, u.scale(1.5), v.scale(1.5)), COLORS.gridImage);
+      drawVertices(gl, vArray, gl.LINE_STRIP, sector, shade(MAP_COLORS.accent, 0.7));
+      drawVertices(gl, vArray, gl.LINE_STRIP, circlePoints(O, u.scale(1.5), v.scale(1.5)), MAP_COLORS.gridImage);
     },
   });
 }

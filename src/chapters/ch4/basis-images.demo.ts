@@ -2,9 +2,10 @@
 // columns of A are T(e1) and T(e2) (4.3). Grid, letter F and a segment AB with a division point
 // X are mapped by y = A x (4.2): the origin stays, lines stay lines, X' divides A'B' as X divides AB.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { block2, COLORS, drawArrow, drawDot, drawLine, drawPoints, embed2, gridLines, lerp, LETTER_F, LETTER_F_TRIANGLES, planeView } from './draw';
-import { MatrixView, slot } from './panel';
+import {
+  Demo, type Dispose, drawArrow, drawDot, drawSegment, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, planeView, slot, thinArrow, Transform, VertexArray,
+} from '../../gl';
+import { block2, lerp } from './draw';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -69,19 +70,19 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
-      drawPoints(gl, vArray, gl.LINES, gridLines(embed2([[1, 0], [0, 1]]), 6), COLORS.grid);   // the original grid
-      drawPoints(gl, vArray, gl.LINES, gridLines(M, 6), COLORS.gridImage);   // its image
-      drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F, COLORS.original);
-      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), COLORS.image, 0.6);
+      drawVertices(gl, vArray, gl.LINES, mappedGridLines(embed2([[1, 0], [0, 1]]), 6), MAP_COLORS.grid);   // the original grid
+      drawVertices(gl, vArray, gl.LINES, mappedGridLines(M, 6), MAP_COLORS.gridImage);   // its image
+      drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F, MAP_COLORS.original);
+      drawVertices(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), MAP_COLORS.image, 0.6);
       // The segment AB with X, and its image A'B' with X' = A X.
-      drawLine(gl, vArray, P, Q, COLORS.original);
-      drawDot(gl, vArray, lerp(P, Q, t.value), COLORS.accent, 0.07);
+      drawSegment(gl, vArray, P, Q, MAP_COLORS.original);
+      drawDot(gl, vArray, lerp(P, Q, t.value), MAP_COLORS.accent, 0.07);
       const P1 = M.transform(P), Q1 = M.transform(Q);
-      drawLine(gl, vArray, P1, Q1, COLORS.image);
-      drawDot(gl, vArray, M.transform(lerp(P, Q, t.value)), COLORS.accent, 0.09);
-      drawDot(gl, vArray, O, COLORS.point, 0.06);   // the origin stays fixed
-      drawArrow(gl, vArray, O, M.transform(new Vec3(1, 0, 0)), COLORS.e1);
-      drawArrow(gl, vArray, O, M.transform(new Vec3(0, 1, 0)), COLORS.e2);
+      drawSegment(gl, vArray, P1, Q1, MAP_COLORS.image);
+      drawDot(gl, vArray, M.transform(lerp(P, Q, t.value)), MAP_COLORS.accent, 0.09);
+      drawDot(gl, vArray, O, MAP_COLORS.point, 0.06);   // the origin stays fixed
+      drawArrow(gl, vArray, O, M.transform(new Vec3(1, 0, 0)), thinArrow(MAP_COLORS.e1));
+      drawArrow(gl, vArray, O, M.transform(new Vec3(0, 1, 0)), thinArrow(MAP_COLORS.e2));
     },
   });
 }

@@ -1,11 +1,11 @@
 // Composition of linear maps (4.3): "first A, then B" is z = B (A x) = (B A) x (4.7), the first
 // map on the right. Left: first A, then B (B·A); right: first B, then A (A·B).
 import { Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  Demo, type Dispose, drawVertices, embed2, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, type RGB, slot, Transform, VertexArray,
+} from '../../gl';
 import { equal, multiply } from '../ch3/matrix';
-import { COLORS, drawPoints, embed2, gridLines, LETTER_F, LETTER_F_TRIANGLES, planeView, type RGB } from './draw';
 import { type MapName, NAMED_MAPS } from './maps2d';
-import { MatrixView, note, slot } from './panel';
 
 const OPTIONS = Object.fromEntries(Object.entries(NAMED_MAPS).map(([k, v]) => [k, v.label])) as Record<MapName, string>;
 
@@ -31,11 +31,11 @@ export function mount(figure: HTMLElement): Dispose {
     gl.viewport(x0, 0, w, h);
     const v = planeView(w, h, 2.2);
     transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
-    drawPoints(gl, vArray, gl.LINES, gridLines(Mat3.identity(), 3), COLORS.grid);
-    drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F, COLORS.original);
-    drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => first.transform(p)), COLORS.gridImage);   // after the first step
-    drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => both.transform(p)), color, 0.6);
-    drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => both.transform(p)), color);
+    drawVertices(gl, vArray, gl.LINES, mappedGridLines(Mat3.identity(), 3), MAP_COLORS.grid);
+    drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F, MAP_COLORS.original);
+    drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => first.transform(p)), MAP_COLORS.gridImage);   // after the first step
+    drawVertices(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => both.transform(p)), color, 0.6);
+    drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => both.transform(p)), color);
   }
 
   return demo.start({
@@ -58,11 +58,11 @@ export function mount(figure: HTMLElement): Dispose {
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
       const w = Math.floor(frame.width / 2);
-      half(gl, 0, w, frame.height, embed2(A()), embed2(BA), COLORS.image);
-      half(gl, w, frame.width - w, frame.height, embed2(B()), embed2(AB), COLORS.accent);
+      half(gl, 0, w, frame.height, embed2(A()), embed2(BA), MAP_COLORS.image);
+      half(gl, w, frame.width - w, frame.height, embed2(B()), embed2(AB), MAP_COLORS.accent);
       gl.viewport(0, 0, frame.width, frame.height);
       transform.ortho(gl, -1, 1, -1, 1, -1, 1);
-      drawPoints(gl, vArray, gl.LINES, [new Vec3(0, -1, 0), new Vec3(0, 1, 0)], COLORS.gridImage);   // the divider
+      drawVertices(gl, vArray, gl.LINES, [new Vec3(0, -1, 0), new Vec3(0, 1, 0)], MAP_COLORS.gridImage);   // the divider
     },
   });
 }

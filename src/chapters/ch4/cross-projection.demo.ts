@@ -2,8 +2,10 @@
 // x -> a x x with its antisymmetric matrix (4.6), and the orthogonal projection onto the
 // direction a, x -> (x · a) a, with the matrix a a^τ. Each image is computed both ways.
 import { crossProductMatrix, projectionMatrix, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, formatVector, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { COLORS, drawArrow, drawDashed } from './draw';
+import {
+  Demo, type Dispose, drawArrow, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, thinArrow, Transform, VertexArray,
+} from '../../gl';
+import { drawDashed } from './draw';
 import { beginScene, direction, orbit } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -39,11 +41,11 @@ export function mount(figure: HTMLElement): Dispose {
     display(gl, frame) {
       beginScene(gl, transform, vArray, view, 2.6, frame.width, frame.height);
       const y = matrix().transform(x());
-      drawDashed(gl, vArray, a().scale(-2.4), a().scale(2.4), COLORS.gridImage);   // the line through a
-      drawArrow(gl, vArray, O, a(), COLORS.accent);
-      drawArrow(gl, vArray, O, x(), COLORS.point);
-      drawArrow(gl, vArray, O, y, COLORS.violet);
-      if (map.value === 'projektion') drawDashed(gl, vArray, x(), y, COLORS.violet, 0.08);   // x - y is perpendicular to a
+      drawDashed(gl, vArray, a().scale(-2.4), a().scale(2.4), MAP_COLORS.gridImage);   // the line through a
+      drawArrow(gl, vArray, O, a(), thinArrow(MAP_COLORS.accent));
+      drawArrow(gl, vArray, O, x(), thinArrow(MAP_COLORS.point));
+      drawArrow(gl, vArray, O, y, thinArrow(MAP_COLORS.violet));
+      if (map.value === 'projektion') drawDashed(gl, vArray, x(), y, MAP_COLORS.violet, 0.08);   // x - y is perpendicular to a
     },
   });
 }

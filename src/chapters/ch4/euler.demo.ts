@@ -3,9 +3,9 @@
 // the right, 4.7). The line k where the xz-plane meets the turned x'z'-plane; the undo sequence
 // -gamma, -beta, -alpha in reverse order, since (AB)^-1 = B^-1 A^-1 (3.7).
 import { eulerYZY, Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, formatVector, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { COLORS, drawArrow, drawLine, drawOutline, drawPolygon, shade } from './draw';
-import { note, slot } from './panel';
+import {
+  Demo, type Dispose, drawArrow, drawOutline, drawPolygon, drawSegment, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, note, shade, slot, thinArrow, Transform, VertexArray,
+} from '../../gl';
 import { beginScene, orbit } from './scene';
 
 const STEPS = [
@@ -56,22 +56,22 @@ export function mount(figure: HTMLElement): Dispose {
       stepNote.textContent = `Schritt ${step.value}: ${STEPS[step.value]}`;
       beginScene(gl, transform, vArray, view, 2.2, frame.width, frame.height, 1.8);
       const M = current();
-      const colors = [COLORS.e1, COLORS.e2, COLORS.e3];
-      for (let j = 0; j < 3; j++) drawArrow(gl, vArray, O, M.column(j).scale(1.4), colors[j]!, 0.14);   // x', y', z'
+      const colors = [MAP_COLORS.e1, MAP_COLORS.e2, MAP_COLORS.e3];
+      for (let j = 0; j < 3; j++) drawArrow(gl, vArray, O, M.column(j).scale(1.4), thinArrow(colors[j]!, 0.14));   // x', y', z'
       const kk = k();
       if (kk.length() > 1e-6) {
         const d = kk.normalize().scale(2);
-        drawLine(gl, vArray, d.negate(), d, COLORS.accent);
+        drawSegment(gl, vArray, d.negate(), d, MAP_COLORS.accent);
       }
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
       gl.depthMask(false);
       const xz = square(new Vec3(1, 0, 0), new Vec3(0, 0, 1), 1.6);
-      drawPolygon(gl, vArray, xz, COLORS.original, 0.18);
-      drawOutline(gl, vArray, xz, COLORS.gridImage);
+      drawPolygon(gl, vArray, xz, MAP_COLORS.original, 0.18);
+      drawOutline(gl, vArray, xz, MAP_COLORS.gridImage);
       const turned = square(M.column(0), M.column(2), 1.2);   // the x'z'-plane
-      drawPolygon(gl, vArray, turned, shade(COLORS.e3, 0.9), 0.3);
-      drawOutline(gl, vArray, turned, COLORS.e3);
+      drawPolygon(gl, vArray, turned, shade(MAP_COLORS.e3, 0.9), 0.3);
+      drawOutline(gl, vArray, turned, MAP_COLORS.e3);
       gl.depthMask(true);
     },
   });

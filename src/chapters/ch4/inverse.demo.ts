@@ -1,11 +1,12 @@
 // Inverse map (4.4): y = A x (4.8) is undone by x = A^-1 y. For a rotation the inverse is the
 // rotation by -phi and equals the transpose, R^-1 = R^τ (4.13); a scaling by 0 has no inverse.
 import { Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  Demo, type Dispose, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, slot, Transform, VertexArray,
+} from '../../gl';
 import { equal, transpose } from '../ch3/matrix';
-import { block2, COLORS, drawDashed, drawPoints, embed2, gridLines, LETTER_F, LETTER_F_TRIANGLES, planeView } from './draw';
+import { block2, drawDashed } from './draw';
 import { rotation, scaling, shear } from './maps2d';
-import { MatrixView, note, slot } from './panel';
 
 type Kind = 'drehung' | 'streckung' | 'scherung';
 
@@ -68,14 +69,14 @@ export function mount(figure: HTMLElement): Dispose {
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
       const M = embed2(A());
-      drawPoints(gl, vArray, gl.LINES, gridLines(Mat3.identity(), 3), COLORS.grid);
-      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES, COLORS.original, 0.35);
-      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), COLORS.image, 0.6);
-      drawDashed(gl, vArray, corner, M.transform(corner), COLORS.image, 0.06);
+      drawVertices(gl, vArray, gl.LINES, mappedGridLines(Mat3.identity(), 3), MAP_COLORS.grid);
+      drawVertices(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES, MAP_COLORS.original, 0.35);
+      drawVertices(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), MAP_COLORS.image, 0.6);
+      drawDashed(gl, vArray, corner, M.transform(corner), MAP_COLORS.image, 0.06);
       if (inv) {
         // A^-1 applied to the image: back on the original.
         const N = embed2(inv);
-        drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => N.transform(M.transform(p))), COLORS.accent);
+        drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => N.transform(M.transform(p))), MAP_COLORS.accent);
       }
     },
   });

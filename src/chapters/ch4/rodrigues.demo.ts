@@ -3,8 +3,10 @@
 // + sin phi v lies on the circle about the axis. x' is computed by (4.9) and by the matrix
 // (4.11); the trace gives the angle back (4.12).
 import { Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, formatVector, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { circlePoints, COLORS, drawArrow, drawDashed, drawDot, drawPoints } from './draw';
+import {
+  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, thinArrow, Transform, VertexArray,
+} from '../../gl';
+import { circlePoints, drawDashed } from './draw';
 import { angleFromTrace, decompose, rodrigues } from './rodrigues';
 import { beginScene, direction, orbit } from './scene';
 
@@ -42,19 +44,19 @@ export function mount(figure: HTMLElement): Dispose {
       beginScene(gl, transform, vArray, view, 2.4, frame.width, frame.height, 1.6);
       const { x0, u, v } = decompose(x(), a());
       const xr = rodrigues(x(), a(), phi.value);
-      drawDashed(gl, vArray, a().scale(-2.3), a().scale(2.3), COLORS.accent);   // the axis
-      drawArrow(gl, vArray, O, a(), COLORS.accent, 0.12);
-      drawArrow(gl, vArray, O, x0, COLORS.original, 0.1);
-      drawArrow(gl, vArray, x0, x0.add(u), COLORS.e1, 0.1);
-      drawArrow(gl, vArray, x0, x0.add(v), COLORS.e2, 0.1);
+      drawDashed(gl, vArray, a().scale(-2.3), a().scale(2.3), MAP_COLORS.accent);   // the axis
+      drawArrow(gl, vArray, O, a(), thinArrow(MAP_COLORS.accent, 0.12));
+      drawArrow(gl, vArray, O, x0, thinArrow(MAP_COLORS.original, 0.1));
+      drawArrow(gl, vArray, x0, x0.add(u), thinArrow(MAP_COLORS.e1, 0.1));
+      drawArrow(gl, vArray, x0, x0.add(v), thinArrow(MAP_COLORS.e2, 0.1));
       // The circle of x: the arc from x to x' violet, the rest grey.
       const [from, to] = phi.value >= 0 ? [phi.value, 360] : [0, 360 + phi.value];
-      drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(x0, u, v, 0, phi.value, 48), COLORS.violet);
-      drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(x0, u, v, from, to, 64), COLORS.gridImage);
-      drawArrow(gl, vArray, O, x(), COLORS.point, 0.12);
-      drawArrow(gl, vArray, O, xr, COLORS.violet, 0.12);
-      drawDashed(gl, vArray, x0, xr, COLORS.violet, 0.06);   // u' = cos phi u + sin phi v
-      drawDot(gl, vArray, x0, COLORS.original, 0.04);
+      drawVertices(gl, vArray, gl.LINE_STRIP, circlePoints(x0, u, v, 0, phi.value, 48), MAP_COLORS.violet);
+      drawVertices(gl, vArray, gl.LINE_STRIP, circlePoints(x0, u, v, from, to, 64), MAP_COLORS.gridImage);
+      drawArrow(gl, vArray, O, x(), thinArrow(MAP_COLORS.point, 0.12));
+      drawArrow(gl, vArray, O, xr, thinArrow(MAP_COLORS.violet, 0.12));
+      drawDashed(gl, vArray, x0, xr, MAP_COLORS.violet, 0.06);   // u' = cos phi u + sin phi v
+      drawDot(gl, vArray, x0, MAP_COLORS.original, 0.04);
     },
   });
 }

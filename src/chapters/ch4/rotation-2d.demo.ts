@@ -1,9 +1,10 @@
 // The rotation of the plane by phi about the origin (4.2, example 1): R(phi) of (4.5), whose
 // columns are the rotated basis vectors e1' = (cos phi, sin phi), e2' = (-sin phi, cos phi).
 import { Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { block2, circlePoints, COLORS, drawArrow, drawPoints, gridLines, LETTER_F, LETTER_F_TRIANGLES, planeView, shade } from './draw';
-import { MatrixView, slot } from './panel';
+import {
+  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, planeView, shade, slot, thinArrow, Transform, VertexArray,
+} from '../../gl';
+import { block2, circlePoints } from './draw';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -35,22 +36,22 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
-      drawPoints(gl, vArray, gl.LINES, gridLines(Mat3.identity(), 3), COLORS.grid);
-      drawPoints(gl, vArray, gl.LINE_STRIP, circlePoints(O, new Vec3(1, 0, 0), new Vec3(0, 1, 0)), COLORS.gridImage);   // the unit circle
-      drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F, COLORS.original);
-      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), COLORS.image, 0.55);
-      drawArrow(gl, vArray, O, new Vec3(1, 0, 0), shade(COLORS.e1, 0.45), 0.1);
-      drawArrow(gl, vArray, O, new Vec3(0, 1, 0), shade(COLORS.e2, 0.45), 0.1);
+      drawVertices(gl, vArray, gl.LINES, mappedGridLines(Mat3.identity(), 3), MAP_COLORS.grid);
+      drawVertices(gl, vArray, gl.LINE_STRIP, circlePoints(O, new Vec3(1, 0, 0), new Vec3(0, 1, 0)), MAP_COLORS.gridImage);   // the unit circle
+      drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F, MAP_COLORS.original);
+      drawVertices(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), MAP_COLORS.image, 0.55);
+      drawArrow(gl, vArray, O, new Vec3(1, 0, 0), thinArrow(shade(MAP_COLORS.e1, 0.45), 0.1));
+      drawArrow(gl, vArray, O, new Vec3(0, 1, 0), thinArrow(shade(MAP_COLORS.e2, 0.45), 0.1));
       // The angle phi as an arc of radius 0.35 from e1 to e1'.
       const arc = circlePoints(O, new Vec3(0.35, 0, 0), new Vec3(0, 0.35, 0), 0, phi.value, 40);
-      drawPoints(gl, vArray, gl.LINE_STRIP, arc, COLORS.accent);
+      drawVertices(gl, vArray, gl.LINE_STRIP, arc, MAP_COLORS.accent);
       if (Math.abs(phi.value) > 15) {
         // Arrow head on the arc: from 12° before its end to its end.
         const back = circlePoints(O, new Vec3(0.35, 0, 0), new Vec3(0, 0.35, 0), phi.value - Math.sign(phi.value) * 12, phi.value, 1);
-        drawArrow(gl, vArray, back[0]!, back[1]!, COLORS.accent, 0.07);
+        drawArrow(gl, vArray, back[0]!, back[1]!, thinArrow(MAP_COLORS.accent, 0.07));
       }
-      drawArrow(gl, vArray, O, M.column(0), COLORS.e1, 0.1);
-      drawArrow(gl, vArray, O, M.column(1), COLORS.e2, 0.1);
+      drawArrow(gl, vArray, O, M.column(0), thinArrow(MAP_COLORS.e1, 0.1));
+      drawArrow(gl, vArray, O, M.column(1), thinArrow(MAP_COLORS.e2, 0.1));
     },
   });
 }

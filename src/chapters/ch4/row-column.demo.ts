@@ -1,11 +1,12 @@
 // Left instead of right multiplication (4.6): the same map written as y = A x with column
 // vectors and as y^τ = x^τ A^τ with row vectors (by (3.4)), and how A sits in the column-major
 // Float32Array that gl-matrix and WebGL use.
+import './float32.css';
 import { Mat3, Mat4, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, slot, thinArrow, Transform, VertexArray,
+} from '../../gl';
 import { multiply, transpose } from '../ch3/matrix';
-import { COLORS, drawArrow, drawPoints, gridLines, planeView } from './draw';
-import { MatrixView, slot } from './panel';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 9 });
@@ -97,9 +98,9 @@ export function mount(figure: HTMLElement): Dispose {
       transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
       gl.clearColor(0, 0, 0, 1);
       gl.clear(gl.COLOR_BUFFER_BIT);
-      drawPoints(gl, vArray, gl.LINES, gridLines(Mat3.identity(), 4), COLORS.grid);
-      drawArrow(gl, vArray, O, new Vec3(x().x, x().y, 0), COLORS.point, 0.15);
-      drawArrow(gl, vArray, O, new Vec3(y.x, y.y, 0), COLORS.violet, 0.15);
+      drawVertices(gl, vArray, gl.LINES, mappedGridLines(Mat3.identity(), 4), MAP_COLORS.grid);
+      drawArrow(gl, vArray, O, new Vec3(x().x, x().y, 0), thinArrow(MAP_COLORS.point, 0.15));
+      drawArrow(gl, vArray, O, new Vec3(y.x, y.y, 0), thinArrow(MAP_COLORS.violet, 0.15));
     },
   });
 }

@@ -2,8 +2,7 @@
 // (sliders, arrow keys, drag), an orthographic view of [-r, r], the coordinate axes as arrows,
 // and directions given by two angles.
 import { toRadians, Vec3 } from '../../math';
-import type { Demo, Slider, Transform, VertexArray } from '../../gl';
-import { COLORS, drawArrow, shade } from './draw';
+import { type Demo, drawArrow, fitOrtho, MAP_COLORS, shade, type Slider, thinArrow, type Transform, type VertexArray } from '../../gl';
 
 /** Azimuth and elevation sliders that orbit the camera, with keys and drag. */
 export function orbit(demo: Demo, azimuthDeg = 30, elevationDeg = 20): { azimut: Slider; elevation: Slider } {
@@ -15,17 +14,15 @@ export function orbit(demo: Demo, azimuthDeg = 30, elevationDeg = 20): { azimut:
 
 /** Clears, sets P (orthographic, [-r, r] across the shorter side) and V (lookAt2), and draws the axes. */
 export function beginScene(gl: WebGL2RenderingContext, t: Transform, va: VertexArray, view: { azimut: Slider; elevation: Slider }, r: number, width: number, height: number, axisLength = r * 0.85): void {
-  const ax = width >= height ? width / height : 1;
-  const ay = width >= height ? 1 : height / width;
-  t.ortho(gl, -r * ax, r * ax, -r * ay, r * ay, -4 * r, 4 * r);
+  t.setP(gl, fitOrtho({ width, height }, r, -4 * r, 4 * r, 'shorter'));
   gl.clearColor(0, 0, 0, 1);
   gl.enable(gl.DEPTH_TEST);
   gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
   t.lookAt2(gl, 2 * r, view.azimut.value, view.elevation.value);
   const O = new Vec3(0, 0, 0);
-  drawArrow(gl, va, O, new Vec3(axisLength, 0, 0), shade(COLORS.e1, 0.5), 0.1 * r / 2);
-  drawArrow(gl, va, O, new Vec3(0, axisLength, 0), shade(COLORS.e2, 0.5), 0.1 * r / 2);
-  drawArrow(gl, va, O, new Vec3(0, 0, axisLength), shade(COLORS.e3, 0.5), 0.1 * r / 2);
+  drawArrow(gl, va, O, new Vec3(axisLength, 0, 0), thinArrow(shade(MAP_COLORS.e1, 0.5), 0.1 * r / 2));
+  drawArrow(gl, va, O, new Vec3(0, axisLength, 0), thinArrow(shade(MAP_COLORS.e2, 0.5), 0.1 * r / 2));
+  drawArrow(gl, va, O, new Vec3(0, 0, axisLength), thinArrow(shade(MAP_COLORS.e3, 0.5), 0.1 * r / 2));
 }
 
 /** The unit vector with azimuth (from the z-axis towards the x-axis) and elevation (above the xz-plane) in degrees. */

@@ -5,10 +5,9 @@
 // drawn as a ghost, so the difference is in the picture, not only in the matrices.
 import { Mat4, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawAxes, drawGrid, formatNumber, initShaders, Labels, MyShaders, testMode, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, testMode, Transform, VertexArray,
 } from '../../gl';
 import { type Axis, compose, type Mode, productLabel, type Step, stepLabel, stepMatrix } from './motions';
-import { beginView, box, segments } from './scene';
 
 const STEP_MS = 700;   // duration of one animated step
 
@@ -70,8 +69,8 @@ export function mount(figure: HTMLElement): Dispose {
   function zeichneObjekt(gl: WebGL2RenderingContext, names: boolean) {
     transform.setShadingLevel(gl, 1);
     drawAxes(gl, vArray, { length: 1.5, ...(names ? { names: ['x′', 'y′', 'z′'], labels, transform } : {}) });
-    box(gl, vArray, new Vec3(0, 0, 0), new Vec3(1.2, 0.25, 0.5), [0.95, 0.6, 0.2]);
-    box(gl, vArray, new Vec3(0, 0.25, 0), new Vec3(0.25, 0.9, 0.5), [0.85, 0.85, 0.9]);
+    drawBox(gl, vArray, new Vec3(0, 0, 0), new Vec3(1.2, 0.25, 0.5), [0.95, 0.6, 0.2]);
+    drawBox(gl, vArray, new Vec3(0, 0.25, 0), new Vec3(0.25, 0.9, 0.5), [0.85, 0.85, 0.9]);
     transform.setShadingLevel(gl, 0);
   }
 
@@ -82,8 +81,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      const a = height / width;
-      transform.perspective(gl, -0.5, 0.5, -0.5 * a, 0.5 * a, 1, 100);
+      transform.setP(gl, fitPerspective({ width, height }, 0.5, 1, 100));
     },
     display(gl, frame) {
       partial = undefined;
@@ -117,7 +115,7 @@ export function mount(figure: HTMLElement): Dispose {
         const before = compose(steps, mode.value, { index: k, t: 0 });
         const dir = stepMatrix({ kind: 'translate', axis: last.axis, amount: 1 }).transform(Vec3.ZERO);
         const axisMatrix = mode.value === 'absolut' ? transform.getM() : before;
-        segments(gl, vArray, [axisMatrix.transform(dir.scale(-6)), axisMatrix.transform(dir.scale(6))], [1, 0.9, 0.2]);
+        drawVertices(gl, vArray, gl.LINES, [axisMatrix.transform(dir.scale(-6)), axisMatrix.transform(dir.scale(6))], [1, 0.9, 0.2]);
       }
 
       transform.setM(gl, M());

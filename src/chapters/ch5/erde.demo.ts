@@ -4,10 +4,10 @@
 // system with x' = M⁻¹ · x (5.1), and azimuth and elevation are read off there.
 import { Mat4, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawAxes, drawSphere, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawCube, drawSphere, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
 } from '../../gl';
 import { lookAtSatellite, ortsMatrix, R_EARTH, satellitePosition } from './erde';
-import { beginView, circle, cube, segments } from './scene';
+import { circle } from './scene';
 
 const R_ASTRA = 42050;   // km from the centre of the Earth (height 35680 km)
 const KM = 1 / 1000;     // the picture is drawn in units of 1000 km
@@ -45,8 +45,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      const a = height / width;
-      transform.perspective(gl, -0.5, 0.5, -0.5 * a, 0.5 * a, 1, 400);
+      transform.setP(gl, fitPerspective({ width, height }, 0.5, 1, 400));
     },
     display(gl, frame) {
       beginView(gl, { x: 0, y: 0, width: frame.width, height: frame.height }, [0.02, 0.03, 0.07]);
@@ -69,17 +68,17 @@ export function mount(figure: HTMLElement): Dispose {
       const a = (alpha.value * Math.PI) / 180;
       circle(gl, vArray, O, new Vec3(Math.sin(a), 0, Math.cos(a)), Vec3.E2, R_EARTH, [0.6, 0.75, 1]);
       circle(gl, vArray, O, Vec3.E3, Vec3.E2, R_EARTH, [0.5, 0.5, 0.55]);   // meridian of longitude 0 (+z)
-      segments(gl, vArray, [new Vec3(0, -1.4 * R_EARTH, 0), new Vec3(0, 1.4 * R_EARTH, 0)], [0.8, 0.8, 0.8]);   // Earth's axis
+      drawVertices(gl, vArray, gl.LINES, [new Vec3(0, -1.4 * R_EARTH, 0), new Vec3(0, 1.4 * R_EARTH, 0)], [0.8, 0.8, 0.8]);   // Earth's axis
       circle(gl, vArray, O, Vec3.E1, Vec3.E3, R_ASTRA, [0.35, 0.35, 0.4], 128);   // geostationary orbit
 
       // Astra, and the line of sight from P to it.
       const s = astra();
       const p = M().transform(Vec3.ZERO);
-      cube(gl, vArray, s, 900, [1, 0.85, 0.2]);
+      drawCube(gl, vArray, s, 900, [1, 0.85, 0.2]);
       labels.put(gl, transform, 'Astra', s, { color: new Vec3(1, 0.85, 0.2) });
       labels.put(gl, transform, 'P', p);
       labels.put(gl, transform, 'N', new Vec3(0, 1.4 * R_EARTH, 0));
-      segments(gl, vArray, [p, s], [1, 0.85, 0.2]);
+      drawVertices(gl, vArray, gl.LINES, [p, s], [1, 0.85, 0.2]);
 
       // The local system in P: x' east (red), y' up (green), z' south (blue), drawn 12 000 km long.
       transform.pushM();

@@ -4,8 +4,10 @@
 // D = T(q) · R2(δ) · T(-q), and applied from the right, V = V · D⁻¹. For contrast the pan about
 // the y-axis through O, V = V · R2(δ)⁻¹, carries the telescope away from its stand.
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { beginView, box, drawCameraGlyph, drawTown, perspectiveFor, splitTwo, title } from './scene';
+import {
+  beginView, Demo, type Dispose, drawBox, drawCameraGlyph, fitPerspective, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+} from '../../gl';
+import { drawTown } from './scene';
 
 const Q = new Vec3(4, 1.5, 4);                // the telescope's pivot on top of the stand
 const START = Mat4.translate(Q.negate());     // looking along -z, axes parallel to the world's
@@ -48,10 +50,10 @@ export function mount(figure: HTMLElement): Dispose {
 
   function zeichneFernrohr(gl: WebGL2RenderingContext) {
     transform.setShadingLevel(gl, 1);
-    box(gl, vArray, new Vec3(Q.x - 0.08, 0, Q.z - 0.08), new Vec3(Q.x + 0.08, Q.y - 0.1, Q.z + 0.08), [0.6, 0.6, 0.6]);   // stand
+    drawBox(gl, vArray, new Vec3(Q.x - 0.08, 0, Q.z - 0.08), new Vec3(Q.x + 0.08, Q.y - 0.1, Q.z + 0.08), [0.6, 0.6, 0.6]);   // stand
     transform.pushM();
     transform.multM(gl, V.inverse());   // the tube, in the Kamera-System
-    box(gl, vArray, new Vec3(-0.12, -0.12, -1.4), new Vec3(0.12, 0.12, 0.4), [0.9, 0.9, 0.95]);
+    drawBox(gl, vArray, new Vec3(-0.12, -0.12, -1.4), new Vec3(0.12, 0.12, 0.4), [0.9, 0.9, 0.95]);
     transform.popM(gl);
     transform.setShadingLevel(gl, 0);
   }
@@ -63,22 +65,22 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const [outside, camera] = splitTwo(frame.width, frame.height);
+      const [outside, camera] = sideBySide(frame.width, frame.height);
       gl.enable(gl.DEPTH_TEST);
       labels.clear();
       for (const [view, rect] of [['outside', outside], ['camera', camera]] as const) {
         beginView(gl, rect, [0.08, 0.09, 0.12]);
         transform.resetM(gl);
-        transform.setP(gl, perspectiveFor(rect));
+        transform.setP(gl, fitPerspective(rect, 0.3, 0.5, 60));
         transform.setV(gl, view === 'outside' ? Mat4.lookAt2(20, 40, 30) : V);
         transform.setLightPosition(gl, 4, 10, 6);
         drawTown(gl, vArray, transform, view === 'outside' ? labels : undefined);
         if (view === 'outside') {
           zeichneFernrohr(gl);
-          drawCameraGlyph(gl, vArray, transform, V.inverse(), labels);
+          drawCameraGlyph(gl, vArray, transform, V.inverse(), { labels: labels });
           labels.put(gl, transform, 'Stativ', new Vec3(Q.x, 0, Q.z));
         }
-        title(gl, labels, transform, view === 'outside' ? 'von aussen' : 'Blick durch das Fernrohr');
+        viewTitle(gl, labels, transform, view === 'outside' ? 'von aussen' : 'Blick durch das Fernrohr');
       }
     },
   });

@@ -3,9 +3,10 @@
 // axes); for contrast the same inputs can be taken as absolute rotations, M = R · M, about the
 // fixed axes of the Welt-System (drawn through the aeroplane's position, the origin).
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, drawAxes, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
 import { applyStep, type Axis, type Mode, stepLabel } from './motions';
-import { beginView, box, segments } from './scene';
 
 const STEP = 15;   // degrees per key press
 
@@ -45,12 +46,12 @@ export function mount(figure: HTMLElement): Dispose {
 
   function zeichneFlugzeug(gl: WebGL2RenderingContext) {
     transform.setShadingLevel(gl, 1);
-    box(gl, vArray, new Vec3(-0.25, -0.25, -2), new Vec3(0.25, 0.25, 1.6), [0.9, 0.9, 0.95]);      // fuselage
-    box(gl, vArray, new Vec3(-0.15, 0.25, -2), new Vec3(0.15, 0.3, -1.7), [0.3, 0.6, 1]);          // cockpit
-    box(gl, vArray, new Vec3(-2.4, -0.05, -0.6), new Vec3(0, 0.05, 0.4), [0.95, 0.4, 0.3]);        // left wing
-    box(gl, vArray, new Vec3(0, -0.05, -0.6), new Vec3(2.4, 0.05, 0.4), [0.3, 0.85, 0.4]);         // right wing (green, as at sea)
-    box(gl, vArray, new Vec3(-0.9, -0.03, 1.1), new Vec3(0.9, 0.03, 1.6), [0.8, 0.8, 0.85]);       // tailplane
-    box(gl, vArray, new Vec3(-0.04, 0.25, 1.1), new Vec3(0.04, 1.1, 1.6), [0.95, 0.75, 0.2]);      // fin
+    drawBox(gl, vArray, new Vec3(-0.25, -0.25, -2), new Vec3(0.25, 0.25, 1.6), [0.9, 0.9, 0.95]);      // fuselage
+    drawBox(gl, vArray, new Vec3(-0.15, 0.25, -2), new Vec3(0.15, 0.3, -1.7), [0.3, 0.6, 1]);          // cockpit
+    drawBox(gl, vArray, new Vec3(-2.4, -0.05, -0.6), new Vec3(0, 0.05, 0.4), [0.95, 0.4, 0.3]);        // left wing
+    drawBox(gl, vArray, new Vec3(0, -0.05, -0.6), new Vec3(2.4, 0.05, 0.4), [0.3, 0.85, 0.4]);         // right wing (green, as at sea)
+    drawBox(gl, vArray, new Vec3(-0.9, -0.03, 1.1), new Vec3(0.9, 0.03, 1.6), [0.8, 0.8, 0.85]);       // tailplane
+    drawBox(gl, vArray, new Vec3(-0.04, 0.25, 1.1), new Vec3(0.04, 1.1, 1.6), [0.95, 0.75, 0.2]);      // fin
     drawAxes(gl, vArray, { length: 2.6, headLength: 0.3, shaftRadius: 0.03, names: ['x′', 'y′', 'z′'], labels, transform });
     transform.setShadingLevel(gl, 0);
   }
@@ -62,8 +63,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      const a = height / width;
-      transform.perspective(gl, -0.5, 0.5, -0.5 * a, 0.5 * a, 1, 100);
+      transform.setP(gl, fitPerspective({ width, height }, 0.5, 1, 100));
     },
     display(gl, frame) {
       beginView(gl, { x: 0, y: 0, width: frame.width, height: frame.height }, [0.08, 0.09, 0.12]);
@@ -74,7 +74,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform.setLightPosition(gl, 4, 10, 6);
       // The fixed world axes through the aeroplane's position.
       for (const [d, c] of [[Vec3.E1, [0.6, 0.2, 0.2]], [Vec3.E2, [0.2, 0.55, 0.2]], [Vec3.E3, [0.2, 0.35, 0.7]]] as const) {
-        segments(gl, vArray, [d.scale(-4), d.scale(4)], c);
+        drawVertices(gl, vArray, gl.LINES, [d.scale(-4), d.scale(4)], c);
       }
       transform.setM(gl, M);
       zeichneFlugzeug(gl);

@@ -3,9 +3,11 @@
 // right, V = V · S⁻¹. The Lage-Matrix of the camera is M = V⁻¹. Left: the camera in the town,
 // right: its picture.
 import { Mat4 } from '../../math';
-import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  beginView, Demo, type Dispose, drawCameraGlyph, fitPerspective, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+} from '../../gl';
 import { applyCameraStep, type Axis, type Mode, type Step, stepLabel, stepMatrix } from './motions';
-import { beginView, drawCameraGlyph, drawTown, perspectiveFor, splitTwo, title } from './scene';
+import { drawTown } from './scene';
 
 const START = Mat4.lookAt2(9, 20, 15);   // the camera's initial position
 
@@ -54,18 +56,18 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const [outside, camera] = splitTwo(frame.width, frame.height);
+      const [outside, camera] = sideBySide(frame.width, frame.height);
       gl.enable(gl.DEPTH_TEST);
       labels.clear();
       for (const [view, rect] of [['outside', outside], ['camera', camera]] as const) {
         beginView(gl, rect, [0.08, 0.09, 0.12]);
         transform.resetM(gl);
-        transform.setP(gl, perspectiveFor(rect));
+        transform.setP(gl, fitPerspective(rect, 0.3, 0.5, 60));
         transform.setV(gl, view === 'outside' ? Mat4.lookAt2(22, -40, 35) : V);
         transform.setLightPosition(gl, 4, 10, 6);
         drawTown(gl, vArray, transform, view === 'outside' ? labels : undefined);
-        if (view === 'outside') drawCameraGlyph(gl, vArray, transform, V.inverse(), labels);
-        title(gl, labels, transform, view === 'outside' ? 'von aussen' : 'Bild der Kamera');
+        if (view === 'outside') drawCameraGlyph(gl, vArray, transform, V.inverse(), { labels: labels });
+        viewTitle(gl, labels, transform, view === 'outside' ? 'von aussen' : 'Bild der Kamera');
       }
     },
   });

@@ -2,8 +2,9 @@
 // equations x = M · x', x' = M⁻¹ · x (5.1) for a point P. The rotation R of S' is built from a
 // rotation about x and one about the absolute y-axis: R = R2(ψ) · R1(χ); then M = T(A) · R.
 import { Mat4, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, drawAxes, drawPoint, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { beginView, segments } from './scene';
+import {
+  beginView, Demo, type Dispose, drawAxes, drawPoint, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 10 });
@@ -37,8 +38,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      const a = height / width;
-      transform.perspective(gl, -0.5, 0.5, -0.5 * a, 0.5 * a, 1, 100);
+      transform.setP(gl, fitPerspective({ width, height }, 0.5, 1, 100));
     },
     display(gl, frame) {
       beginView(gl, { x: 0, y: 0, width: frame.width, height: frame.height }, [0.08, 0.09, 0.12]);
@@ -54,8 +54,8 @@ export function mount(figure: HTMLElement): Dispose {
       vArray.setColor(1, 0.9, 0.2);
       drawPoint(gl, vArray, P, 0.12);
       transform.setShadingLevel(gl, 0);
-      segments(gl, vArray, [Vec3.ZERO, P], [0.6, 0.6, 0.6]);    // the position vector x of P in S
-      segments(gl, vArray, [A, P], [1, 0.75, 0.4]);             // and its position relative to A
+      drawVertices(gl, vArray, gl.LINES, [Vec3.ZERO, P], [0.6, 0.6, 0.6]);    // the position vector x of P in S
+      drawVertices(gl, vArray, gl.LINES, [A, P], [1, 0.75, 0.4]);             // and its position relative to A
       labels.put(gl, transform, 'O', Vec3.ZERO);
       labels.put(gl, transform, 'P', P, { color: new Vec3(1, 0.9, 0.2) });
       transform.setM(gl, M());                                  // from here on: coordinates in S'

@@ -3,8 +3,10 @@
 // camera in A looking at B, M = T · R with the basis vectors in the columns of R, V = Rᵀ · T⁻¹.
 // Left: the camera from outside; right: its picture.
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { beginView, cube, drawCameraGlyph, drawTown, perspectiveFor, segments, splitTwo, title } from './scene';
+import {
+  beginView, Demo, type Dispose, drawCameraGlyph, drawCube, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+} from '../../gl';
+import { drawTown } from './scene';
 
 type Art = 'azel' | 'lookat';
 
@@ -65,14 +67,14 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const [outside, camera] = splitTwo(frame.width, frame.height);
+      const [outside, camera] = sideBySide(frame.width, frame.height);
       gl.enable(gl.DEPTH_TEST);
       labels.clear();
       const ok = typeof viewMatrix() !== 'string';
       for (const [view, rect] of [['outside', outside], ['camera', camera]] as const) {
         beginView(gl, rect, [0.08, 0.09, 0.12]);
         transform.resetM(gl);
-        transform.setP(gl, perspectiveFor(rect));
+        transform.setP(gl, fitPerspective(rect, 0.3, 0.5, 60));
         transform.setV(gl, view === 'outside' ? Mat4.lookAt2(15, 50, 30).postMultiply(Mat4.translate(-1, -1, 0)) : V());
         transform.setLightPosition(gl, 4, 10, 6);
         if (view === 'camera' && !ok) continue;
@@ -80,14 +82,14 @@ export function mount(figure: HTMLElement): Dispose {
         if (art.value === 'lookat') {
           // The target B (in the camera's picture it lies in the centre) and the line of sight AB.
           transform.setShadingLevel(gl, 1);
-          cube(gl, vArray, B(), 0.15, [1, 1, 1]);
+          drawCube(gl, vArray, B(), 0.15, [1, 1, 1]);
           transform.setShadingLevel(gl, 0);
-          segments(gl, vArray, [A(), B()], [1, 1, 1]);
+          drawVertices(gl, vArray, gl.LINES, [A(), B()], [1, 1, 1]);
           labels.put(gl, transform, 'B', B());
           if (view === 'outside') labels.put(gl, transform, 'A', A());
         }
-        if (view === 'outside' && ok) drawCameraGlyph(gl, vArray, transform, V().inverse(), labels);
-        title(gl, labels, transform, view === 'outside' ? 'von aussen' : 'Bild der Kamera');
+        if (view === 'outside' && ok) drawCameraGlyph(gl, vArray, transform, V().inverse(), { labels: labels });
+        viewTitle(gl, labels, transform, view === 'outside' ? 'von aussen' : 'Bild der Kamera');
       }
     },
   });

@@ -4,8 +4,9 @@
 // of the cube that are parallel in space meet in a vanishing point, the image of their common
 // direction d: (-n d_x / d_z, -n d_y / d_z); edges parallel to the window stay parallel.
 import { centralProjection, Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { beginView, loop, perspectiveFor, segments, splitTwo, title } from '../ch5/scene';
+import {
+  beginView, Demo, type Dispose, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+} from '../../gl';
 
 const [WX, WY] = [1.2, 0.9];                     // half width and half height of the window
 const EDGE_COLORS = [[0.95, 0.35, 0.3], [0.3, 0.85, 0.4], [0.35, 0.6, 1]] as const;
@@ -52,7 +53,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const [outside, front] = splitTwo(frame.width, frame.height);
+      const [outside, front] = sideBySide(frame.width, frame.height);
       labels.clear();
       const pts = corners();
       const img = pts.map((p) => centralProjection(p, n.value));   // (6.1)
@@ -62,32 +63,32 @@ export function mount(figure: HTMLElement): Dispose {
       // Left: from outside.
       beginView(gl, outside, [0.08, 0.09, 0.12]);
       transform.resetM(gl);
-      transform.setP(gl, perspectiveFor(outside, 0.5, 60, 0.28));
+      transform.setP(gl, fitPerspective(outside, 0.28, 0.5, 60));
       transform.setV(gl, Mat4.lookAt2(8, 50, 18).postMultiply(Mat4.translate(-0.3, 0.2, 2.7)));
-      loop(gl, vArray, windowRect, [0.85, 0.85, 0.85]);
-      segments(gl, vArray, pts.flatMap((p) => [p, Vec3.ZERO]), [0.45, 0.45, 0.5]);            // rays to the eye
-      edges(pts, (a, b, k) => segments(gl, vArray, [a, b], EDGE_COLORS[k]!));
-      edges(img, (a, b, k) => segments(gl, vArray, [a, b], EDGE_COLORS[k]!));               // the painted picture
+      drawVertices(gl, vArray, gl.LINE_LOOP, windowRect, [0.85, 0.85, 0.85]);
+      drawVertices(gl, vArray, gl.LINES, pts.flatMap((p) => [p, Vec3.ZERO]), [0.45, 0.45, 0.5]);            // rays to the eye
+      edges(pts, (a, b, k) => drawVertices(gl, vArray, gl.LINES, [a, b], EDGE_COLORS[k]!));
+      edges(img, (a, b, k) => drawVertices(gl, vArray, gl.LINES, [a, b], EDGE_COLORS[k]!));               // the painted picture
       labels.put(gl, transform, 'Auge', Vec3.ZERO);
       labels.put(gl, transform, 'Fenster', windowRect[2]!);
-      title(gl, labels, transform, 'von aussen');
+      viewTitle(gl, labels, transform, 'von aussen');
 
       // Right: the window from the front, in its own coordinates x', y'.
       beginView(gl, front, [0.08, 0.09, 0.12]);
       const a = front.height / front.width, s = 2.8;
       transform.setV(gl, Mat4.translate(0, 0, N));   // the image plane z = -n into z = 0
       transform.setP(gl, Mat4.ortho(-s, s, -s * a, s * a, -1, 1));
-      segments(gl, vArray, [new Vec3(-s, 0, -N), new Vec3(s, 0, -N)], [0.25, 0.27, 0.32]);
+      drawVertices(gl, vArray, gl.LINES, [new Vec3(-s, 0, -N), new Vec3(s, 0, -N)], [0.25, 0.27, 0.32]);
       vanishing().forEach((F, k) => {
         if (!F) return;
         // Extend every edge of direction k to its vanishing point.
         const c = EDGE_COLORS[k]!;
-        edges(img, (p, q, kk) => kk === k && segments(gl, vArray, [p, F, q, F], [c[0] * 0.45, c[1] * 0.45, c[2] * 0.45]));
+        edges(img, (p, q, kk) => kk === k && drawVertices(gl, vArray, gl.LINES, [p, F, q, F], [c[0] * 0.45, c[1] * 0.45, c[2] * 0.45]));
         labels.put(gl, transform, `F${'₁₂₃'[k]}`, F, { color: new Vec3(c[0], c[1], c[2]) });
       });
-      loop(gl, vArray, windowRect, [0.85, 0.85, 0.85]);
-      edges(img, (p, q, k) => segments(gl, vArray, [p, q], EDGE_COLORS[k]!));
-      title(gl, labels, transform, 'das Fenster von vorn');
+      drawVertices(gl, vArray, gl.LINE_LOOP, windowRect, [0.85, 0.85, 0.85]);
+      edges(img, (p, q, k) => drawVertices(gl, vArray, gl.LINES, [p, q], EDGE_COLORS[k]!));
+      viewTitle(gl, labels, transform, 'das Fenster von vorn');
     },
   });
 }

@@ -5,9 +5,8 @@
 // the cube [-1, 1]³ (W = P·V applied to the scene, then looked at from outside).
 import { Mat4, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawAxes, drawWireBox, formatNumber, initShaders, Labels, Transform, VertexArray, viewingVolumeEdges,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, drawWireBox, formatNumber, initShaders, Labels, letterbox, type Rect, Transform, VertexArray, viewingVolumeEdges, viewTitle,
 } from '../../gl';
-import { beginView, box, fit, type Rect, segments, title } from '../ch5/scene';
 import { ClipUniforms, fClip, vClip } from './clip-shader';
 import { classifyBox, type Lage, SCENE } from './frustum';
 
@@ -42,7 +41,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   function zeichneSzene(gl: WebGL2RenderingContext) {
     transform.setShadingLevel(gl, 1);
-    for (const b of SCENE) box(gl, vArray, b.min, b.max, b.color);
+    for (const b of SCENE) drawBox(gl, vArray, b.min, b.max, b.color);
     transform.setShadingLevel(gl, 0);
   }
 
@@ -80,27 +79,27 @@ export function mount(figure: HTMLElement): Dispose {
       drawAxes(gl, vArray, { length: 1.5, names: ['x', 'y', 'z'], labels, transform });   // the Kamera-System
       transform.setShadingLevel(gl, 0);
       const edges = viewingVolumeEdges(Pcam);
-      segments(gl, vArray, edges, [1, 0.85, 0.2]);
+      drawVertices(gl, vArray, gl.LINES, edges, [1, 0.85, 0.2]);
       // The rays from the eye through the corners of the window (near rectangle) to the far plane.
       const farCorners = [-1, 1].flatMap((x) => [-1, 1].map((y) => Pcam.inverse().transform(new Vec3(x, y, 1))));
-      segments(gl, vArray, farCorners.flatMap((c) => [Vec3.ZERO, c]), [0.55, 0.5, 0.3]);
+      drawVertices(gl, vArray, gl.LINES, farCorners.flatMap((c) => [Vec3.ZERO, c]), [0.55, 0.5, 0.3]);
       labels.put(gl, transform, 'Auge', Vec3.ZERO);
       labels.put(gl, transform, 'near', Pcam.inverse().transform(new Vec3(1, 1, -1)), { color: new Vec3(1, 0.85, 0.2) });
       labels.put(gl, transform, 'far', Pcam.inverse().transform(new Vec3(1, 1, 1)), { color: new Vec3(1, 0.85, 0.2) });
-      title(gl, labels, transform, 'von aussen');
+      viewTitle(gl, labels, transform, 'von aussen');
       clip.set(gl, { W: I, C, fade: true, background: BG });
       zeichneSzene(gl);
 
       // 2. The camera's picture: P and V of the camera, the GPU clips. The viewport has the
       // proportions of the window rectangle (right - left) : (top - bottom), so nothing is distorted.
       beginView(gl, camera, [0.03, 0.03, 0.04]);
-      beginView(gl, fit(camera, (right.value - left.value) / (top.value - bottom.value)), BG);
+      beginView(gl, letterbox(camera, (right.value - left.value) / (top.value - bottom.value)), BG);
       transform.setV(gl, Mat4.identity());
       transform.setP(gl, Pcam);
       clip.set(gl, { W: I, C, fade: false, background: BG });
       zeichneSzene(gl);
       gl.viewport(camera.x, camera.y, camera.width, camera.height);
-      title(gl, labels, transform, 'Bild der Kamera');
+      viewTitle(gl, labels, transform, 'Bild der Kamera');
 
       // 3. NDC: the scene mapped with W = P (then divided by w); the frustum is now the cube.
       // The view mirrors z_n (S(1, 1, -1)) so that the far face lies behind, as in view 1.
@@ -112,7 +111,7 @@ export function mount(figure: HTMLElement): Dispose {
       clip.set(gl, { W: I, C: I, fade: false, background: BG });
       vArray.setColor(1, 0.85, 0.2);
       drawWireBox(gl, vArray, new Vec3(-1, -1, -1), new Vec3(1, 1, 1));
-      title(gl, labels, transform, 'NDC: der Würfel [−1, 1]³');
+      viewTitle(gl, labels, transform, 'NDC: der Würfel [−1, 1]³');
     },
   });
 }

@@ -2,8 +2,9 @@
 // as wide as the frustum of Mat4.perspective at the scene's distance D, so both pictures show the
 // scene's centre at the same size: the farther away the scene, the more alike they look.
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, drawViewingVolume, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { beginView, cube, fit, perspectiveFor, splitTwo, title } from '../ch5/scene';
+import {
+  beginView, Demo, type Dispose, drawCube, drawViewingVolume, fitPerspective, formatNumber, initShaders, Labels, letterbox, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+} from '../../gl';
 
 type Art = 'zentral' | 'normal';
 const [N, HW, HH] = [2, 0.8, 0.6];   // near plane and half window of the central projection
@@ -28,7 +29,7 @@ export function mount(figure: HTMLElement): Dispose {
     transform.setShadingLevel(gl, 1);
     const colors = [[0.9, 0.45, 0.3], [0.35, 0.6, 0.95], [0.4, 0.8, 0.45]] as const;
     for (let i = -1; i <= 1; i++) {
-      for (let j = -1; j <= 1; j++) cube(gl, vArray, new Vec3(1.6 * i, -0.6, -dist.value + 1.6 * j), 0.45, colors[j + 1]!);
+      for (let j = -1; j <= 1; j++) drawCube(gl, vArray, new Vec3(1.6 * i, -0.6, -dist.value + 1.6 * j), 0.45, colors[j + 1]!);
     }
     transform.setShadingLevel(gl, 0);
   }
@@ -40,12 +41,12 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const [outside, camera] = splitTwo(frame.width, frame.height);
+      const [outside, camera] = sideBySide(frame.width, frame.height);
       gl.enable(gl.DEPTH_TEST);
       labels.clear();
       beginView(gl, outside, [0.08, 0.09, 0.12]);
       transform.resetM(gl);
-      transform.setP(gl, perspectiveFor(outside));
+      transform.setP(gl, fitPerspective(outside, 0.3, 0.5, 60));
       transform.setV(gl, Mat4.lookAt2(far() * 1.05, 60, 25).postMultiply(Mat4.translate(0, 0, far() / 2)));
       transform.setLightPosition(gl, 4, 10, 6);
       zeichneSzene(gl);
@@ -55,16 +56,16 @@ export function mount(figure: HTMLElement): Dispose {
         drawViewingVolume(gl, vArray, a === 'zentral' ? zentral() : normal());
       }
       labels.put(gl, transform, 'Kamera', Vec3.ZERO);
-      title(gl, labels, transform, 'von aussen');
+      viewTitle(gl, labels, transform, 'von aussen');
 
       beginView(gl, camera, [0.03, 0.03, 0.04]);
-      beginView(gl, fit(camera, HW / HH), [0.08, 0.09, 0.12]);
+      beginView(gl, letterbox(camera, HW / HH), [0.08, 0.09, 0.12]);
       transform.setV(gl, Mat4.identity());
       transform.setP(gl, P());
       transform.setLightPosition(gl, 4, 10, 6);
       zeichneSzene(gl);
       gl.viewport(camera.x, camera.y, camera.width, camera.height);
-      title(gl, labels, transform, art.value === 'zentral' ? 'Bild: Zentralprojektion' : 'Bild: Normalprojektion');
+      viewTitle(gl, labels, transform, art.value === 'zentral' ? 'Bild: Zentralprojektion' : 'Bild: Normalprojektion');
     },
   });
 }

@@ -4,9 +4,8 @@
 // ray from the eye, right in the standard cube, where the ray has become parallel to the z_n-axis.
 import { Mat4, perspectiveDivide, Vec3, Vec4 } from '../../math';
 import {
-  Demo, type Dispose, drawPoint, drawViewingVolume, drawWireBox, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawPoint, drawVertices, drawViewingVolume, drawWireBox, fitPerspective, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
-import { beginView, perspectiveFor, segments, splitTwo, title } from '../ch5/scene';
 
 const [L, R, B, T, N, F] = [-1, 1, -0.75, 0.75, 2, 10];
 
@@ -56,7 +55,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const [outside, cube] = splitTwo(frame.width, frame.height);
+      const [outside, cube] = sideBySide(frame.width, frame.height);
       gl.enable(gl.DEPTH_TEST);
       labels.clear();
       const p = new Vec3(px.value, py.value, pz.value);
@@ -66,35 +65,35 @@ export function mount(figure: HTMLElement): Dispose {
       // Left: the frustum in the Kamera-System, the eye, the ray from the eye through P.
       beginView(gl, outside, [0.08, 0.09, 0.12]);
       transform.resetM(gl);
-      transform.setP(gl, perspectiveFor(outside));
+      transform.setP(gl, fitPerspective(outside, 0.3, 0.5, 60));
       transform.setV(gl, Mat4.lookAt2(15, 50, 20).postMultiply(Mat4.translate(0, 0, 5)));
       transform.setLightPosition(gl, 4, 10, 6);
       vArray.setColor(0.6, 0.6, 0.65);
       drawViewingVolume(gl, vArray, P);
-      segments(gl, vArray, [Vec3.ZERO, p.scale(F / Math.max(-p.z, 0.5))], [0.5, 0.5, 0.55]);
+      drawVertices(gl, vArray, gl.LINES, [Vec3.ZERO, p.scale(F / Math.max(-p.z, 0.5))], [0.5, 0.5, 0.55]);
       transform.setShadingLevel(gl, 1);
       vArray.setColor(color[0], color[1], color[2]);
       drawPoint(gl, vArray, p, 0.22);
       transform.setShadingLevel(gl, 0);
       labels.put(gl, transform, 'Auge', Vec3.ZERO);
       labels.put(gl, transform, 'P', p);
-      title(gl, labels, transform, 'Kamera-System');
+      viewTitle(gl, labels, transform, 'Kamera-System');
 
       // Right: the standard cube [-1, 1]^3 (z_n pointing away, as in the frustum), P in NDC.
       beginView(gl, cube, [0.08, 0.09, 0.12]);
-      transform.setP(gl, perspectiveFor(cube));
+      transform.setP(gl, fitPerspective(cube, 0.3, 0.5, 60));
       transform.setV(gl, Mat4.lookAt2(5.5, 50, 20).postMultiply(Mat4.scale(1, 1, -1)));
       vArray.setColor(0.6, 0.6, 0.65);
       drawWireBox(gl, vArray, new Vec3(-1, -1, -1), new Vec3(1, 1, 1));
       const q = ndc();
       const shown = new Vec3(Math.max(-3, Math.min(3, q.x)), Math.max(-3, Math.min(3, q.y)), Math.max(-3, Math.min(3, q.z)));
-      segments(gl, vArray, [new Vec3(shown.x, shown.y, -1), new Vec3(shown.x, shown.y, 1)], [0.5, 0.5, 0.55]);   // the ray, now parallel to z_n
+      drawVertices(gl, vArray, gl.LINES, [new Vec3(shown.x, shown.y, -1), new Vec3(shown.x, shown.y, 1)], [0.5, 0.5, 0.55]);   // the ray, now parallel to z_n
       transform.setShadingLevel(gl, 1);
       vArray.setColor(color[0], color[1], color[2]);
       drawPoint(gl, vArray, shown, 0.09);
       transform.setShadingLevel(gl, 0);
       labels.put(gl, transform, 'Pₙ', shown);
-      title(gl, labels, transform, 'NDC: Standardwürfel');
+      viewTitle(gl, labels, transform, 'NDC: Standardwürfel');
     },
   });
 }

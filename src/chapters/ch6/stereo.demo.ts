@@ -4,8 +4,9 @@
 // camera) and P'' (left camera) on the screen. Right: the pictures of both cameras side by side,
 // and below them both in one as a red/cyan anaglyph.
 import { Mat4, stereoFrustumBounds, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { beginView, box, fit, loop, type Rect, segments, title } from '../ch5/scene';
+import {
+  beginView, Demo, type Dispose, drawBox, drawVertices, formatNumber, initShaders, Labels, letterbox, MyShaders, type Rect, Transform, VertexArray, viewTitle,
+} from '../../gl';
 import { parallax } from './stereo';
 
 const BG = [0.08, 0.09, 0.12] as const;
@@ -67,15 +68,15 @@ export function mount(figure: HTMLElement): Dispose {
   function zeichneSzene(gl: WebGL2RenderingContext) {
     const p = P();
     transform.setShadingLevel(gl, 1);
-    box(gl, vArray, p.add(new Vec3(-0.2, -0.2, -0.2)), p.add(new Vec3(0.2, 0.2, 0.2)), [1, 0.9, 0.2]);
-    const post = (x: number, z: number, c: [number, number, number]) => box(gl, vArray, new Vec3(x - 0.12, -0.9, z - 0.12), new Vec3(x + 0.12, 0.5, z + 0.12), c);
+    drawBox(gl, vArray, p.add(new Vec3(-0.2, -0.2, -0.2)), p.add(new Vec3(0.2, 0.2, 0.2)), [1, 0.9, 0.2]);
+    const post = (x: number, z: number, c: [number, number, number]) => drawBox(gl, vArray, new Vec3(x - 0.12, -0.9, z - 0.12), new Vec3(x + 0.12, 0.5, z + 0.12), c);
     post(-1.1, -0.7 * d.value, [0.9, 0.9, 0.95]);
     post(-0.3, -d.value, [0.8, 0.8, 0.85]);
     post(1.3, -1.8 * d.value, [0.7, 0.7, 0.75]);
     transform.setShadingLevel(gl, 0);
     // The frame of the virtual screen.
     const hw = w.value / 2, hh = hw / ASPECT, z = -d.value;
-    loop(gl, vArray, [new Vec3(-hw, -hh, z), new Vec3(hw, -hh, z), new Vec3(hw, hh, z), new Vec3(-hw, hh, z)], [0.9, 0.9, 0.9]);
+    drawVertices(gl, vArray, gl.LINE_LOOP, [new Vec3(-hw, -hh, z), new Vec3(hw, -hh, z), new Vec3(hw, hh, z), new Vec3(-hw, hh, z)], [0.9, 0.9, 0.9]);
   }
 
   /** One camera's picture: the mono camera (here V = I) moved relatively along x by ±e (5.4.3). */
@@ -114,28 +115,28 @@ export function mount(figure: HTMLElement): Dispose {
       zeichneSzene(gl);
       gl.disable(gl.DEPTH_TEST);
       const D = d.value, N = n.value, E = e.value;
-      segments(gl, vArray, [new Vec3(-w.value / 2, 1, -D), new Vec3(w.value / 2, 1, -D)], [0.95, 0.95, 0.95]);
+      drawVertices(gl, vArray, gl.LINES, [new Vec3(-w.value / 2, 1, -D), new Vec3(w.value / 2, 1, -D)], [0.95, 0.95, 0.95]);
       for (const [eye, color] of [['left', LEFT], ['right', RIGHT]] as const) {
         const c = eye === 'right' ? E : -E;
         const { left, right } = bounds(eye);
         const k = FAR / N;
         const cam = new Vec3(c, 1, 0);
         // The viewing volume: the near segment [left, right] at z = -n, its rays out to far.
-        segments(gl, vArray, [
+        drawVertices(gl, vArray, gl.LINES, [
           new Vec3(c + left, 1, -N), new Vec3(c + right, 1, -N),
           cam, new Vec3(c + left * k, 1, -FAR), cam, new Vec3(c + right * k, 1, -FAR),
         ], [color[0] * 0.7, color[1] * 0.7, color[2] * 0.7]);
         // The ray from the camera through P, and the image point on the screen.
         const p = P();
         const xi = eye === 'right' ? par().xRight : par().xLeft;
-        segments(gl, vArray, [cam, new Vec3(p.x, 1, p.z), new Vec3(xi, 1, -D - 0.25), new Vec3(xi, 1, -D + 0.25)], color);
-        box(gl, vArray, new Vec3(c - 0.12, 0.9, -0.12), new Vec3(c + 0.12, 1.1, 0.12), color);
+        drawVertices(gl, vArray, gl.LINES, [cam, new Vec3(p.x, 1, p.z), new Vec3(xi, 1, -D - 0.25), new Vec3(xi, 1, -D + 0.25)], color);
+        drawBox(gl, vArray, new Vec3(c - 0.12, 0.9, -0.12), new Vec3(c + 0.12, 1.1, 0.12), color);
         labels.put(gl, transform, eye === 'right' ? 'P′' : 'P″', new Vec3(xi + (eye === 'right' ? 0.3 : -0.3), 1, -D - 0.45), { color: new Vec3(color[0], color[1], color[2]), align: 'center' });
       }
       labels.put(gl, transform, 'P', P().add(new Vec3(0.2, 0, 0)));
       labels.put(gl, transform, 'Leinwand', new Vec3(w.value / 2, 1, -D));
       labels.put(gl, transform, 'near', new Vec3(E + bounds('right').right, 1, -N), { color: new Vec3(0.7, 0.7, 0.7) });
-      title(gl, labels, transform, 'Grundriss');
+      viewTitle(gl, labels, transform, 'Grundriss');
       gl.enable(gl.DEPTH_TEST);
 
       // 2. The two pictures side by side (left camera left), each with the screen's proportions.
@@ -145,13 +146,13 @@ export function mount(figure: HTMLElement): Dispose {
       beginView(gl, { x: rx, y: 0, width: rw, height: frame.height }, [0.03, 0.03, 0.04]);
       beginView(gl, { x: rx, y: topY, width: iw, height: ih }, BG);
       kamera(gl, 'left');
-      title(gl, labels, transform, 'links');
+      viewTitle(gl, labels, transform, 'links');
       beginView(gl, { x: rx + iw + gap, y: topY, width: iw, height: ih }, BG);
       kamera(gl, 'right');
-      title(gl, labels, transform, 'rechts');
+      viewTitle(gl, labels, transform, 'rechts');
 
       // 3. The anaglyph: the left picture into the red channel, the right one into green and blue.
-      const anaglyph: Rect = fit({ x: rx, y: 0, width: rw, height: topY - gap }, ASPECT);
+      const anaglyph: Rect = letterbox({ x: rx, y: 0, width: rw, height: topY - gap }, ASPECT);
       beginView(gl, anaglyph, [0, 0, 0]);
       gl.colorMask(true, false, false, true);
       kamera(gl, 'left');
@@ -159,7 +160,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.colorMask(false, true, true, true);
       kamera(gl, 'right');
       gl.colorMask(true, true, true, true);
-      title(gl, labels, transform, 'Anaglyph rot/cyan');
+      viewTitle(gl, labels, transform, 'Anaglyph rot/cyan');
     },
   });
 }

@@ -2,9 +2,10 @@
 // Ten equal slices of the z_n range are marked with the depths they stand for: most of them
 // crowd just behind the near plane, and the more so the smaller near is compared with far.
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  beginView, Demo, type Dispose, drawVertices, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
 import { distanceForDepth, ndcDepth } from './depth';
-import { beginView, segments } from '../ch5/scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 9 });
@@ -34,13 +35,13 @@ export function mount(figure: HTMLElement): Dispose {
       // Plot coordinates: x = distance -z from 0 to f, y = z_n from -1 to 1, with a margin.
       const mx = f * 0.08, my = 0.25;
       transform.setP(gl, Mat4.ortho(-mx, f + mx * 1.2, -1 - my, 1 + my * 0.6, -1, 1));
-      segments(gl, vArray, [new Vec3(0, -1 - my * 0.5, 0), new Vec3(0, 1 + my * 0.4, 0), new Vec3(0, 0, 0), new Vec3(f + mx * 0.3, 0, 0)], [0.7, 0.7, 0.7]);
-      segments(gl, vArray, [new Vec3(n, -1, 0), new Vec3(n, 1, 0), new Vec3(f, -1, 0), new Vec3(f, 1, 0)], [0.45, 0.45, 0.5]);
+      drawVertices(gl, vArray, gl.LINES, [new Vec3(0, -1 - my * 0.5, 0), new Vec3(0, 1 + my * 0.4, 0), new Vec3(0, 0, 0), new Vec3(f + mx * 0.3, 0, 0)], [0.7, 0.7, 0.7]);
+      drawVertices(gl, vArray, gl.LINES, [new Vec3(n, -1, 0), new Vec3(n, 1, 0), new Vec3(f, -1, 0), new Vec3(f, 1, 0)], [0.45, 0.45, 0.5]);
       // Ten equal slices of z_n and the distances they belong to.
       for (let k = 0; k <= 10; k++) {
         const zn = -1 + 0.2 * k;
         const d = distanceForDepth(zn, n, f);
-        segments(gl, vArray, [new Vec3(n, zn, 0), new Vec3(d, zn, 0), new Vec3(d, zn, 0), new Vec3(d, -1 - my * 0.4, 0)], [0.3, 0.45, 0.7]);
+        drawVertices(gl, vArray, gl.LINES, [new Vec3(n, zn, 0), new Vec3(d, zn, 0), new Vec3(d, zn, 0), new Vec3(d, -1 - my * 0.4, 0)], [0.3, 0.45, 0.7]);
       }
       const curve: Vec3[] = [];
       for (let i = 0; i <= 400; i++) {
@@ -53,7 +54,7 @@ export function mount(figure: HTMLElement): Dispose {
       vArray.copyBuffer(gl);
       vArray.drawArrays(gl, gl.LINE_STRIP);
       const h = half();
-      segments(gl, vArray, [new Vec3(h, -1, 0), new Vec3(h, 0, 0)], [1, 0.4, 0.3]);
+      drawVertices(gl, vArray, gl.LINES, [new Vec3(h, -1, 0), new Vec3(h, 0, 0)], [1, 0.4, 0.3]);
       labels.put(gl, transform, 'zₙ', new Vec3(0, 1 + my * 0.3, 0));
       labels.put(gl, transform, '−z', new Vec3(f + mx * 0.4, 0.05, 0));
       labels.put(gl, transform, '+1', new Vec3(-mx * 0.9, 1, 0));

@@ -2,8 +2,7 @@
 // canvas stands for a window of 400 x 300 pixels; the bright rectangle is the viewport
 // (x0, y0, w, h) set with gl.viewport, and the triangle, given in NDC, fills it.
 import { Mat4, Vec3, viewportTransform } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { loop } from '../ch5/scene';
+import { Demo, type Dispose, drawVertices, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 
 const WIN_W = 400, WIN_H = 300;   // the window, in its own pixels
 const CORNERS = { A: new Vec3(-0.8, -0.7, 0), B: new Vec3(0.8, -0.7, 0), C: new Vec3(0, 0.8, 0) } as const;
@@ -51,7 +50,7 @@ export function mount(figure: HTMLElement): Dispose {
       // The viewport: the NDC square [-1, 1]² fills it.
       gl.viewport(Math.round(x0.value * s), Math.round(y0.value * s), Math.round(w.value * s), Math.round(h.value * s));
       transform.setP(gl, Mat4.identity());
-      loop(gl, vArray, [new Vec3(-0.995, -0.995, 0), new Vec3(0.995, -0.995, 0), new Vec3(0.995, 0.995, 0), new Vec3(-0.995, 0.995, 0)], [1, 0.85, 0.2]);
+      drawVertices(gl, vArray, gl.LINE_LOOP, [new Vec3(-0.995, -0.995, 0), new Vec3(0.995, -0.995, 0), new Vec3(0.995, 0.995, 0), new Vec3(-0.995, 0.995, 0)], [1, 0.85, 0.2]);
       vArray.rewindBuffer(gl);
       vArray.setColor(1, 0, 0);
       vArray.putVertex(CORNERS.A.x, CORNERS.A.y, 0);

@@ -2,8 +2,10 @@
 // The body is turned with the matrix of q (7.16). The toggle uses -q instead: the matrix has
 // only products of two components, so -q gives the same matrix and the same picture.
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, YELLOW } from './scene';
+import {
+  Demo, type Dispose, drawArrow, fitOrtho, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
+import { arrowStyle, cameraSliders, drawBody, drawWorldAxes, YELLOW } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -39,7 +41,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      fitOrtho(gl, transform, width, height, 2.2);
+      transform.setP(gl, fitOrtho({ width, height }, 2.2, -100, 100, 'shorter'));
     },
     display(gl) {
       gl.clearColor(0, 0, 0, 1);
@@ -50,10 +52,10 @@ export function mount(figure: HTMLElement): Dispose {
       transform.setLightPosition(gl, 2, 6, 8);
       transform.setShadingLevel(gl, 0);
       labels.clear();
-      drawAxes(gl, vArray, 2, labels, transform);
+      drawWorldAxes(gl, vArray, 2, labels, transform);
       if (valid()) {
         const n = axis().normalize().scale(1.9);
-        drawArrow(gl, vArray, n.negate(), n, YELLOW, 0.2);   // the rotation axis
+        drawArrow(gl, vArray, n.negate(), n, arrowStyle(YELLOW, 0.2));   // the rotation axis
         labels.put(gl, transform, 'n⃗', n, { color: new Vec3(...YELLOW) });
       }
       transform.multM(gl, q().toMat4());                      // Objekt-System turned by q (7.16)

@@ -3,8 +3,10 @@
 // that does both at once. The slider "Anteil" turns the body about that axis only part of the
 // way: at 100 % it stands exactly where R1 followed by R2 put it.
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, formatQuaternion, formatShort, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { BLUE, cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, RED, YELLOW } from './scene';
+import {
+  Demo, type Dispose, drawArrow, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
+import { arrowStyle, BLUE, cameraSliders, drawBody, drawWorldAxes, RED, YELLOW } from './scene';
 
 type AxisName = 'x' | 'y' | 'z';
 const AXES: Record<AxisName, Vec3> = { x: Vec3.E1, y: Vec3.E2, z: Vec3.E3 };
@@ -45,7 +47,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      fitOrtho(gl, transform, width, height, 2.2);
+      transform.setP(gl, fitOrtho({ width, height }, 2.2, -100, 100, 'shorter'));
     },
     display(gl) {
       gl.clearColor(0, 0, 0, 1);
@@ -56,11 +58,11 @@ export function mount(figure: HTMLElement): Dispose {
       transform.setLightPosition(gl, 2, 6, 8);
       transform.setShadingLevel(gl, 0);
       labels.clear();
-      drawAxes(gl, vArray, 2, labels, transform);
+      drawWorldAxes(gl, vArray, 2, labels, transform);
       const { angle, axis } = result();
-      drawArrow(gl, vArray, AXES[axis1.value].scale(-1.9), AXES[axis1.value].scale(1.9), RED, 0.15);
-      drawArrow(gl, vArray, AXES[axis2.value].scale(-1.9), AXES[axis2.value].scale(1.9), BLUE, 0.15);
-      drawArrow(gl, vArray, axis.scale(-2), axis.scale(2), YELLOW, 0.2);      // the resulting axis
+      drawArrow(gl, vArray, AXES[axis1.value].scale(-1.9), AXES[axis1.value].scale(1.9), arrowStyle(RED, 0.15));
+      drawArrow(gl, vArray, AXES[axis2.value].scale(-1.9), AXES[axis2.value].scale(1.9), arrowStyle(BLUE, 0.15));
+      drawArrow(gl, vArray, axis.scale(-2), axis.scale(2), arrowStyle(YELLOW, 0.2));      // the resulting axis
       labels.put(gl, transform, 'n⃗', axis.scale(2), { color: new Vec3(...YELLOW) });
       labels.put(gl, transform, 'R₁', AXES[axis1.value].scale(-1.9), { color: new Vec3(...RED) });
       labels.put(gl, transform, 'R₂', AXES[axis2.value].scale(-1.9), { color: new Vec3(...BLUE) });

@@ -2,8 +2,10 @@
 // side (7.2), conjugate, norm and inverse (7.8). The picture shows the vector parts as arrows:
 // a·b and b·a have the same scalar part and differ only by 2 a×b in the vector part (7.3).
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, formatQuaternion, formatShort, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { BLUE, cameraSliders, drawArrow, drawAxes, fitOrtho, GREEN, RED, WHITE, YELLOW } from './scene';
+import {
+  Demo, type Dispose, drawArrow, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
+import { arrowStyle, BLUE, cameraSliders, drawWorldAxes, GREEN, RED, WHITE, YELLOW } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -56,20 +58,20 @@ export function mount(figure: HTMLElement): Dispose {
       // The view grows with the longest arrow, so every vector part stays in the picture.
       // The camera stands at 3r; near and far enclose the ball of radius r about the origin.
       const r = 1.15 * Math.max(1, ...vectors.map((v) => v.length()));
-      fitOrtho(gl, transform, size.width, size.height, r, 2 * r, 4 * r);
+      transform.setP(gl, fitOrtho(size, r, 2 * r, 4 * r, 'shorter'));
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       transform.lookAt2(gl, 3 * r, azimut.value, elevation.value);
       labels.clear();
-      drawAxes(gl, vArray, 0.8 * r, labels, transform);
+      drawWorldAxes(gl, vArray, 0.8 * r, labels, transform);
       const o = Vec3.ZERO;
-      drawArrow(gl, vArray, o, vectors[0]!, RED, 0.06 * r);
-      drawArrow(gl, vArray, o, vectors[1]!, GREEN, 0.06 * r);
-      drawArrow(gl, vArray, o, ab, YELLOW, 0.06 * r);
-      drawArrow(gl, vArray, o, ba, WHITE, 0.06 * r);
+      drawArrow(gl, vArray, o, vectors[0]!, arrowStyle(RED, 0.06 * r));
+      drawArrow(gl, vArray, o, vectors[1]!, arrowStyle(GREEN, 0.06 * r));
+      drawArrow(gl, vArray, o, ab, arrowStyle(YELLOW, 0.06 * r));
+      drawArrow(gl, vArray, o, ba, arrowStyle(WHITE, 0.06 * r));
       // The difference of the two products, 2 a x b, from the tip of b·a to the tip of a·b.
-      drawArrow(gl, vArray, ba, ab, BLUE, 0.04 * r);
+      drawArrow(gl, vArray, ba, ab, arrowStyle(BLUE, 0.04 * r));
       const names = ['a⃗', 'b⃗', 'a·b', 'b·a'];
       const colors = [RED, GREEN, YELLOW, WHITE];
       vectors.forEach((v, i) => v.length() > 0 && labels.put(gl, transform, names[i]!, v, { color: new Vec3(...colors[i]!) }));

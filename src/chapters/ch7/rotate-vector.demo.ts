@@ -2,8 +2,10 @@
 // angle and axis (7.11); the vector x is turned three ways, by the quaternion product
 // q·x·q̄ (7.12), by Rodrigues' formula (7.14) and by the matrix of q (7.16): the same numbers.
 import { Mat4, Quaternion, toRadians, Vec3 } from '../../math';
-import { Demo, type Dispose, formatQuaternion, formatShort, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { arcPoints, cameraSliders, drawArrow, drawAxes, drawPath, fitOrtho, GREEN, RED, WHITE, YELLOW } from './scene';
+import {
+  Demo, type Dispose, drawArrow, drawVertices, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
+import { arrowStyle, cameraSliders, drawWorldAxes, GREEN, RED, rotationArc, WHITE, YELLOW } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -51,7 +53,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      fitOrtho(gl, transform, width, height, 2.4);
+      transform.setP(gl, fitOrtho({ width, height }, 2.4, -100, 100, 'shorter'));
     },
     display(gl) {
       gl.clearColor(0, 0, 0, 1);
@@ -59,16 +61,16 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       transform.lookAt2(gl, 8, azimut.value, elevation.value);
       labels.clear();
-      drawAxes(gl, vArray, 2, labels, transform);
+      drawWorldAxes(gl, vArray, 2, labels, transform);
       const { angle, axis } = angleAxis();
       const n = axis.scale(2.2);
-      drawArrow(gl, vArray, n.negate(), n, YELLOW, 0.2);                     // rotation axis
+      drawArrow(gl, vArray, n.negate(), n, arrowStyle(YELLOW, 0.2));                     // rotation axis
       // The tip of x travels on a circle about the axis; its foot is the projection on n.
       const foot = axis.scale(axis.dot(x()));
-      drawPath(gl, vArray, [foot, x()], WHITE, gl.LINES);
-      drawPath(gl, vArray, arcPoints((a) => Mat4.rotate(a, axis), x(), angle), WHITE);
-      drawArrow(gl, vArray, Vec3.ZERO, x(), RED, 0.15);                    // x
-      drawArrow(gl, vArray, Vec3.ZERO, byProduct(), GREEN, 0.15);          // its image
+      drawVertices(gl, vArray, gl.LINES, [foot, x()], WHITE);
+      drawVertices(gl, vArray, gl.LINE_STRIP, rotationArc((a) => Mat4.rotate(a, axis), x(), angle), WHITE);
+      drawArrow(gl, vArray, Vec3.ZERO, x(), arrowStyle(RED, 0.15));                    // x
+      drawArrow(gl, vArray, Vec3.ZERO, byProduct(), arrowStyle(GREEN, 0.15));          // its image
       labels.put(gl, transform, 'n⃗', n, { color: new Vec3(...YELLOW) });
       labels.put(gl, transform, 'x⃗', x(), { color: new Vec3(...RED) });
       labels.put(gl, transform, 'R x⃗', byProduct(), { color: new Vec3(...GREEN) });

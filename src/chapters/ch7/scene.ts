@@ -1,10 +1,8 @@
 // Shared drawing of chapter 7: a body whose orientation is easy to read (a flat box with six
-// differently coloured faces), arrows for vectors and axes, and the camera set-up of the
-// chapter's demos (lookAt2 + orthographic projection in the canvas's proportions).
+// differently coloured faces), the chapter's arrow style and grey world axes, rotation arcs,
+// and the camera set-up of the chapter's demos (azimuth and elevation sliders for lookAt2).
 import { type Mat4, Vec3 } from '../../math';
-import { drawArrow as arrow, drawAxes as tripod, type Demo, type Labels, type Slider, type Transform, type VertexArray } from '../../gl';
-
-export type RGB = readonly [number, number, number];
+import { type ArrowOptions, type Demo, drawAxes, type Labels, type RGB, type Slider, type Transform, type VertexArray } from '../../gl';
 
 export const RED: RGB = [0.9, 0.2, 0.2];
 export const GREEN: RGB = [0.2, 0.75, 0.3];
@@ -53,47 +51,22 @@ function mul(a: Vec3, b: Vec3): Vec3 {
   return new Vec3(a.x * b.x, a.y * b.y, a.z * b.z);
 }
 
-/** An arrow from `from` to `to` in one colour (the runtime's solid arrow, drawn unlit), head about `headSize` long. */
-export function drawArrow(gl: WebGL2RenderingContext, vArray: VertexArray, from: Vec3, to: Vec3, color: RGB, headSize = 0.15): void {
-  const len = to.distance(from);
-  if (len === 0) return;
-  const headLength = Math.min(1.6 * headSize, 0.4 * len);
-  vArray.setColor(...color);
-  arrow(gl, vArray, from, to, { headLength, headRadius: 0.32 * headLength, shaftRadius: 0.06 * headLength, segments: 12 });
-}
-
-/** A polyline through `points` (gl.LINE_STRIP), e.g. a traced path. */
-export function drawPath(gl: WebGL2RenderingContext, vArray: VertexArray, points: readonly Vec3[], color: RGB, mode?: GLenum): void {
-  if (points.length < 1) return;
-  vArray.rewindBuffer(gl);
-  vArray.setColor(...color);
-  for (const p of points) vArray.putVertex(p.x, p.y, p.z);
-  vArray.copyBuffer(gl);
-  vArray.drawArrays(gl, mode ?? gl.LINE_STRIP);
+/** Options for drawArrow: the chapter's solid arrow (drawn unlit) in one colour, head about 1.6 * headSize long, at most 0.4 of the arrow. */
+export function arrowStyle(color: RGB, headSize = 0.15): ArrowOptions {
+  return { color, headLength: 1.6 * headSize, maxHead: 0.4, headWidth: 0.32, shaftWidth: 0.06, segments: 12 };
 }
 
 /** The three coordinate axes of the Welt-System, length `a`, in grey, named x, y, z when labels are given. */
-export function drawAxes(gl: WebGL2RenderingContext, vArray: VertexArray, a: number, labels?: Labels, transform?: Transform): void {
+export function drawWorldAxes(gl: WebGL2RenderingContext, vArray: VertexArray, a: number, labels?: Labels, transform?: Transform): void {
   const named = labels && transform ? { names: ['x', 'y', 'z'] as const, labels, transform } : {};
-  tripod(gl, vArray, { length: a, colors: new Vec3(...GREY), shaftRadius: 0, headLength: 0.06 * a, headRadius: 0.02 * a, segments: 8, ...named });
+  drawAxes(gl, vArray, { length: a, colors: new Vec3(...GREY), shaftRadius: 0, headLength: 0.06 * a, headRadius: 0.02 * a, segments: 8, ...named });
 }
 
 /** The arc of the circle about `axis` through the point `p`, from p over the angle angleDeg (7.12 traced). */
-export function arcPoints(rotate: (angleDeg: number) => Mat4, p: Vec3, angleDeg: number, steps = 48): Vec3[] {
+export function rotationArc(rotate: (angleDeg: number) => Mat4, p: Vec3, angleDeg: number, steps = 48): Vec3[] {
   const points: Vec3[] = [];
   for (let i = 0; i <= steps; i++) points.push(rotate((angleDeg * i) / steps).transform(p));
   return points;
-}
-
-/**
- * Orthographic projection of the cube [-r, r]^2 x [near, far] in the canvas's proportions
- * (circles stay round). The default slab [-100, 100] holds every scene of this chapter seen
- * from the usual camera distance 8; a scene that grows passes its own near and far.
- */
-export function fitOrtho(gl: WebGL2RenderingContext, transform: Transform, width: number, height: number, r: number, near = -100, far = 100): void {
-  const aspect = height / width;
-  if (aspect >= 1) transform.ortho(gl, -r, r, -r * aspect, r * aspect, near, far);
-  else transform.ortho(gl, -r / aspect, r / aspect, -r, r, near, far);
 }
 
 /** Azimuth and elevation sliders (arrow keys, drag on the canvas) for the camera of a demo. */

@@ -4,12 +4,14 @@
 // the unit circle, the SLERP arc (7.17) with its points at even angles, the chord of the linear
 // interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
 import { Mat4, Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, formatQuaternion, formatShort, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  Demo, type Dispose, drawVertices, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, type RGB, Transform, VertexArray,
+} from '../../gl';
 import {
   angleBetween, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpEuler, type EulerAngles, type Method, nlerp, planeCoordinates,
   rotationAngleBetween,
 } from './interpolation';
-import { cameraSliders, drawAxes, drawBody, drawPath, fitOrtho, GREY, type RGB, WHITE, YELLOW } from './scene';
+import { cameraSliders, drawBody, drawWorldAxes, GREY, WHITE, YELLOW } from './scene';
 
 const METHODS: Record<Method, string> = {
   slerp: 'SLERP', nlerp: 'NLERP', matrix: 'Matrix linear', euler: 'Winkel linear',
@@ -67,17 +69,17 @@ export function mount(figure: HTMLElement): Dispose {
   const tip = new Vec3(1.3, 0, 0);
 
   function mark(gl: WebGL2RenderingContext, p: Vec3, r: number, color: RGB) {
-    drawPath(gl, vArray, [p.add(new Vec3(-r, 0, 0)), p.add(new Vec3(r, 0, 0)), p.add(new Vec3(0, -r, 0)), p.add(new Vec3(0, r, 0)),
-      p.add(new Vec3(0, 0, -r)), p.add(new Vec3(0, 0, r))], color, gl.LINES);
+    drawVertices(gl, vArray, gl.LINES, [p.add(new Vec3(-r, 0, 0)), p.add(new Vec3(r, 0, 0)), p.add(new Vec3(0, -r, 0)), p.add(new Vec3(0, r, 0)),
+      p.add(new Vec3(0, 0, -r)), p.add(new Vec3(0, 0, r))], color);
   }
 
   function drawBodies(gl: WebGL2RenderingContext) {
     transform.lookAt2(gl, 8, azimut.value, elevation.value);
     transform.resetM(gl);
     transform.setLightPosition(gl, 2, 6, 8);
-    drawAxes(gl, vArray, 1.8, labels, transform);
+    drawWorldAxes(gl, vArray, 1.8, labels, transform);
     const path = samples.map((s) => matrixAt(method.value, s).transform(tip));
-    drawPath(gl, vArray, path, GREY);
+    drawVertices(gl, vArray, gl.LINE_STRIP, path, GREY);
     for (const p of path) mark(gl, p, 0.04, WHITE);
     mark(gl, matrixAt(method.value, t.value).transform(tip), 0.1, YELLOW);
     transform.setShadingLevel(gl, 1);
@@ -95,19 +97,19 @@ export function mount(figure: HTMLElement): Dispose {
     transform.resetM(gl);
     const { q0, q1 } = key();
     const circle = Array.from({ length: 97 }, (_, i) => new Vec3(Math.cos((i * Math.PI) / 48), Math.sin((i * Math.PI) / 48), 0));
-    drawPath(gl, vArray, circle, GREY);
-    drawPath(gl, vArray, [new Vec3(-1.2, 0, 0), new Vec3(1.2, 0, 0), new Vec3(0, -1.2, 0), new Vec3(0, 1.2, 0)], [0.3, 0.3, 0.3], gl.LINES);
+    drawVertices(gl, vArray, gl.LINE_STRIP, circle, GREY);
+    drawVertices(gl, vArray, gl.LINES, [new Vec3(-1.2, 0, 0), new Vec3(1.2, 0, 0), new Vec3(0, -1.2, 0), new Vec3(0, 1.2, 0)], [0.3, 0.3, 0.3]);
     const at = (q: Quaternion) => { const p = planeCoordinates(q0, q1, q); return p ? new Vec3(p.x, p.y, 0) : new Vec3(1, 0, 0); };
     if (collinear()) {
       mark(gl, new Vec3(1, 0, 0), 0.08, YELLOW);
       return;
     }
-    drawPath(gl, vArray, [Vec3.ZERO, at(q0), Vec3.ZERO, at(q1)], WHITE, gl.LINES);           // q0 and q1
+    drawVertices(gl, vArray, gl.LINES, [Vec3.ZERO, at(q0), Vec3.ZERO, at(q1)], WHITE);           // q0 and q1
     labels.put(gl, transform, 'q₀', at(q0).scale(1.12), { align: 'center' });
     labels.put(gl, transform, 'q₁', at(q1).scale(1.14), { align: 'center' });
     labels.put(gl, transform, 'φ', at(Quaternion.slerp(q0, q1, 0.5)).scale(0.3), { align: 'center', color: new Vec3(...YELLOW) });
-    drawPath(gl, vArray, samples.map((s) => at(Quaternion.slerp(q0, q1, s))), YELLOW);       // the arc of (7.17)
-    drawPath(gl, vArray, [at(q0), at(q1)], GREY);                                            // the chord
+    drawVertices(gl, vArray, gl.LINE_STRIP, samples.map((s) => at(Quaternion.slerp(q0, q1, s))), YELLOW);       // the arc of (7.17)
+    drawVertices(gl, vArray, gl.LINE_STRIP, [at(q0), at(q1)], GREY);                                            // the chord
     for (let i = 0; i <= 10; i++) {
       const s = i / 10;
       mark(gl, at(Quaternion.slerp(q0, q1, s)), 0.03, YELLOW);
@@ -117,7 +119,7 @@ export function mount(figure: HTMLElement): Dispose {
     const q = quaternionAt(method.value, t.value);
     if (q) {
       const p = at(q);
-      drawPath(gl, vArray, [Vec3.ZERO, p], method.value === 'euler' ? WHITE : YELLOW, gl.LINES);
+      drawVertices(gl, vArray, gl.LINES, [Vec3.ZERO, p], method.value === 'euler' ? WHITE : YELLOW);
       mark(gl, p, 0.07, method.value === 'nlerp' ? CYAN : YELLOW);
     }
     mark(gl, at(lerp(q0, q1, t.value)), 0.06, GREY);
@@ -144,11 +146,11 @@ export function mount(figure: HTMLElement): Dispose {
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       gl.viewport(0, 0, half, size.height);                     // left: the body
-      fitOrtho(gl, transform, half, size.height, 2);
+      transform.setP(gl, fitOrtho({ width: half, height: size.height }, 2, -100, 100, 'shorter'));
       drawBodies(gl);
       gl.viewport(half, 0, size.width - half, size.height);     // right: the plane of q0 and q1
       gl.clear(gl.DEPTH_BUFFER_BIT);
-      fitOrtho(gl, transform, size.width - half, size.height, 1.3);
+      transform.setP(gl, fitOrtho({ width: size.width - half, height: size.height }, 1.3, -100, 100, 'shorter'));
       drawPlane(gl);
     },
   });

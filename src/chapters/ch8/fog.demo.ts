@@ -3,7 +3,9 @@
 // the factor s(z) = exp(-(d z)^2), or with linear fog s = 1 - z / z_end. The right half plots
 // s over the distance z; the background is the fog colour, so far objects dissolve into it.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatShort, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  beginView, Demo, type Dispose, fitPerspective, formatShort, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray,
+} from '../../gl';
 import fShaderFog from './fShaderFog.frag?raw';
 import { type FogMode, fogFactor } from './fog';
 import { putCube } from './geometry';
@@ -41,8 +43,7 @@ export function mount(figure: HTMLElement): Dispose {
   }
 
   function drawScene(gl: WebGL2RenderingContext, width: number, height: number) {
-    const aspect = height / width;
-    transform.perspective(gl, -0.5, 0.5, -0.5 * aspect, 0.5 * aspect, 1, 400);
+    transform.setP(gl, fitPerspective({ width, height }, 0.5, 1, 400));
     transform.lookAt(gl, new Vec3(0, 4, 8), new Vec3(0, 2, -60), new Vec3(0, 1, 0));
     transform.resetM(gl);
     transform.setLightPosition(gl, 30, 60, 40);
@@ -121,19 +122,14 @@ export function mount(figure: HTMLElement): Dispose {
       size = { width, height };
     },
     display(gl) {
-      const half = Math.floor(size.width / 2);
+      const [scene, plot] = sideBySide(size.width, size.height, 0);
       labels.clear();
       gl.enable(gl.DEPTH_TEST);
       gl.clearColor(r.value, g.value, b.value, 1);      // the sky is the fog colour
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      gl.viewport(0, 0, half, size.height);
-      drawScene(gl, half, size.height);
-      gl.viewport(half, 0, size.width - half, size.height);
-      gl.enable(gl.SCISSOR_TEST);
-      gl.scissor(half, 0, size.width - half, size.height);
-      gl.clearColor(0.08, 0.08, 0.1, 1);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      gl.disable(gl.SCISSOR_TEST);
+      gl.viewport(scene.x, scene.y, scene.width, scene.height);
+      drawScene(gl, scene.width, scene.height);
+      beginView(gl, plot, [0.08, 0.08, 0.1], { clip: false });
       drawPlot(gl);
     },
   });

@@ -3,7 +3,9 @@
 // the integer part (periodic), MIRRORED_REPEAT mirrors every other copy, CLAMP_TO_EDGE repeats
 // the edge texels. The filters decide what a pixel between texels gets: NEAREST the closest
 // texel, LINEAR a blend of the four nearest; mipmaps are smaller copies for distant surfaces.
-import { Demo, type Dispose, formatShort, initShaders, type MagFilter, type MinFilter, Texture, Transform, VertexArray, checkerboard, loadTextureImage, type Wrap } from '../../gl';
+import {
+  checkerboard, Demo, type Dispose, fitPerspective, formatShort, initShaders, loadTextureImage, type MagFilter, type MinFilter, Texture, Transform, VertexArray, type Wrap,
+} from '../../gl';
 import vShaderTex from './vShaderTex.vert?raw';
 import fShaderTex from './fShaderTex.frag?raw';
 import { type Corners, putCube, putSquare } from './geometry';
@@ -50,7 +52,7 @@ export function mount(figure: HTMLElement): Dispose {
   let transform: Transform;
   let program: WebGLProgram;
   let textures: Record<'checker' | 'photo', Texture>;
-  let aspect = 0.75;
+  let canvas = { width: 4, height: 3 };            // the canvas size, set by reshape
 
   const listener = {
     init(gl: WebGL2RenderingContext) {
@@ -60,14 +62,14 @@ export function mount(figure: HTMLElement): Dispose {
       textures = { checker: new Texture(gl, board), photo: new Texture(gl, photo!) };
     },
     reshape(_gl: WebGL2RenderingContext, width: number, height: number) {
-      aspect = height / width;
+      canvas = { width, height };
     },
     display(gl: WebGL2RenderingContext) {
       gl.clearColor(0.1, 0.1, 0.12, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       const w = 0.35 / zoom.value;                          // zoom: a narrower frustum
-      transform.perspective(gl, -w, w, -w * aspect, w * aspect, 1, 50);
+      transform.setP(gl, fitPerspective(canvas, w, 1, 50));
       transform.resetV(gl);
       transform.resetM(gl);
       transform.setLightPosition(gl, 3, 4, 6);

@@ -1,9 +1,11 @@
-// HTML parts of the figures of chapters 3 and 4 that the runtime's controls do not cover:
-// matrices of any size (2x2, m x n) as live tables, editable matrices, and a slot in the
+// Matrices of any size (2 x 2, m x n) as live tables and as editable grids of number fields,
+// for the figures whose matrices Demo.matrix (Mat3 / Mat4) does not cover, and a slot in the
 // figure's controls / readouts area to put them.
-import './panel.css';
-import { formatNumber, parseNumber } from '../../gl';
-import type { Matrix } from '../ch3/matrix';
+import './matrix-panel.css';
+import { formatNumber, parseNumber } from './format';
+
+/** A matrix as its rows, written as on paper: m[i][j] is the element in row i, column j (0-based). */
+export type Matrix = readonly (readonly number[])[];
 
 /** The figure's controls or readouts area, created by `new Demo(figure)`. */
 export function slot(figure: HTMLElement, where: 'controls' | 'readouts'): HTMLElement {
