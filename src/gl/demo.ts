@@ -239,6 +239,15 @@ export class Demo implements Client {
     return r;
   }
 
+  /**
+   * A readout of your own making (e.g. a MatrixView with a value function, placed where you
+   * like): its update() runs after every frame with the built-in readouts, so `display` only
+   * draws. update() should touch the DOM only when a value changed.
+   */
+  addReadout(readout: { update(): void }): void {
+    this.updaters.push(readout);
+  }
+
   /** The live description for screen readers, e.g. () => `Azimut ${az}°, Elevation ${el}°`. */
   describe(text: () => string): void {
     this.description = text;

@@ -1,6 +1,6 @@
 // Number formatting for readouts and number fields: German decimal comma, a real minus sign,
 // and no "-0,00". Vectors and quaternions are written "(x; y; z)": the comma is taken.
-import type { Quaternion, Vec3 } from '../math';
+import type { Quaternion, Vec3, Vec4 } from '../math';
 
 const formats = new Map<number, Intl.NumberFormat>();
 
@@ -24,12 +24,18 @@ export function formatShort(value: number, decimals = 4): string {
 }
 
 /**
- * "(x; y; z)" for readouts: each component with `decimals` decimals (formatNumber), or at most
- * that many when `style` is 'short' (formatShort); `dims: 2` shows (x; y) only.
+ * "(x; y; z)" for readouts, "(x; y; z; w)" for a Vec4, any list of numbers likewise: each
+ * component with `decimals` decimals (formatNumber), or at most that many when `style` is
+ * 'short' (formatShort); `dims` shows only the first ones, e.g. 2 for (x; y).
  */
-export function formatVector(v: Vec3, decimals = 2, style: 'fixed' | 'short' = 'fixed', dims: 2 | 3 = 3): string {
+export function formatVector(v: Vec3 | Vec4 | readonly number[], decimals = 2, style: 'fixed' | 'short' = 'fixed', dims?: number): string {
   const f = style === 'short' ? formatShort : formatNumber;
-  return `(${[v.x, v.y, v.z].slice(0, dims).map((c) => f(c, decimals)).join('; ')})`;
+  const components = isList(v) ? v : 'w' in v ? [v.x, v.y, v.z, v.w] : [v.x, v.y, v.z];
+  return `(${components.slice(0, dims).map((c) => f(c, decimals)).join('; ')})`;
+}
+
+function isList(v: Vec3 | Vec4 | readonly number[]): v is readonly number[] {
+  return Array.isArray(v);
 }
 
 /** "(q0; q1; q2; q3)", each component with at most `decimals` decimals (formatShort). */

@@ -27,7 +27,8 @@ export class MatrixView {
   private readonly table: HTMLTableElement;
   private shown = '';
 
-  constructor(label: string, private readonly decimals = 2) {
+  /** @param value - what update() shows; give it and register the view with demo.addReadout */
+  constructor(label: string, private readonly decimals = 2, private readonly value?: () => Matrix) {
     this.element = el('div', 'demo-readout demo-matrix ch-matrix');
     this.element.dataset.matrix = label;
     this.table = el('table');
@@ -44,6 +45,11 @@ export class MatrixView {
     tr.append(el('td', 'ch-none', text));
     body.append(tr);
     this.table.replaceChildren(body);
+  }
+
+  /** Shows value() (see the constructor); called by the Demo after every frame. */
+  update(): void {
+    if (this.value) this.set(this.value());
   }
 
   /** Shows `m`; rebuilds the table only when a number or the size changed. */

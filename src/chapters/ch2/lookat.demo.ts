@@ -46,6 +46,13 @@ export function mount(figure: HTMLElement): Dispose {
   inset.textContent = 'Bild der Kamera';
   inset.setAttribute('aria-hidden', 'true');
   demo.overlay.append(inset);
+  demo.addReadout({
+    update() {
+      const text = basis() ? 'Bild der Kamera' : `Bild der Kamera: ${failure()}`;
+      if (inset.textContent !== text) inset.textContent = text;
+      inset.style.color = basis() ? '#ddd' : '#ff8a80';
+    },
+  });
 
   function world(gl: WebGL2RenderingContext): void {
     scene.box(gl, new Vec3(0, 0.5, 0), 1);
@@ -93,8 +100,6 @@ export function mount(figure: HTMLElement): Dispose {
         world(gl);
       }
       gl.disable(gl.SCISSOR_TEST);
-      inset.textContent = e ? 'Bild der Kamera' : `Bild der Kamera: ${failure()}`;
-      inset.style.color = e ? '#ddd' : '#ff8a80';
     },
   });
 }

@@ -53,6 +53,8 @@ export function mount(figure: HTMLElement): Dispose {
     for (const td of table.querySelectorAll('td')) td.classList.toggle('ch-hot', td.dataset.i === String(picked.i) && td.dataset.j === String(picked.j));
   }
 
+  demo.addReadout({ update: showTable });   // after every frame, not in display
+
   let vArray: VertexArray;
   let transform: Transform;
   // Pixel (i, j) covers the square column j .. j+1, rows counted downwards from the top.
@@ -73,7 +75,6 @@ export function mount(figure: HTMLElement): Dispose {
         drawPolygon(gl, vArray, square(i, j), [g, g, g]);
       }));
       drawOutline(gl, vArray, square(picked.i, picked.j), [1, 0.6, 0]);
-      showTable();
     },
   });
 }

@@ -19,24 +19,28 @@ export function mount(figure: HTMLElement): Dispose {
   const n = sizeSlider('Spalten von A', 2);
   const p = sizeSlider('Zeilen von B', 2);
   const r = sizeSlider('Spalten von B', 3);
-  // The tables are updated at once, not only with the next frame: they may be in view while the canvas is not.
+  // C = A · B is computed once whenever A or B changes; the tables follow at once, not with
+  // the next frame (they may be in view while the canvas is not), and display only draws.
   const changed = () => {
-    showResult(product());
+    C = canMultiply(editA.value, editB.value) ? multiply(editA.value, editB.value) : null;
+    showResult();
     demo.redraw();
   };
   const editA = new MatrixEditor('A', A0, changed);
   const editB = new MatrixEditor('B', B0, changed);
+  let C: number[][] | null = null;                              // the product, null when it is not defined
   let hot: { i: number; j: number } | null = { i: 1, j: 1 };   // the result cell under the pointer
   demo.onReset(() => {
     editA.reset();
     editB.reset();
     hot = { i: 1, j: 1 };
+    changed();
   });
   function resizeEditors() {
     editA.value = resize(editA.value, m.value, n.value);
     editB.value = resize(editB.value, p.value, r.value);
     hot = null;
-    showResult(product());
+    changed();
   }
 
   // The scheme as a table: B top right, A bottom left, the product bottom right.
@@ -59,19 +63,21 @@ export function mount(figure: HTMLElement): Dispose {
   result.addEventListener('pointerover', (e) => {
     const td = (e.target as HTMLElement).closest('td');
     if (!td) return;
-    hot = { i: Number(td.dataset.i), j: Number(td.dataset.j) };
-    changed();
+    const i = Number(td.dataset.i), j = Number(td.dataset.j);
+    if (hot?.i === i && hot.j === j) return;
+    hot = { i, j };
+    showHot();
+    demo.redraw();
   });
 
-  const product = (): number[][] | null => (canMultiply(editA.value, editB.value) ? multiply(editA.value, editB.value) : null);
-  demo.readout({ label: 'Grössen', value: () => `${describe(editA.value)} · ${describe(editB.value)} → ${product() ? describe(product()!) : 'nicht definiert'}` });
-  demo.describe(() => (product()
-    ? `Falk-Schema, A ${describe(editA.value)} mal B ${describe(editB.value)} ergibt C ${describe(product()!)}`
+  demo.readout({ label: 'Grössen', value: () => `${describe(editA.value)} · ${describe(editB.value)} → ${C ? describe(C) : 'nicht definiert'}` });
+  demo.describe(() => (C
+    ? `Falk-Schema, A ${describe(editA.value)} mal B ${describe(editB.value)} ergibt C ${describe(C)}`
     : `Falk-Schema: das Produkt ist nicht definiert, A hat ${n.value} Spalten, B hat ${p.value} Zeilen`));
 
-  function showResult(C: number[][] | null) {
-    const cornerText = C ? 'A · B' : '';
-    top.cells[0]!.textContent = cornerText;
+  /** Rebuilds the product table (after A or B changed) and marks the hot cell. */
+  function showResult() {
+    top.cells[0]!.textContent = C ? 'A · B' : '';
     if (!C) {
       result.replaceChildren();
       sum.className = 'ch-note ch-error';
@@ -88,11 +94,17 @@ export function mount(figure: HTMLElement): Dispose {
         td.textContent = formatNumber(c, decimals(c));
         td.dataset.i = String(i);
         td.dataset.j = String(j);
-        td.classList.toggle('ch-hot', hot?.i === i && hot.j === j);
         return td;
       }));
       return tr;
     }));
+    showHot();
+  }
+
+  /** Marks the hot cell, its row of A and its column of B, and writes out its sum (3.2). */
+  function showHot() {
+    if (!C) return;
+    for (const td of result.querySelectorAll('td')) td.classList.toggle('ch-hot', hot?.i === Number(td.dataset.i) && hot.j === Number(td.dataset.j));
     for (let i = 0; i < m.value; i++) for (let k = 0; k < n.value; k++) editA.input(i, k)?.classList.toggle('ch-hot', hot?.i === i);
     for (let k = 0; k < p.value; k++) for (let j = 0; j < r.value; j++) editB.input(k, j)?.classList.toggle('ch-hot', hot?.j === j);
     sum.className = 'ch-note';
@@ -105,6 +117,8 @@ export function mount(figure: HTMLElement): Dispose {
     sum.textContent = `c${hot.i + 1}${hot.j + 1} = Zeile ${hot.i + 1} von A · Spalte ${hot.j + 1} von B = `
       + `${terms.map(([a, b]) => `${f(a)}·${f(b)}`).join(' + ')} = ${formatNumber(C[hot.i]![hot.j]!, decimals(C[hot.i]![hot.j]!))}`;
   }
+
+  changed();
 
   let vArray: VertexArray;
   let transform: Transform;
@@ -128,8 +142,6 @@ export function mount(figure: HTMLElement): Dispose {
     display(gl, frame) {
       const A = editA.value;
       const B = editB.value;
-      const C = product();
-      showResult(C);
       // Layout in cell units: A in the lower left, B above the product, like the table.
       const w = n.value + gap + r.value;
       const h = m.value + gap + p.value;

@@ -53,6 +53,8 @@ export function mount(figure: HTMLElement): Dispose {
       + `(A·B)ᵀ ${law ? '=' : '≠'} Bᵀ·Aᵀ: ${law ? 'stimmt' : 'stimmt nicht'}.  Aⁿ mit n = ${n.value}.`;
   }
 
+  demo.addReadout({ update: showLaws });
+
   let vArray: VertexArray;
   let transform: Transform;
 
@@ -63,7 +65,6 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      showLaws();
       const v = planeView(frame.width, frame.height, 2.2);
       transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
       gl.clearColor(0, 0, 0, 1);

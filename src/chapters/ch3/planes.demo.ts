@@ -3,7 +3,7 @@
 // (3.8); if A is singular they do not meet in one point.
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawOutline, drawPolygon, drawSegment, formatNumber, initShaders, MAP_COLORS, MatrixEditor, MatrixView, MyShaders, note, type RGB, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawOutline, drawPolygon, drawSegment, fitOrtho, formatNumber, formatVector, initShaders, MAP_COLORS, MatrixEditor, MatrixView, MyShaders, note, type RGB, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { planeInCube, planeLineInCube, solve } from './planes';
 
@@ -52,7 +52,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.describe(() => {
     const s = system().solution;
     return s.kind === 'unique'
-      ? `Drei Ebenen schneiden sich im Punkt x = (${[s.x.x, s.x.y, s.x.z].map((c) => formatNumber(c, 2)).join('; ')}), ${view()}`
+      ? `Drei Ebenen schneiden sich im Punkt x = ${formatVector(s.x, 2)}, ${view()}`
       : `Die Matrix A ist singulär: die drei Ebenen schneiden sich nicht in einem Punkt, ${view()}`;
   });
 
@@ -61,13 +61,15 @@ export function mount(figure: HTMLElement): Dispose {
     if (solution.kind === 'unique') {
       inverseView.set([0, 1, 2].map((i) => [0, 1, 2].map((j) => solution.inverse.get(i, j))));
       verdict.className = 'ch-note';
-      verdict.textContent = `Lösung x = A⁻¹ b = (${[solution.x.x, solution.x.y, solution.x.z].map((c) => formatNumber(c, 3)).join('; ')})`;
+      verdict.textContent = `Lösung x = A⁻¹ b = ${formatVector(solution.x, 3)}`;
     } else {
       inverseView.clear('existiert nicht');
       verdict.className = 'ch-note ch-error';
       verdict.textContent = 'A ist singulär (det A = 0): es gibt keine Inverse, und die drei Ebenen schneiden sich nicht in genau einem Punkt.';
     }
   }
+
+  demo.addReadout({ update: showSolution });
 
   let vArray: VertexArray;
   let transform: Transform;
@@ -79,12 +81,10 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      const a = height / width;
-      transform.ortho(gl, -5.5, 5.5, -5.5 * a, 5.5 * a, -20, 20);
+      transform.setP(gl, fitOrtho({ width, height }, 5.5, -20, 20));   // y in the canvas's proportions
     },
     display(gl) {
       const { A, b, solution } = system();
-      showSolution();
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);

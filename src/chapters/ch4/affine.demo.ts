@@ -4,7 +4,7 @@
 // origin, then T(p); the whole map is T(p) R T(-p) (the first map on the right).
 import { Mat4, rotationAboutPoint, Vec3, Vec4 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, MyShaders, note, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, formatVector, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, MyShaders, note, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { drawDashed } from './draw';
 import { beginScene, orbit } from './scene';
@@ -39,10 +39,19 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'T(p)·R·T(−p)', decimals: 2, value: () => rotationAboutPoint(phi.value, axis, p) });
   const text = note();
   slot(figure, 'readouts').prepend(text);
-  const f4 = (v: Vec4) => `(${[v.x, v.y, v.z, v.w].map((c) => formatNumber(c, 2)).join('; ')})`;
+  const f4 = (v: Vec4) => formatVector(v, 2);
   demo.describe(() => (mode.value === 'translation'
     ? `Translation um (${[v1.value, v2.value, v3.value].map((c) => formatNumber(c, 1)).join('; ')}): der Punkt wird verschoben, die Normale nicht`
     : `Drehung um die Achse durch p um ${formatNumber(phi.value, 0)}°, ${STEPS[step.value]}`));
+
+  demo.addReadout({
+    update() {
+      const A = current();
+      text.textContent = mode.value === 'translation'
+        ? `A·(x, 1) = ${f4(A.transform(point))}: der Punkt wandert um v.  A·(n, 0) = ${f4(A.transform(normal))}: die Normale bleibt, wie sie ist.`
+        : `Schritt ${step.value}: ${STEPS[step.value]}`;
+    },
+  });
 
   let vArray: VertexArray;
   let transform: Transform;
@@ -63,7 +72,6 @@ export function mount(figure: HTMLElement): Dispose {
       if (mode.value === 'translation') {
         const moved = A.transform(point);
         const n = A.transform(normal);
-        text.textContent = `A·(x, 1) = ${f4(moved)}: der Punkt wandert um v.  A·(n, 0) = ${f4(n)}: die Normale bleibt, wie sie ist.`;
         drawDot(gl, vArray, xyz(point), shade(MAP_COLORS.point, 0.5), 0.06);
         drawArrow(gl, vArray, xyz(point), xyz(point).add(xyz(normal)), thinArrow(shade(MAP_COLORS.accent, 0.5), 0.1));
         drawDashed(gl, vArray, xyz(point), xyz(moved), MAP_COLORS.gridImage);
@@ -72,7 +80,6 @@ export function mount(figure: HTMLElement): Dispose {
         drawArrow(gl, vArray, xyz(moved), xyz(moved).add(xyz(n)), thinArrow(MAP_COLORS.accent, 0.12));
         return;
       }
-      text.textContent = `Schritt ${step.value}: ${STEPS[step.value]}`;
       // Where the axis is after the steps done so far (it moves with T(-p) and back with T(p)).
       const through = step.value === 1 || step.value === 2 ? O : p;
       drawDashed(gl, vArray, through.add(axis.scale(-1.8)), through.add(axis.scale(1.8)), MAP_COLORS.accent);

@@ -16,8 +16,9 @@ export function mount(figure: HTMLElement): Dispose {
   const t = demo.slider({ label: 'Teilungsverhältnis t', min: 0, max: 1, step: 0.05, value: 0.35 });
   const A = () => embed2([[e1x.value, e2x.value], [e1y.value, e2y.value]]);   // columns T(e1), T(e2)
   const P = new Vec3(-2.2, -0.6, 0), Q = new Vec3(-0.6, -2.2, 0);            // the segment AB
-  const view = new MatrixView('A');
+  const view = new MatrixView('A', 2, () => block2(A()));
   slot(figure, 'readouts').prepend(view.element);
+  demo.addReadout(view);
   const pt = (v: Vec3) => `(${formatNumber(v.x, 2)}; ${formatNumber(v.y, 2)})`;
   demo.readout({ label: "X' = A·X", value: () => pt(A().transform(lerp(P, Q, t.value))) });
   demo.readout({ label: "(1−t)·A' + t·B'", value: () => pt(lerp(A().transform(P), A().transform(Q), t.value)) });
@@ -63,7 +64,6 @@ export function mount(figure: HTMLElement): Dispose {
     },
     display(gl, frame) {
       const M = A();
-      view.set(block2(M));
       bounds = planeView(frame.width, frame.height, 3.2);
       transform.ortho(gl, bounds.left, bounds.right, bounds.bottom, bounds.top, -1, 1);
       gl.clearColor(0, 0, 0, 1);

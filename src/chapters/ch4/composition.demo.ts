@@ -23,6 +23,18 @@ export function mount(figure: HTMLElement): Dispose {
   slot(figure, 'readouts').append(row, verdict);
   demo.describe(() => `Links erst ${NAMED_MAPS[pickA.value].label}, dann ${NAMED_MAPS[pickB.value].label}; rechts umgekehrt; die Ergebnisse sind ${equal(multiply(B(), A()), multiply(A(), B())) ? 'gleich' : 'verschieden'}`);
 
+  demo.addReadout({
+    update() {
+      const BA = multiply(B(), A()), AB = multiply(A(), B());
+      views.A.set(A());
+      views.B.set(B());
+      views.BA.set(BA);
+      views.AB.set(AB);
+      verdict.textContent = `Links: erst A, dann B ergibt B·A. Rechts: erst B, dann A ergibt A·B. `
+        + (equal(BA, AB) ? 'Hier sind beide gleich – ein Ausnahmefall.' : 'Die Reihenfolge zählt: B·A ≠ A·B.');
+    },
+  });
+
   let vArray: VertexArray;
   let transform: Transform;
 
@@ -47,12 +59,6 @@ export function mount(figure: HTMLElement): Dispose {
     display(gl, frame) {
       const BA = multiply(B(), A());   // first A, then B (4.7)
       const AB = multiply(A(), B());   // first B, then A
-      views.A.set(A());
-      views.B.set(B());
-      views.BA.set(BA);
-      views.AB.set(AB);
-      verdict.textContent = `Links: erst A, dann B ergibt B·A. Rechts: erst B, dann A ergibt A·B. `
-        + (equal(BA, AB) ? 'Hier sind beide gleich – ein Ausnahmefall.' : 'Die Reihenfolge zählt: B·A ≠ A·B.');
       gl.clearColor(0, 0, 0, 1);
       gl.clear(gl.COLOR_BUFFER_BIT);
       gl.enable(gl.BLEND);

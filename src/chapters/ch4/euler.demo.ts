@@ -41,6 +41,8 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'Gerade k', value: () => (k().length() < 1e-6 ? 'unbestimmt (die Ebenen fallen zusammen)' : `Richtung ${formatVector(k().normalize(), 3)}`) });
   demo.describe(() => `Euler-Winkel α ${formatNumber(alpha.value, 0)}°, β ${formatNumber(beta.value, 0)}°, γ ${formatNumber(gamma.value, 0)}°; ${STEPS[step.value]}`);
 
+  demo.addReadout({ update: () => { stepNote.textContent = `Schritt ${step.value}: ${STEPS[step.value]}`; } });
+
   let vArray: VertexArray;
   let transform: Transform;
   const O = new Vec3(0, 0, 0);
@@ -53,7 +55,6 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      stepNote.textContent = `Schritt ${step.value}: ${STEPS[step.value]}`;
       beginScene(gl, transform, vArray, view, 2.2, frame.width, frame.height, 1.8);
       const M = current();
       const colors = [MAP_COLORS.e1, MAP_COLORS.e2, MAP_COLORS.e3];

@@ -36,17 +36,8 @@ export function mount(figure: HTMLElement): Dispose {
   const parameter = () => (kind.value === 'drehung' ? `Drehung um ${formatNumber(phi.value, 0)}°` : kind.value === 'streckung' ? `Streckung mit Faktor ${formatNumber(k.value, 1)}` : `Scherung mit ${formatNumber(s.value, 1)}`);
   demo.describe(() => (inverse() ? `${parameter()}: die Umkehrabbildung bringt den Buchstaben F zurück` : `${parameter()}: keine Umkehrabbildung`));
 
-  let vArray: VertexArray;
-  let transform: Transform;
-  const corner = new Vec3(0.8, 1, 0);   // the corner whose way there and back is drawn
-
-  return demo.start({
-    init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
-      vArray = new VertexArray(gl, program, 512);
-      transform = new Transform(gl, program);
-    },
-    display(gl, frame) {
+  demo.addReadout({
+    update() {
       const inv = inverse();
       views.A.set(A());
       views.t.set(transpose(A()));
@@ -62,6 +53,21 @@ export function mount(figure: HTMLElement): Dispose {
         verdict.className = 'ch-note ch-error';
         verdict.textContent = 'Mit Faktor 0 fällt die Ebene auf eine Gerade: A ist singulär, es gibt keine Umkehrabbildung.';
       }
+    },
+  });
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  const corner = new Vec3(0.8, 1, 0);   // the corner whose way there and back is drawn
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 512);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      const inv = inverse();
       const v = planeView(frame.width, frame.height, 2.2);
       transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
       gl.clearColor(0, 0, 0, 1);

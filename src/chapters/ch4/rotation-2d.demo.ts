@@ -10,8 +10,9 @@ export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
   const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
   const R = () => Mat3.rotateZ(phi.value);   // (4.5) as the upper left block
-  const view = new MatrixView('R(φ)', 4);
+  const view = new MatrixView('R(φ)', 4, () => block2(R()));
   slot(figure, 'readouts').prepend(view.element);
+  demo.addReadout(view);
   const pt = (v: Vec3) => `(${formatNumber(v.x, 4)}; ${formatNumber(v.y, 4)})`;
   demo.readout({ label: "e₁' = 1. Spalte", value: () => pt(R().column(0)) });
   demo.readout({ label: "e₂' = 2. Spalte", value: () => pt(R().column(1)) });
@@ -29,7 +30,6 @@ export function mount(figure: HTMLElement): Dispose {
     },
     display(gl, frame) {
       const M = R();
-      view.set(block2(M));
       const v = planeView(frame.width, frame.height, 1.8);
       transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
       gl.clearColor(0, 0, 0, 1);

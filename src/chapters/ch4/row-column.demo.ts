@@ -73,6 +73,21 @@ export function mount(figure: HTMLElement): Dispose {
     }
   }
 
+  demo.addReadout({
+    update() {
+      const M = A();
+      const y = M.transform(x());                                   // column vectors: y = A x
+      const yRow = multiply([[x().x, x().y, x().z, x().w]], transpose(rows(M)));   // row vectors: y^τ = x^τ A^τ
+      views.A.set(rows(M));
+      views.x.set([[x().x], [x().y], [x().z], [x().w]]);
+      views.y.set([[y.x], [y.y], [y.z], [y.w]]);
+      views.xt.set([[x().x, x().y, x().z, x().w]]);
+      views.At.set(transpose(rows(M)));
+      views.yt.set(yRow);
+      showArray(M);
+    },
+  });
+
   let vArray: VertexArray;
   let transform: Transform;
   const O = new Vec3(0, 0, 0);
@@ -86,14 +101,6 @@ export function mount(figure: HTMLElement): Dispose {
     display(gl, frame) {
       const M = A();
       const y = M.transform(x());                                   // column vectors: y = A x
-      const yRow = multiply([[x().x, x().y, x().z, x().w]], transpose(rows(M)));   // row vectors: y^τ = x^τ A^τ
-      views.A.set(rows(M));
-      views.x.set([[x().x], [x().y], [x().z], [x().w]]);
-      views.y.set([[y.x], [y.y], [y.z], [y.w]]);
-      views.xt.set([[x().x, x().y, x().z, x().w]]);
-      views.At.set(transpose(rows(M)));
-      views.yt.set(yRow);
-      showArray(M);
       const v = planeView(frame.width, frame.height, 2.5);
       transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
       gl.clearColor(0, 0, 0, 1);
