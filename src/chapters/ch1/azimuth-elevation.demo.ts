@@ -3,7 +3,7 @@
 // z-axis; the elevation lifts it above the xz-plane. V = T(0, 0, -r) · Rx(elevation) · Ry(-azimuth).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, fitWindow, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, fitWindow, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
 } from '../../gl';
 import { CAMERA_COLOR, drawCamera, drawObject, drawWorld, GRID_COLOR, observerProjection, observerView } from './scene';
 
@@ -18,7 +18,7 @@ export function mount(figure: HTMLElement): Dispose {
   const V = () => Mat4.lookAt2(r.value, azimut.value, elevation.value);
   // The camera's position: the origin of the Kamera-System in world coordinates, V^-1 (0, 0, 0).
   const eye = () => V().inverse().transform(Vec3.ZERO);
-  demo.readout({ label: 'Kamera-Position', value: () => `(${[eye().x, eye().y, eye().z].map((c) => formatNumber(c, 2)).join('; ')})` });
+  demo.readout({ label: 'Kamera-Position', value: () => formatVector(eye(), 2) });
   demo.matrix({ label: 'V', value: V });
   demo.describe(() => `Kamera auf der Kugel mit Radius ${formatNumber(r.value, 1)} unter Azimut ${formatNumber(azimut.value, 0)}° und Elevation ${formatNumber(elevation.value, 0)}°; rechts ihr Bild`);
 

@@ -4,7 +4,7 @@
 // elevation (drag the picture to move it) and lighting on/off (shading level 1 / 0).
 import { Mat4, SHADING_DEFAULTS, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, fitWindow, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, fitWindow, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
 } from '../../gl';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -25,7 +25,7 @@ export function mount(figure: HTMLElement): Dispose {
     return new Vec3(4 * Math.cos(el) * Math.sin(az), 4 * Math.sin(el), 4 * Math.cos(el) * Math.cos(az));
   };
   const V = Mat4.lookAt2(10, 15, 20);
-  demo.readout({ label: 'Lichtquelle (Welt-System)', value: () => `(${[light().x, light().y, light().z].map((c) => formatNumber(c, 2)).join('; ')})` });
+  demo.readout({ label: 'Lichtquelle (Welt-System)', value: () => formatVector(light(), 2) });
   demo.describe(() => (shading.value
     ? `Kugel und Quader beleuchtet von einer Lichtquelle bei ${formatNumber(lightAz.value, 0)}° Azimut und ${formatNumber(lightEl.value, 0)}° Elevation; ambient ${formatNumber(ambient.value, 2)}, diffuse ${formatNumber(diffuse.value, 2)}, specular ${formatNumber(specular.value, 2)}, specExp ${formatNumber(specExp.value, 0)}`
     : 'Kugel und Quader ohne Beleuchtung: jede Fläche in ihrer einheitlichen Farbe'));

@@ -2,7 +2,7 @@
 // x in the Objekt-System, X = M·x in the Welt-System (1.1) and x' = V·X in the Kamera-System
 // (1.2). The point does not move: only its coordinates change with the systems.
 import { Mat4, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, drawPoint, fitWindow, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, drawPoint, fitWindow, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { drawCamera, drawObject, drawWorld, observerProjection, observerView } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -22,7 +22,7 @@ export function mount(figure: HTMLElement): Dispose {
   const x = () => new Vec4(px.value, py.value, pz.value, 1);   // homogeneous, w = 1
   const X = () => M().transform(x());                           // (1.1)
   const xEye = () => V().transform(X());                        // (1.2)
-  const show = (v: Vec4) => `(${[v.x, v.y, v.z, v.w].map((c) => formatNumber(c, 2)).join('; ')})`;
+  const show = (v: Vec4) => formatVector(v, 2);
 
   demo.readout({ label: 'x (Objekt-System)', value: () => show(x()) });
   demo.readout({ label: 'X = M · x (Welt-System)', value: () => show(X()) });

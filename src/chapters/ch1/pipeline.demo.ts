@@ -4,7 +4,7 @@
 // window position: it meets the corner the GPU drew, so the computation is the GPU's.
 import { Mat4, Vec3, type Vec4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawLines, drawPoint, formatNumber, initShaders, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawLines, drawPoint, formatNumber, formatVector, initShaders, MyShaders, Transform, VertexArray,
 } from '../../gl';
 import { followVertex } from './pipeline';
 
@@ -35,7 +35,7 @@ export function mount(figure: HTMLElement): Dispose {
   const A = () => new Vec3(ax.value, ay.value, az.value);
   const stages = () => followVertex(A(), M, V, P, viewport());
 
-  const v4 = (v: Vec4) => `(${[v.x, v.y, v.z, v.w].map((c) => formatNumber(c, 3)).join('; ')})`;
+  const v4 = (v: Vec4) => formatVector(v, 3);
   const shown = (k: number, text: () => string) => () => (step.value >= k ? text() : '…');
   const clipped = 'entfällt: A liegt ausserhalb des Sichtbereichs';
   demo.readout({ label: '1. Vertex A, Objekt-Koordinaten x', value: shown(1, () => v4(stages().object)) });
@@ -44,7 +44,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: '4. Clipping: −w ≤ x, y, z ≤ w', value: shown(4, () => (stages().inside ? 'innerhalb, A bleibt' : 'ausserhalb, A wird abgeschnitten')) });
   demo.readout({
     label: '5. Perspektivische Division (x, y, z) / w = NDC',
-    value: shown(5, () => { const n = stages().ndc; return n ? `(${[n.x, n.y, n.z].map((c) => formatNumber(c, 3)).join('; ')})` : clipped; }),
+    value: shown(5, () => { const n = stages().ndc; return n ? formatVector(n, 3) : clipped; }),
   });
   demo.readout({
     label: '6. Viewport-Transformation',
@@ -63,7 +63,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'P', value: () => P, decimals: 3 });
   demo.describe(() => {
     const s = stages();
-    return `Schritt ${step.value} von ${STEPS}. Ecke A bei (${[ax, ay, az].map((c) => formatNumber(c.value, 1)).join('; ')}); `
+    return `Schritt ${step.value} von ${STEPS}. Ecke A bei ${formatVector([ax.value, ay.value, az.value], 1)}; `
       + (s.pixel ? `sie landet im Pixel ${s.pixel.col}, ${s.pixel.line}` : 'sie liegt ausserhalb des Sichtbereichs');
   });
 

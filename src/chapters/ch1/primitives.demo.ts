@@ -3,7 +3,7 @@
 // ("interleaved"), 12 floats per vertex as our VertexArray keeps them.
 import './primitives.css';
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, fitOrtho, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { type Mode, primitivesOf, VERTICES } from './primitives';
 
 // vShader1's transformation without the lighting outputs, plus the size of a GL_POINTS point.
@@ -50,8 +50,7 @@ export function mount(figure: HTMLElement): Dispose {
       vArray.copyBuffer(gl);                         // 1. the vertex array into the GL buffer
     },
     reshape(gl, width, height) {
-      const a = width / height;                      // x from -a to a: no distortion
-      transform.ortho(gl, -a, a, -1, 1, -1, 1);
+      transform.setP(gl, fitOrtho({ width, height }, 1, -1, 1, 'height'));   // y from -1 to 1, x in proportion: no distortion
     },
     display(gl) {
       gl.clearColor(0.05, 0.05, 0.08, 1);

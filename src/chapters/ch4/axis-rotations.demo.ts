@@ -3,7 +3,7 @@
 // sense of a positive angle.
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, MAP_COLORS, MyShaders, shade, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, fitOrtho, formatNumber, initShaders, MAP_COLORS, MyShaders, shade, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { circlePoints } from './draw';
 
@@ -33,8 +33,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      const a = height / width;
-      transform.ortho(gl, -2.2, 2.2, -2.2 * a, 2.2 * a, -10, 10);
+      transform.setP(gl, fitOrtho({ width, height }, 2.2, -10, 10));   // y in the canvas's proportions
     },
     display(gl) {
       gl.clearColor(0, 0, 0, 1);

@@ -3,7 +3,7 @@
 // direction a, x -> (x · a) a, with the matrix a a^τ. Each image is computed both ways.
 import { crossProductMatrix, projectionMatrix, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, formatVector, initShaders, MAP_COLORS, MyShaders, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { drawDashed } from './draw';
 import { beginScene, direction, orbit } from './scene';

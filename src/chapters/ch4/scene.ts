@@ -31,8 +31,3 @@ export function direction(azimuthDeg: number, elevationDeg: number): Vec3 {
   const el = toRadians(elevationDeg);
   return new Vec3(Math.cos(el) * Math.sin(az), Math.sin(el), Math.cos(el) * Math.cos(az));
 }
-
-/** "(x; y; z)" with German decimals. */
-export function vecText(v: Vec3, decimals = 3, format: (x: number, d: number) => string): string {
-  return `(${[v.x, v.y, v.z].map((c) => format(c, decimals)).join('; ')})`;
-}

@@ -5,7 +5,7 @@
 // drawn as a ghost, so the difference is in the picture, not only in the matrices.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, testMode, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, testMode, Transform, VertexArray,
 } from '../../gl';
 import { type Axis, compose, type Mode, productLabel, type Step, stepLabel, stepMatrix } from './motions';
 
@@ -49,7 +49,7 @@ export function mount(figure: HTMLElement): Dispose {
   let partial: { index: number; t: number } | undefined;
   const M = () => compose(steps, mode.value, partial);
   const ghost = () => compose(steps, other(), partial);
-  const point = (p: Vec3) => `(${[p.x, p.y, p.z].map((c) => formatNumber(c, 2)).join('; ')})`;
+  const point = (p: Vec3) => formatVector(p, 2);
 
   demo.readout({ label: 'Schritte', value: () => (steps.length ? steps.map((s, i) => `${i + 1}. ${stepLabel(s)}`).join('   ') : 'keine') });
   demo.readout({ label: 'Lage-Matrix (hell gezeichnet)', value: () => productLabel(steps, mode.value) });

@@ -4,7 +4,7 @@
 // system with x' = M⁻¹ · x (5.1), and azimuth and elevation are read off there.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawCube, drawSphere, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawCube, drawSphere, drawVertices, fitPerspective, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
 } from '../../gl';
 import { lookAtSatellite, ortsMatrix, R_EARTH, satellitePosition } from './erde';
 import { circle } from './scene';
@@ -24,7 +24,7 @@ export function mount(figure: HTMLElement): Dispose {
   const M = () => ortsMatrix(alpha.value, beta.value);
   const astra = () => satellitePosition(alphaA.value, R_ASTRA);
   const blick = () => lookAtSatellite(M(), astra());
-  const km = (p: Vec3) => `(${[p.x, p.y, p.z].map((c) => formatNumber(c, 0)).join('; ')}) km`;
+  const km = (p: Vec3) => `${formatVector(p, 0)} km`;
   demo.matrix({ label: 'M = R₂·R₁·T', value: M, decimals: 3 });
   demo.readout({ label: 'Astra absolut x', value: () => km(astra()) });
   demo.readout({ label: 'Astra lokal x′ = M⁻¹·x', value: () => km(blick().local) });

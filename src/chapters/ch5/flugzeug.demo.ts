@@ -4,7 +4,7 @@
 // fixed axes of the Welt-System (drawn through the aeroplane's position, the origin).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
 } from '../../gl';
 import { applyStep, type Axis, type Mode, stepLabel } from './motions';
 
@@ -37,7 +37,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'M', value: () => M });
   demo.describe(() => {
     const n = nose();
-    return `Flugzeug, Nase zeigt in Richtung (${[n.x, n.y, n.z].map((c) => formatNumber(c, 2)).join('; ')}); ${last}`;
+    return `Flugzeug, Nase zeigt in Richtung ${formatVector(n, 2)}; ${last}`;
   });
 
   let vArray: VertexArray;

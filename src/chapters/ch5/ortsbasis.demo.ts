@@ -3,7 +3,7 @@
 // rotation about x and one about the absolute y-axis: R = R2(ψ) · R1(χ); then M = T(A) · R.
 import { Mat4, Vec3, Vec4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawPoint, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawPoint, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
 } from '../../gl';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -20,7 +20,7 @@ export function mount(figure: HTMLElement): Dispose {
   const M = () => Mat4.translate(a1.value, a2.value, a3.value).postMultiply(Mat4.rotateY(psi.value)).postMultiply(Mat4.rotateX(chi.value));
   const x = () => new Vec4(px.value, py.value, pz.value, 1);
   const xPrime = () => M().inverse().transform(x());                    // x' = M⁻¹ · x (5.1)
-  const vec = (v: Vec4) => `(${[v.x, v.y, v.z, v.w].map((c) => formatNumber(c, 2)).join('; ')})`;
+  const vec = (v: Vec4) => formatVector(v, 2);
   demo.matrix({ label: 'M', value: M });
   demo.readout({ label: 'x (absolut)', value: () => vec(x()) });
   demo.readout({ label: 'x′ = M⁻¹·x (in S′)', value: () => vec(xPrime()) });

@@ -4,7 +4,7 @@
 // Left: the camera from outside; right: its picture.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawCameraGlyph, drawCube, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawCameraGlyph, drawCube, drawVertices, fitPerspective, formatNumber, formatVector, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { drawTown } from './scene';
 
@@ -54,7 +54,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'V = M⁻¹', value: V });
   demo.describe(() => (art.value === 'azel'
     ? `Kamera mit Azimut ${formatNumber(phi.value, 0)}°, Elevation ${formatNumber(theta.value, 0)}°, Abstand ${formatNumber(r.value, 1)}`
-    : `Kamera in A (${[ax, ay, az].map((s) => formatNumber(s.value, 1)).join('; ')}) mit Blick nach B (${[bx, by, bz].map((s) => formatNumber(s.value, 1)).join('; ')})`));
+    : `Kamera in A ${formatVector([ax.value, ay.value, az.value], 1)} mit Blick nach B ${formatVector([bx.value, by.value, bz.value], 1)}`));
 
   let vArray: VertexArray;
   let transform: Transform;

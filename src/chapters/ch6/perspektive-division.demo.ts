@@ -4,7 +4,7 @@
 // ray from the eye, right in the standard cube, where the ray has become parallel to the z_n-axis.
 import { Mat4, perspectiveDivide, Vec3, Vec4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawPoint, drawVertices, drawViewingVolume, drawWireBox, fitPerspective, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawPoint, drawVertices, drawViewingVolume, drawWireBox, fitPerspective, formatVector, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 
 const [L, R, B, T, N, F] = [-1, 1, -0.75, 0.75, 2, 10];
@@ -31,8 +31,8 @@ export function mount(figure: HTMLElement): Dispose {
   const x = () => new Vec4(px.value, py.value, pz.value, 1);
   const clip = () => P.transform(x());                                  // x' = P · x
   const ndc = () => perspectiveDivide(clip());                          // division by w'
-  const v4 = (v: Vec4) => `(${[v.x, v.y, v.z, v.w].map((c) => formatNumber(c, 3)).join('; ')})`;
-  const v3 = (v: Vec3) => `(${[v.x, v.y, v.z].map((c) => formatNumber(c, 3)).join('; ')})`;
+  const v4 = (v: Vec4) => formatVector(v, 3);
+  const v3 = (v: Vec3) => formatVector(v, 3);
   const lage = () => {
     const bad = violated(clip());
     return bad.length ? `nein: ${bad.join(', ')}` : 'ja: −w′ ≤ x′, y′, z′ ≤ w′';
