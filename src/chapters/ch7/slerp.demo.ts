@@ -5,7 +5,7 @@
 // interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
 import { Mat4, Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, type RGB, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, type RGB, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import {
   angleBetween, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpEuler, type EulerAngles, type Method, nlerp, planeCoordinates,
@@ -140,17 +140,17 @@ export function mount(figure: HTMLElement): Dispose {
         const phase = (frame.time / 3) % 2;
         t.value = Math.round((phase < 1 ? phase : 2 - phase) * 100) / 100;
       }
-      const half = Math.floor(size.width / 2);
+      const [left, right] = sideBySide(size.width, size.height, 0);
       labels.clear();
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      gl.viewport(0, 0, half, size.height);                     // left: the body
-      transform.setP(gl, fitOrtho({ width: half, height: size.height }, 2, -100, 100, 'shorter'));
+      gl.viewport(left.x, left.y, left.width, left.height);     // left: the body
+      transform.setP(gl, fitOrtho(left, 2, -100, 100, 'shorter'));
       drawBodies(gl);
-      gl.viewport(half, 0, size.width - half, size.height);     // right: the plane of q0 and q1
+      gl.viewport(right.x, right.y, right.width, right.height); // right: the plane of q0 and q1
       gl.clear(gl.DEPTH_BUFFER_BIT);
-      transform.setP(gl, fitOrtho({ width: size.width - half, height: size.height }, 1.3, -100, 100, 'shorter'));
+      transform.setP(gl, fitOrtho(right, 1.3, -100, 100, 'shorter'));
       drawPlane(gl);
     },
   });
