@@ -1,9 +1,8 @@
 // A bitmap as a matrix (3.1): an 8 x 10 grayscale picture drawn pixel by pixel from its matrix
 // A = (a_ij), and the same matrix as numbers. Hovering a pixel or a number picks a_ij.
+import './tables.css';
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { drawOutline, drawPolygon } from '../ch4/draw';
-import { slot } from '../ch4/panel';
+import { Demo, type Dispose, drawOutline, drawPolygon, initShaders, MyShaders, slot, Transform, VertexArray } from '../../gl';
 import { COLS, IMAGES, type ImageName, ROWS } from './images';
 
 export function mount(figure: HTMLElement): Dispose {
@@ -54,6 +53,8 @@ export function mount(figure: HTMLElement): Dispose {
     for (const td of table.querySelectorAll('td')) td.classList.toggle('ch-hot', td.dataset.i === String(picked.i) && td.dataset.j === String(picked.j));
   }
 
+  demo.addReadout({ update: showTable });   // after every frame, not in display
+
   let vArray: VertexArray;
   let transform: Transform;
   // Pixel (i, j) covers the square column j .. j+1, rows counted downwards from the top.
@@ -74,7 +75,6 @@ export function mount(figure: HTMLElement): Dispose {
         drawPolygon(gl, vArray, square(i, j), [g, g, g]);
       }));
       drawOutline(gl, vArray, square(picked.i, picked.j), [1, 0.6, 0]);
-      showTable();
     },
   });
 }

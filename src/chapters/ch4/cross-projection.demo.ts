@@ -2,9 +2,11 @@
 // x -> a x x with its antisymmetric matrix (4.6), and the orthogonal projection onto the
 // direction a, x -> (x · a) a, with the matrix a a^τ. Each image is computed both ways.
 import { crossProductMatrix, projectionMatrix, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
-import { COLORS, drawArrow, drawDashed } from './draw';
-import { beginScene, direction, orbit, vecText } from './scene';
+import {
+  Demo, type Dispose, drawArrow, formatVector, initShaders, MAP_COLORS, MyShaders, thinArrow, Transform, VertexArray,
+} from '../../gl';
+import { drawDashed } from './draw';
+import { beginScene, direction, orbit } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -19,7 +21,7 @@ export function mount(figure: HTMLElement): Dispose {
   const x = () => new Vec3(x1.value, x2.value, x3.value);
   const matrix = () => (map.value === 'kreuz' ? crossProductMatrix(a()) : projectionMatrix(a()));   // (4.6) / a a^τ
   const byFormula = () => (map.value === 'kreuz' ? a().cross(x()) : a().scale(x().dot(a())));
-  const f = (v: Vec3) => vecText(v, 3, formatNumber);
+  const f = (v: Vec3) => formatVector(v, 3);
   demo.matrix({ label: 'A', size: 3, decimals: 3, value: matrix });
   demo.readout({ label: 'a', value: () => f(a()) });
   demo.readout({ label: 'mit der Matrix: A · x', value: () => f(matrix().transform(x())) });
@@ -39,11 +41,11 @@ export function mount(figure: HTMLElement): Dispose {
     display(gl, frame) {
       beginScene(gl, transform, vArray, view, 2.6, frame.width, frame.height);
       const y = matrix().transform(x());
-      drawDashed(gl, vArray, a().scale(-2.4), a().scale(2.4), COLORS.gridImage);   // the line through a
-      drawArrow(gl, vArray, O, a(), COLORS.accent);
-      drawArrow(gl, vArray, O, x(), COLORS.point);
-      drawArrow(gl, vArray, O, y, COLORS.violet);
-      if (map.value === 'projektion') drawDashed(gl, vArray, x(), y, COLORS.violet, 0.08);   // x - y is perpendicular to a
+      drawDashed(gl, vArray, a().scale(-2.4), a().scale(2.4), MAP_COLORS.gridImage);   // the line through a
+      drawArrow(gl, vArray, O, a(), thinArrow(MAP_COLORS.accent));
+      drawArrow(gl, vArray, O, x(), thinArrow(MAP_COLORS.point));
+      drawArrow(gl, vArray, O, y, thinArrow(MAP_COLORS.violet));
+      if (map.value === 'projektion') drawDashed(gl, vArray, x(), y, MAP_COLORS.violet, 0.08);   // x - y is perpendicular to a
     },
   });
 }

@@ -1,11 +1,12 @@
 // Inverse map (4.4): y = A x (4.8) is undone by x = A^-1 y. For a rotation the inverse is the
 // rotation by -phi and equals the transpose, R^-1 = R^τ (4.13); a scaling by 0 has no inverse.
 import { Mat3, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import {
+  Demo, type Dispose, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, slot, Transform, VertexArray,
+} from '../../gl';
 import { equal, transpose } from '../ch3/matrix';
-import { block2, COLORS, drawDashed, drawPoints, embed2, gridLines, LETTER_F, LETTER_F_TRIANGLES, planeView } from './draw';
+import { block2, drawDashed } from './draw';
 import { rotation, scaling, shear } from './maps2d';
-import { MatrixView, note, slot } from './panel';
 
 type Kind = 'drehung' | 'streckung' | 'scherung';
 
@@ -35,17 +36,8 @@ export function mount(figure: HTMLElement): Dispose {
   const parameter = () => (kind.value === 'drehung' ? `Drehung um ${formatNumber(phi.value, 0)}°` : kind.value === 'streckung' ? `Streckung mit Faktor ${formatNumber(k.value, 1)}` : `Scherung mit ${formatNumber(s.value, 1)}`);
   demo.describe(() => (inverse() ? `${parameter()}: die Umkehrabbildung bringt den Buchstaben F zurück` : `${parameter()}: keine Umkehrabbildung`));
 
-  let vArray: VertexArray;
-  let transform: Transform;
-  const corner = new Vec3(0.8, 1, 0);   // the corner whose way there and back is drawn
-
-  return demo.start({
-    init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
-      vArray = new VertexArray(gl, program, 512);
-      transform = new Transform(gl, program);
-    },
-    display(gl, frame) {
+  demo.addReadout({
+    update() {
       const inv = inverse();
       views.A.set(A());
       views.t.set(transpose(A()));
@@ -61,6 +53,21 @@ export function mount(figure: HTMLElement): Dispose {
         verdict.className = 'ch-note ch-error';
         verdict.textContent = 'Mit Faktor 0 fällt die Ebene auf eine Gerade: A ist singulär, es gibt keine Umkehrabbildung.';
       }
+    },
+  });
+
+  let vArray: VertexArray;
+  let transform: Transform;
+  const corner = new Vec3(0.8, 1, 0);   // the corner whose way there and back is drawn
+
+  return demo.start({
+    init(gl) {
+      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      vArray = new VertexArray(gl, program, 512);
+      transform = new Transform(gl, program);
+    },
+    display(gl, frame) {
+      const inv = inverse();
       const v = planeView(frame.width, frame.height, 2.2);
       transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
       gl.clearColor(0, 0, 0, 1);
@@ -68,14 +75,14 @@ export function mount(figure: HTMLElement): Dispose {
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
       const M = embed2(A());
-      drawPoints(gl, vArray, gl.LINES, gridLines(Mat3.identity(), 3), COLORS.grid);
-      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES, COLORS.original, 0.35);
-      drawPoints(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), COLORS.image, 0.6);
-      drawDashed(gl, vArray, corner, M.transform(corner), COLORS.image, 0.06);
+      drawVertices(gl, vArray, gl.LINES, mappedGridLines(Mat3.identity(), 3), MAP_COLORS.grid);
+      drawVertices(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES, MAP_COLORS.original, 0.35);
+      drawVertices(gl, vArray, gl.TRIANGLES, LETTER_F_TRIANGLES.map((p) => M.transform(p)), MAP_COLORS.image, 0.6);
+      drawDashed(gl, vArray, corner, M.transform(corner), MAP_COLORS.image, 0.06);
       if (inv) {
         // A^-1 applied to the image: back on the original.
         const N = embed2(inv);
-        drawPoints(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => N.transform(M.transform(p))), COLORS.accent);
+        drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F.map((p) => N.transform(M.transform(p))), MAP_COLORS.accent);
       }
     },
   });

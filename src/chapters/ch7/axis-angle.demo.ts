@@ -2,9 +2,10 @@
 // The body is turned with the matrix of q (7.16). The toggle uses -q instead: the matrix has
 // only products of two components, so -q gives the same matrix and the same picture.
 import { Quaternion, Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { formatQuaternion, formatVector, num } from './format';
-import { cameraSliders, drawArrow, drawAxes, drawBody, fitOrtho, YELLOW } from './scene';
+import {
+  Demo, type Dispose, drawArrow, fitOrtho, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
+import { arrowStyle, cameraSliders, drawBody, drawWorldAxes, YELLOW } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -23,11 +24,11 @@ export function mount(figure: HTMLElement): Dispose {
     const p = Quaternion.fromAxisAngle(phi.value, axis());
     return minus.value ? p.negate() : p;
   };
-  demo.readout({ label: 'n⃗ = Achse / |Achse|', value: () => (valid() ? formatVector(axis().normalize()) : 'Die Achse (0; 0; 0) hat keine Richtung – keine Drehung') });
+  demo.readout({ label: 'n⃗ = Achse / |Achse|', value: () => (valid() ? formatVector(axis().normalize(), 4, 'short') : 'Die Achse (0; 0; 0) hat keine Richtung – keine Drehung') });
   demo.readout({ label: 'Quaternion (q bzw. −q)', value: () => formatQuaternion(q()) });
-  demo.readout({ label: '|q|', value: () => num(q().norm(), 6) });
+  demo.readout({ label: '|q|', value: () => formatShort(q().norm(), 6) });
   demo.matrix({ label: 'R (7.16)', size: 3, decimals: 4, value: () => q().toMat3() });
-  demo.describe(() => `Drehung um ${num(phi.value, 0)}° um die Achse ${formatVector(axis(), 2)}, Quaternion ${minus.value ? '−q' : 'q'} = ${formatQuaternion(q())}`);
+  demo.describe(() => `Drehung um ${formatShort(phi.value, 0)}° um die Achse ${formatVector(axis(), 2, 'short')}, Quaternion ${minus.value ? '−q' : 'q'} = ${formatQuaternion(q())}`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
@@ -40,7 +41,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      fitOrtho(gl, transform, width, height, 2.2);
+      transform.setP(gl, fitOrtho({ width, height }, 2.2, -100, 100, 'shorter'));
     },
     display(gl) {
       gl.clearColor(0, 0, 0, 1);
@@ -51,10 +52,10 @@ export function mount(figure: HTMLElement): Dispose {
       transform.setLightPosition(gl, 2, 6, 8);
       transform.setShadingLevel(gl, 0);
       labels.clear();
-      drawAxes(gl, vArray, 2, labels, transform);
+      drawWorldAxes(gl, vArray, 2, labels, transform);
       if (valid()) {
         const n = axis().normalize().scale(1.9);
-        drawArrow(gl, vArray, n.negate(), n, YELLOW, 0.2);   // the rotation axis
+        drawArrow(gl, vArray, n.negate(), n, arrowStyle(YELLOW, 0.2));   // the rotation axis
         labels.put(gl, transform, 'n⃗', n, { color: new Vec3(...YELLOW) });
       }
       transform.multM(gl, q().toMat4());                      // Objekt-System turned by q (7.16)

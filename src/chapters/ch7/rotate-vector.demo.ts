@@ -2,9 +2,10 @@
 // angle and axis (7.11); the vector x is turned three ways, by the quaternion product
 // q·x·q̄ (7.12), by Rodrigues' formula (7.14) and by the matrix of q (7.16): the same numbers.
 import { Mat4, Quaternion, toRadians, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
-import { formatQuaternion, formatVector, num } from './format';
-import { arcPoints, cameraSliders, drawArrow, drawAxes, drawPath, fitOrtho, GREEN, RED, WHITE, YELLOW } from './scene';
+import {
+  Demo, type Dispose, drawArrow, drawVertices, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+} from '../../gl';
+import { arrowStyle, cameraSliders, drawWorldAxes, GREEN, RED, rotationArc, WHITE, YELLOW } from './scene';
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });
@@ -30,16 +31,16 @@ export function mount(figure: HTMLElement): Dispose {
     return x().scale(c).add(n.cross(x()).scale(s)).add(n.scale((1 - c) * n.dot(x())));
   };
 
-  demo.readout({ label: '|q|', value: () => (valid() ? num(typed().norm(), 6) : 'q = 0 stellt keine Drehung dar') });
+  demo.readout({ label: '|q|', value: () => (valid() ? formatShort(typed().norm(), 6) : 'q = 0 stellt keine Drehung dar') });
   demo.readout({ label: 'q / |q|', value: () => formatQuaternion(q()) });
   demo.readout({ label: 'φ = 2·arccos(q₀)', value: () => `${formatNumber(angleAxis().angle, 2)}°` });
-  demo.readout({ label: 'n⃗ = q⃗ / |q⃗|', value: () => formatVector(angleAxis().axis) });
-  demo.readout({ label: 'q·x·q̄ (7.12)', value: () => formatVector(byProduct()) });
-  demo.readout({ label: 'Rodrigues (7.14)', value: () => formatVector(byRodrigues()) });
-  demo.readout({ label: 'R·x (7.16)', value: () => formatVector(byMatrix()) });
-  demo.readout({ label: 'größte Abweichung', value: () => num(Math.max(byProduct().distance(byMatrix()), byProduct().distance(byRodrigues())), 12) });
+  demo.readout({ label: 'n⃗ = q⃗ / |q⃗|', value: () => formatVector(angleAxis().axis, 4, 'short') });
+  demo.readout({ label: 'q·x·q̄ (7.12)', value: () => formatVector(byProduct(), 4, 'short') });
+  demo.readout({ label: 'Rodrigues (7.14)', value: () => formatVector(byRodrigues(), 4, 'short') });
+  demo.readout({ label: 'R·x (7.16)', value: () => formatVector(byMatrix(), 4, 'short') });
+  demo.readout({ label: 'größte Abweichung', value: () => formatShort(Math.max(byProduct().distance(byMatrix()), byProduct().distance(byRodrigues())), 12) });
   demo.matrix({ label: 'R (7.16)', size: 3, decimals: 4, value: () => q().toMat3() });
-  demo.describe(() => `Drehung um ${num(angleAxis().angle, 2)}° um ${formatVector(angleAxis().axis, 3)}; x = ${formatVector(x(), 2)} wird zu ${formatVector(byProduct(), 3)}`);
+  demo.describe(() => `Drehung um ${formatShort(angleAxis().angle, 2)}° um ${formatVector(angleAxis().axis, 3, 'short')}; x = ${formatVector(x(), 2, 'short')} wird zu ${formatVector(byProduct(), 3, 'short')}`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
@@ -52,7 +53,7 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     reshape(gl, width, height) {
-      fitOrtho(gl, transform, width, height, 2.4);
+      transform.setP(gl, fitOrtho({ width, height }, 2.4, -100, 100, 'shorter'));
     },
     display(gl) {
       gl.clearColor(0, 0, 0, 1);
@@ -60,16 +61,16 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       transform.lookAt2(gl, 8, azimut.value, elevation.value);
       labels.clear();
-      drawAxes(gl, vArray, 2, labels, transform);
+      drawWorldAxes(gl, vArray, 2, labels, transform);
       const { angle, axis } = angleAxis();
       const n = axis.scale(2.2);
-      drawArrow(gl, vArray, n.negate(), n, YELLOW, 0.2);                     // rotation axis
+      drawArrow(gl, vArray, n.negate(), n, arrowStyle(YELLOW, 0.2));                     // rotation axis
       // The tip of x travels on a circle about the axis; its foot is the projection on n.
       const foot = axis.scale(axis.dot(x()));
-      drawPath(gl, vArray, [foot, x()], WHITE, gl.LINES);
-      drawPath(gl, vArray, arcPoints((a) => Mat4.rotate(a, axis), x(), angle), WHITE);
-      drawArrow(gl, vArray, Vec3.ZERO, x(), RED, 0.15);                    // x
-      drawArrow(gl, vArray, Vec3.ZERO, byProduct(), GREEN, 0.15);          // its image
+      drawVertices(gl, vArray, gl.LINES, [foot, x()], WHITE);
+      drawVertices(gl, vArray, gl.LINE_STRIP, rotationArc((a) => Mat4.rotate(a, axis), x(), angle), WHITE);
+      drawArrow(gl, vArray, Vec3.ZERO, x(), arrowStyle(RED, 0.15));                    // x
+      drawArrow(gl, vArray, Vec3.ZERO, byProduct(), arrowStyle(GREEN, 0.15));          // its image
       labels.put(gl, transform, 'n⃗', n, { color: new Vec3(...YELLOW) });
       labels.put(gl, transform, 'x⃗', x(), { color: new Vec3(...RED) });
       labels.put(gl, transform, 'R x⃗', byProduct(), { color: new Vec3(...GREEN) });
