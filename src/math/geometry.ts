@@ -1,7 +1,7 @@
 // Small geometric helpers of chapters 2 to 5: points and lines, the orthogonal decomposition,
 // the matrices of 4.2, Euler angles, rotations about an axis off the origin, azimuth/elevation.
 
-import { toDegrees } from './common';
+import { isNegligible, requireFinite, requireFiniteResult, squaresInRange, toDegrees } from './common';
 import { Mat3 } from './mat3';
 import { Mat4 } from './mat4';
 import { Vec3 } from './vec3';
@@ -21,12 +21,15 @@ export type CoordinatePlane = 'x2x3' | 'x1x3' | 'x1x2';
 
 /**
  * Trace point (Spurpunkt) of the line x = a + t d with a coordinate plane (2.1, example 3),
- * with its parameter t. A line parallel to the plane has none and throws.
+ * with its parameter t. A line parallel to the plane (the component of d across it zero against
+ * |d|) has none and throws; so does a trace point too far away to be represented.
  */
 export function tracePoint(a: Vec3, d: Vec3, plane: CoordinatePlane): { point: Vec3; t: number } {
   const key = plane === 'x2x3' ? 'x' : plane === 'x1x3' ? 'y' : 'z';
-  if (d[key] === 0) throw new RangeError(`tracePoint: the line is parallel to the ${plane} plane`);
+  if (isNegligible(d[key], d.length())) throw new RangeError(`tracePoint: the line is parallel to the ${plane} plane`);
   const t = -a[key] / d[key];
+  const hit = [a.x + t * d.x, a.y + t * d.y, a.z + t * d.z];
+  requireFiniteResult('tracePoint', [t, ...hit], `the line is nearly parallel to the ${plane} plane`);
   const p = a.add(d.scale(t));
   // Set the vanishing coordinate exactly, so rounding does not leave 1e-16 behind.
   const point = new Vec3(key === 'x' ? 0 : p.x, key === 'y' ? 0 : p.y, key === 'z' ? 0 : p.z);
@@ -38,17 +41,29 @@ export function tracePoint(a: Vec3, d: Vec3, plane: CoordinatePlane): { point: V
  * a1 = (a.b / b.b) b, a2 = a - a1; t = a.b / b.b is the orthogonal component.
  */
 export function orthogonalDecomposition(a: Vec3, b: Vec3): { parallel: Vec3; perpendicular: Vec3; t: number } {
+  if (b.length() === 0) throw new RangeError('orthogonalDecomposition: cannot decompose along the zero vector');
   const bb = b.dot(b);
-  if (bb === 0) throw new RangeError('orthogonalDecomposition: cannot decompose along the zero vector');
-  const t = a.dot(b) / bb;
+  // t = a.b / b.b; when b.b underflows or overflows, the same quotient as (a.u / |b|) with u = b / |b|.
+  const t = squaresInRange(bb) ? a.dot(b) / bb : a.dot(b.normalize()) / b.length();
+  requireFiniteResult('orthogonalDecomposition', [t], 'b is too short against a');
   const parallel = b.scale(t);
   return { parallel, perpendicular: a.subtract(parallel), t };
 }
 
-/** A normal vector AB x AC of the triangle ABC (2.3); a degenerate triangle throws. */
+/**
+ * A normal vector AB x AC of the triangle ABC (2.3). A degenerate triangle, |AB x AC| zero against
+ * |AB| |AC| (the three points on one line up to rounding), throws.
+ */
 export function triangleNormal(a: Vec3, b: Vec3, c: Vec3): Vec3 {
-  const n = b.subtract(a).cross(c.subtract(a));
-  if (n.length() === 0) throw new RangeError('triangleNormal: the three points lie on one line');
+  const ab = b.subtract(a);
+  const ac = c.subtract(a);
+  const n = ab.cross(ac);
+  const lab = ab.length();
+  const lac = ac.length();
+  // Compared for the unit vectors, so tiny triangles do not underflow: |AB x AC| / (|AB| |AC|) = sin(angle A).
+  if (lab === 0 || lac === 0 || isNegligible(ab.normalize().cross(ac.normalize()).length(), 1)) {
+    throw new RangeError('triangleNormal: the three points lie on one line');
+  }
   return n;
 }
 
@@ -79,6 +94,7 @@ export function projectionMatrix(b: Vec3): Mat3 {
  * then gamma about the y-axis, all about the fixed absolute axes: R = R2(gamma) R3(beta) R2(alpha).
  */
 export function eulerYZY(alphaDeg: number, betaDeg: number, gammaDeg: number): Mat3 {
+  requireFinite('eulerYZY', alphaDeg, betaDeg, gammaDeg);
   // The first map stands on the right (4.7).
   return Mat3.rotateY(gammaDeg).postMultiply(Mat3.rotateZ(betaDeg)).postMultiply(Mat3.rotateY(alphaDeg));
 }
@@ -88,6 +104,7 @@ export function eulerYZY(alphaDeg: number, betaDeg: number, gammaDeg: number): M
  * translate the axis into the origin, rotate, translate back: T(p) R T(-p).
  */
 export function rotationAboutPoint(angleDeg: number, axis: Vec3, point: Vec3): Mat4 {
+  requireFinite('rotationAboutPoint', angleDeg);
   return Mat4.translate(point).postMultiply(Mat4.rotate(angleDeg, axis)).postMultiply(Mat4.translate(point.negate()));
 }
 

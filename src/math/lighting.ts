@@ -2,7 +2,7 @@
 // and Phong's specular intensity with their sign conditions. All directions point AWAY from the
 // surface point (toLight, toEye) and the normal points outwards.
 
-import { requireFinite } from './common';
+import { DEGENERATE, requireFinite } from './common';
 import { Vec3 } from './vec3';
 
 /** The parameters of 2.4.3 and of the shader fShader1: I_ambient 0.2, a 0.4, b 0.4, p 20. */
@@ -17,10 +17,13 @@ export function reflect(toLight: Vec3, normal: Vec3): Vec3 {
   return n.scale(2 * toLight.dot(n)).subtract(toLight);
 }
 
-/** The halfway vector h = normalize(l + e) of the Phong approximation (2.4.2); l and e are normalised first. */
+/**
+ * The halfway vector h = normalize(l + e) of the Phong approximation (2.4.2); l and e are normalised
+ * first. Opposite directions (|l + e| zero against |l| + |e| = 2) have none and throw.
+ */
 export function halfway(toLight: Vec3, toEye: Vec3): Vec3 {
   const sum = toLight.normalize().add(toEye.normalize());
-  if (sum.length() < 1e-12) throw new RangeError('halfway: toLight and toEye point in opposite directions');
+  if (sum.length() <= 2 * DEGENERATE) throw new RangeError('halfway: toLight and toEye point in opposite directions');
   return sum.normalize();
 }
 

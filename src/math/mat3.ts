@@ -3,7 +3,15 @@
 // a.postMultiply(b) = a*b, a.preMultiply(b) = b*a, angles in degrees.
 
 import { mat3 } from 'gl-matrix';
-import { EPSILON, approxEqual, formatNumber, isSingular, requireFinite, toRadians } from './common';
+import {
+  EPSILON,
+  approxEqual,
+  cosSin,
+  formatEntry,
+  requireFinite,
+  requireFiniteResult,
+  scaledInverse,
+} from './common';
 import { Vec3 } from './vec3';
 
 /** Immutable 3x3 matrix, stored column-major. */
@@ -28,6 +36,15 @@ export class Mat3 {
     return new Mat3([e[0], e[3], e[6], e[1], e[4], e[7], e[2], e[5], e[8]]);
   }
 
+  /** Internal: 9 entries row by row, computed from checked input, so neither counted nor checked again. */
+  private static rows(
+    a00: number, a01: number, a02: number,
+    a10: number, a11: number, a12: number,
+    a20: number, a21: number, a22: number,
+  ): Mat3 {
+    return new Mat3([a00, a10, a20, a01, a11, a21, a02, a12, a22]);
+  }
+
   /** Builds a matrix from its three columns, e.g. the images of e1, e2, e3 (4.3). */
   static fromColumns(c0: Vec3, c1: Vec3, c2: Vec3): Mat3 {
     return new Mat3([c0.x, c0.y, c0.z, c1.x, c1.y, c1.z, c2.x, c2.y, c2.z]);
@@ -48,12 +65,10 @@ export class Mat3 {
     const a1 = axis.x / len;
     const a2 = axis.y / len;
     const a3 = axis.z / len;
-    const phi = toRadians(angleDeg);
-    const c = Math.cos(phi);
-    const s = Math.sin(phi);
+    const [c, s] = cosSin('Mat3.rotate', angleDeg);
     const t = 1 - c;
     // (4.11): R = (1-c) a a^T + c I + s A, A the cross-product matrix of a (4.6).
-    return Mat3.fromRows(
+    return Mat3.rows(
       t * a1 * a1 + c,      t * a1 * a2 - s * a3, t * a1 * a3 + s * a2,
       t * a2 * a1 + s * a3, t * a2 * a2 + c,      t * a2 * a3 - s * a1,
       t * a3 * a1 - s * a2, t * a3 * a2 + s * a1, t * a3 * a3 + c,
@@ -62,9 +77,8 @@ export class Mat3 {
 
   /** R1(phi): rotation about the x1-axis (4.2, example 2). */
   static rotateX(angleDeg: number): Mat3 {
-    const c = Math.cos(toRadians(angleDeg));
-    const s = Math.sin(toRadians(angleDeg));
-    return Mat3.fromRows(
+    const [c, s] = cosSin('Mat3.rotateX', angleDeg);
+    return Mat3.rows(
       1, 0, 0,
       0, c, -s,
       0, s, c,
@@ -73,9 +87,8 @@ export class Mat3 {
 
   /** R2(phi): rotation about the x2-axis (4.2, example 2). */
   static rotateY(angleDeg: number): Mat3 {
-    const c = Math.cos(toRadians(angleDeg));
-    const s = Math.sin(toRadians(angleDeg));
-    return Mat3.fromRows(
+    const [c, s] = cosSin('Mat3.rotateY', angleDeg);
+    return Mat3.rows(
       c, 0, s,
       0, 1, 0,
       -s, 0, c,
@@ -84,9 +97,8 @@ export class Mat3 {
 
   /** R3(phi): rotation about the x3-axis (4.2, example 2). */
   static rotateZ(angleDeg: number): Mat3 {
-    const c = Math.cos(toRadians(angleDeg));
-    const s = Math.sin(toRadians(angleDeg));
-    return Mat3.fromRows(
+    const [c, s] = cosSin('Mat3.rotateZ', angleDeg);
+    return Mat3.rows(
       c, -s, 0,
       s, c, 0,
       0, 0, 1,
@@ -95,7 +107,8 @@ export class Mat3 {
 
   /** Scaling S(q1, q2, q3) along the axes (4.8). */
   static scale(sx: number, sy: number, sz: number): Mat3 {
-    return Mat3.fromRows(
+    requireFinite('Mat3.scale', sx, sy, sz);
+    return Mat3.rows(
       sx, 0, 0,
       0, sy, 0,
       0, 0, sz,
@@ -106,6 +119,7 @@ export class Mat3 {
   static multiply(a: Mat3, b: Mat3): Mat3 {
     const out = zeros9();
     mat3.multiply(out, a.m, b.m);
+    requireFiniteResult('Mat3.multiply', out, 'the entries of the product overflow');
     return new Mat3(out);
   }
 
@@ -144,18 +158,24 @@ export class Mat3 {
 
   /** this + m, entry by entry (3.2). */
   add(m: Mat3): Mat3 {
-    return new Mat3(this.m.map((v, i) => v + m.m[i]!));
+    const out = this.m.map((v, i) => v + m.m[i]!);
+    requireFiniteResult('Mat3.add', out, 'the entries of the sum overflow');
+    return new Mat3(out);
   }
 
   /** this - m, entry by entry (3.2). */
   subtract(m: Mat3): Mat3 {
-    return new Mat3(this.m.map((v, i) => v - m.m[i]!));
+    const out = this.m.map((v, i) => v - m.m[i]!);
+    requireFiniteResult('Mat3.subtract', out, 'the entries of the difference overflow');
+    return new Mat3(out);
   }
 
   /** s * this, entry by entry (3.2). */
   multiplyScalar(s: number): Mat3 {
     requireFinite('Mat3.multiplyScalar', s);
-    return new Mat3(this.m.map((v) => s * v));
+    const out = this.m.map((v) => s * v);
+    requireFiniteResult('Mat3.multiplyScalar', out, `the entries times ${s} overflow`);
+    return new Mat3(out);
   }
 
   /** The transpose A^T (3.2). */
@@ -170,14 +190,9 @@ export class Mat3 {
     return mat3.determinant(this.m);
   }
 
-  /** The inverse A^-1 (3.4); a singular matrix throws. */
+  /** The inverse A^-1 (3.4); a singular matrix throws. Very small or large entries do not underflow. */
   inverse(): Mat3 {
-    if (isSingular(this.m, 3, this.determinant())) {
-      throw new RangeError('Mat3.inverse: the matrix is singular (determinant 0) and has no inverse');
-    }
-    const out = zeros9();
-    mat3.invert(out, this.m);
-    return new Mat3(out);
+    return new Mat3(scaledInverse('Mat3.inverse', this.m, 3, mat3.determinant, mat3.invert));
   }
 
   /** The trace a11 + a22 + a33; for a rotation 1 + 2 cos(phi) (4.12). */
@@ -199,7 +214,7 @@ export class Mat3 {
   toString(): string {
     const rows: string[] = [];
     for (let r = 0; r < 3; r++) {
-      rows.push([0, 1, 2].map((c) => formatNumber(this.m[c * 3 + r]!)).join('  '));
+      rows.push([0, 1, 2].map((c) => formatEntry(this.m[c * 3 + r]!)).join('  '));
     }
     return rows.join('\n');
   }

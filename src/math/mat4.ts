@@ -10,7 +10,16 @@
 // - every angle of the public API is in degrees, positive by the right-hand rule.
 
 import { mat4 } from 'gl-matrix';
-import { EPSILON, approxEqual, formatNumber, isSingular, requireFinite, toRadians } from './common';
+import {
+  DEGENERATE,
+  EPSILON,
+  approxEqual,
+  cosSin,
+  formatEntry,
+  requireFinite,
+  requireFiniteResult,
+  scaledInverse,
+} from './common';
 import { Mat3 } from './mat3';
 import { Vec3 } from './vec3';
 import { Vec4 } from './vec4';
@@ -50,6 +59,12 @@ export class Mat4 {
     return new Mat4([a00, a10, a20, a30, a01, a11, a21, a31, a02, a12, a22, a32, a03, a13, a23, a33]);
   }
 
+  /** Internal: `m` itself after the finite check of its entries, which names `what` and says `why`. */
+  private static checked(what: string, why: string, m: Mat4): Mat4 {
+    requireFiniteResult(what, m.m, why);
+    return m;
+  }
+
   /** Builds a matrix from 16 numbers in column-major order (the layout of toArray() and gl-matrix). */
   static fromColumnMajor(values: ArrayLike<number>): Mat4 {
     if (values.length !== 16) throw new RangeError(`Mat4.fromColumnMajor: need 16 numbers, got ${values.length}`);
@@ -75,6 +90,7 @@ export class Mat4 {
   /** Translation by the vector t (4.8). */
   static translate(t: Vec3): Mat4;
   static translate(txOrT: number | Vec3, ty = 0, tz = 0): Mat4 {
+    if (typeof txOrT === 'number') requireFinite('Mat4.translate', txOrT, ty, tz);
     const t = typeof txOrT === 'number' ? new Vec3(txOrT, ty, tz) : txOrT;
     return Mat4.rows(
       1, 0, 0, t.x,
@@ -89,6 +105,7 @@ export class Mat4 {
   /** Rotation by angleDeg about `axis` through the origin, Rodrigues (4.11). The axis need not be unit length. */
   static rotate(angleDeg: number, axis: Vec3): Mat4;
   static rotate(angleDeg: number, xOrAxis: number | Vec3, y = 0, z = 0): Mat4 {
+    if (typeof xOrAxis === 'number') requireFinite('Mat4.rotate', xOrAxis, y, z);
     const axis = typeof xOrAxis === 'number' ? new Vec3(xOrAxis, y, z) : xOrAxis;
     const len = axis.length();
     if (len === 0) throw new RangeError('Mat4.rotate: the rotation axis is the zero vector');
@@ -159,20 +176,21 @@ export class Mat4 {
     const ab = target.subtract(eye);
     if (ab.length() === 0) throw new RangeError('Mat4.lookAt: eye and target are the same point');
     if (up.length() === 0) throw new RangeError('Mat4.lookAt: the up vector is the zero vector');
+    // Parallel when |d x u| of the unit vectors is zero up to rounding (the tolerance policy, common.ts).
+    const unitSide = ab.normalize().cross(up.normalize());
+    if (unitSide.length() <= DEGENERATE) throw new RangeError('Mat4.lookAt: up is parallel to the view direction');
     const side = ab.cross(up);
-    if (side.length() <= 1e-12 * ab.length() * up.length()) {
-      throw new RangeError('Mat4.lookAt: up is parallel to the view direction');
-    }
     const e3 = ab.negate().normalize(); // e3' = -AB, the negative view direction
-    const e1 = side.normalize(); //        e1' = AB x up
+    // e1' = AB x up; from the unit vectors if AB x up underflows to 0.
+    const e1 = side.length() > 0 ? side.normalize() : unitSide.normalize();
     const e2 = e3.cross(e1); //            e2' = e3' x e1'
     // V = M^-1 = R^T * T(-A): the rows of R^T are the new basis vectors.
-    return Mat4.rows(
+    return Mat4.checked('Mat4.lookAt', 'the eye is too far from the origin', Mat4.rows(
       e1.x, e1.y, e1.z, -e1.dot(eye),
       e2.x, e2.y, e2.z, -e2.dot(eye),
       e3.x, e3.y, e3.z, -e3.dot(eye),
       0,    0,    0,    1,
-    );
+    ));
   }
 
   /**
@@ -193,12 +211,12 @@ export class Mat4 {
     if (l === r) throw new RangeError('Mat4.ortho: left and right must differ');
     if (b === t) throw new RangeError('Mat4.ortho: bottom and top must differ');
     if (n === f) throw new RangeError('Mat4.ortho: near and far must differ');
-    return Mat4.rows(
+    return Mat4.checked('Mat4.ortho', 'the box is too thin or too large', Mat4.rows(
       2 / (r - l), 0,           0,            -(r + l) / (r - l),
       0,           2 / (t - b), 0,            -(t + b) / (t - b),
       0,           0,           -2 / (f - n), -(f + n) / (f - n),
       0,           0,           0,            1,
-    );
+    ));
   }
 
   /** Perspective projection of the frustum l..r, b..t on the near plane, near..far, the matrix (6.2). */
@@ -209,18 +227,19 @@ export class Mat4 {
     if (n === f) throw new RangeError('Mat4.perspective: near and far must differ');
     if (l === r) throw new RangeError('Mat4.perspective: left and right must differ');
     if (b === t) throw new RangeError('Mat4.perspective: bottom and top must differ');
-    return Mat4.rows(
+    return Mat4.checked('Mat4.perspective', 'the frustum is too thin or too large', Mat4.rows(
       (2 * n) / (r - l), 0,                 (r + l) / (r - l),  0,
       0,                 (2 * n) / (t - b), (t + b) / (t - b),  0,
       0,                 0,                 -(f + n) / (f - n), (-2 * f * n) / (f - n),
       0,                 0,                 -1,                 0,
-    );
+    ));
   }
 
   /** The product a * b (3.3): first b, then a (4.7). */
   static multiply(a: Mat4, b: Mat4): Mat4 {
     const out = zeros16();
     mat4.multiply(out, a.m, b.m);
+    requireFiniteResult('Mat4.multiply', out, 'the entries of the product overflow');
     return new Mat4(out);
   }
 
@@ -256,7 +275,10 @@ export class Mat4 {
     const w2 = m[3]! * v.x + m[7]! * v.y + m[11]! * v.z + m[15]! * w;
     if (isVec4) return new Vec4(x, y, z, w2);
     if (w2 === 0) throw new RangeError('Mat4.transform: the point maps to w = 0 (a point at infinity)');
-    return w2 === 1 ? new Vec3(x, y, z) : new Vec3(x / w2, y / w2, z / w2);
+    if (w2 === 1) return new Vec3(x, y, z);
+    const p = [x / w2, y / w2, z / w2] as const;
+    requireFiniteResult('Mat4.transform', p, `the point maps to w = ${w2}, too close to a point at infinity`);
+    return new Vec3(p[0], p[1], p[2]);
   }
 
   /** The image of a direction (w = 0): the translation part does not act (4.8, remark). */
@@ -271,18 +293,18 @@ export class Mat4 {
 
   /** this + m, entry by entry (3.2). */
   add(m: Mat4): Mat4 {
-    return new Mat4(this.m.map((v, i) => v + m.m[i]!));
+    return Mat4.checked('Mat4.add', 'the entries of the sum overflow', new Mat4(this.m.map((v, i) => v + m.m[i]!)));
   }
 
   /** this - m, entry by entry (3.2). */
   subtract(m: Mat4): Mat4 {
-    return new Mat4(this.m.map((v, i) => v - m.m[i]!));
+    return Mat4.checked('Mat4.subtract', 'the entries of the difference overflow', new Mat4(this.m.map((v, i) => v - m.m[i]!)));
   }
 
   /** s * this, entry by entry (3.2). */
   multiplyScalar(s: number): Mat4 {
     requireFinite('Mat4.multiplyScalar', s);
-    return new Mat4(this.m.map((v) => s * v));
+    return Mat4.checked('Mat4.multiplyScalar', `the entries times ${s} overflow`, new Mat4(this.m.map((v) => s * v)));
   }
 
   /** Column j as a homogeneous vector: the image of the basis vector e_j (4.3). */
@@ -308,15 +330,9 @@ export class Mat4 {
     return mat4.determinant(this.m);
   }
 
-  /** The inverse M^-1 (3.4); a singular matrix throws. */
+  /** The inverse M^-1 (3.4); a singular matrix throws. Very small or large entries do not underflow. */
   inverse(): Mat4 {
-    // gl-matrix refuses only an exact zero determinant; isSingular also catches rounding residue.
-    if (isSingular(this.m, 4, mat4.determinant(this.m))) {
-      throw new RangeError('Mat4.inverse: the matrix is singular (determinant 0) and has no inverse');
-    }
-    const out = zeros16();
-    mat4.invert(out, this.m);
-    return new Mat4(out);
+    return new Mat4(scaledInverse('Mat4.inverse', this.m, 4, mat4.determinant, mat4.invert));
   }
 
   /** The trace, the sum of the diagonal (4.12). */
@@ -339,17 +355,10 @@ export class Mat4 {
   toString(): string {
     const rows: string[] = [];
     for (let r = 0; r < 4; r++) {
-      rows.push([0, 1, 2, 3].map((c) => formatNumber(this.m[c * 4 + r]!)).join('  '));
+      rows.push([0, 1, 2, 3].map((c) => formatEntry(this.m[c * 4 + r]!)).join('  '));
     }
     return rows.join('\n');
   }
-}
-
-/** cos and sin of an angle in degrees; a non-finite angle throws, naming the caller. */
-function cosSin(what: string, angleDeg: number): [number, number] {
-  if (!Number.isFinite(angleDeg)) throw new RangeError(`${what}: the angle must be a finite number, got ${angleDeg}`);
-  const phi = toRadians(angleDeg);
-  return [Math.cos(phi), Math.sin(phi)];
 }
 
 /** A fresh packed array for gl-matrix to write into (a literal allocates faster than new Array(16)). */

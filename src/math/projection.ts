@@ -1,7 +1,7 @@
 // Helpers of chapter 6: the central projection, the perspective division, the viewport transform
 // and the viewing volumes of a stereo camera pair.
 
-import { requireFinite } from './common';
+import { requireFinite, requireFiniteResult } from './common';
 import { Vec3 } from './vec3';
 import { Vec4 } from './vec4';
 
@@ -12,13 +12,17 @@ import { Vec4 } from './vec4';
 export function centralProjection(p: Vec3, n: number): Vec3 {
   if (!(n > 0)) throw new RangeError(`centralProjection: the distance n of the image plane must be positive, got ${n}`);
   if (p.z === 0) throw new RangeError('centralProjection: a point with z = 0 has no image');
-  return new Vec3((-n * p.x) / p.z, (-n * p.y) / p.z, -n);
+  const image = [(-n * p.x) / p.z, (-n * p.y) / p.z, -n] as const;
+  requireFiniteResult('centralProjection', image, `the point lies too close to the plane z = 0 (z = ${p.z})`);
+  return new Vec3(image[0], image[1], image[2]);
 }
 
 /** Perspective division (6.1): clip coordinates (x, y, z, w) to normalised device coordinates (x/w, y/w, z/w). */
 export function perspectiveDivide(clip: Vec4): Vec3 {
   if (clip.w === 0) throw new RangeError('perspectiveDivide: w = 0, the point lies in the plane of the eye');
-  return new Vec3(clip.x / clip.w, clip.y / clip.w, clip.z / clip.w);
+  const ndc = [clip.x / clip.w, clip.y / clip.w, clip.z / clip.w] as const;
+  requireFiniteResult('perspectiveDivide', ndc, `w = ${clip.w}, the point lies too close to the plane of the eye`);
+  return new Vec3(ndc[0], ndc[1], ndc[2]);
 }
 
 /** A viewport rectangle in window pixels: lower-left corner (x0, y0), width w, height h (6.3). */

@@ -1,14 +1,28 @@
 // Quaternion: q = (q0, q1, q2, q3) = (q0, q), scalar part FIRST as in chapter 7. Immutable.
-// The rotation R(phi, n) has the unit quaternion (cos(phi/2), sin(phi/2) n) (7.10); every
-// operation that reads a quaternion as a rotation requires |q| = 1 (call normalize() first).
+// The rotation R(phi, n) has the unit quaternion (cos(phi/2), sin(phi/2) n) (7.10). Every
+// operation that reads a quaternion as a rotation needs |q| = 1: it accepts the notes' rounded
+// values (|q| within UNIT_TOLERANCE = 1e-3 of 1, e.g. 0.99996 in 7.4) and normalises them, and
+// refuses a quaternion that is clearly not unit (call normalize() first).
 
-import { EPSILON, approxEqual, formatNumber, requireFinite, toDegrees, toRadians } from './common';
+import {
+  DEGENERATE,
+  EPSILON,
+  approxEqual,
+  formatEntry,
+  isNegligible,
+  isRoughlyUnit,
+  requireFinite,
+  squaresInRange,
+  toDegrees,
+  toRadians,
+} from './common';
 import { Mat3 } from './mat3';
 import { Mat4 } from './mat4';
 import { Vec3 } from './vec3';
 
-/** How far |q| may be from 1 for q to count as a unit quaternion. */
-const UNIT_TOLERANCE = 1e-6;
+// Below this sin(phi), slerp (7.17) divides 0 by 0; the normalised linear interpolation used
+// instead differs from it by less than phi^2 ~ 1e-12, far inside EPSILON.
+const SLERP_LINEAR_BELOW = Math.sqrt(DEGENERATE);
 
 /** Immutable quaternion (q0, q1, q2, q3) with scalar part q0. */
 export class Quaternion {
@@ -51,12 +65,12 @@ export class Quaternion {
    */
   static slerp(a: Quaternion, b: Quaternion, t: number): Quaternion {
     requireFinite('Quaternion.slerp', t);
-    a.requireUnit('Quaternion.slerp');
-    b.requireUnit('Quaternion.slerp');
+    a = a.unit('Quaternion.slerp');
+    b = b.unit('Quaternion.slerp');
     const cos = Math.min(1, Math.max(-1, a.dot(b)));
     const phi = Math.acos(cos);
     const sin = Math.sin(phi);
-    if (sin < 1e-6) {
+    if (sin < SLERP_LINEAR_BELOW) {
       // Nearly collinear: (7.17) divides 0 by 0; a and b give the same rotation.
       if (cos < 0) return a;
       return a.scale(1 - t).add(b.scale(t)).normalize();
@@ -103,23 +117,29 @@ export class Quaternion {
     return new Quaternion(this.q0, -this.q1, -this.q2, -this.q3);
   }
 
-  /** The norm |q| in R^4. */
+  /** The norm |q| in R^4, without underflow or overflow (see squaresInRange). */
   norm(): number {
-    return Math.sqrt(this.dot(this));
+    const s = this.dot(this);
+    return squaresInRange(s) ? Math.sqrt(s) : Math.hypot(this.q0, this.q1, this.q2, this.q3);
   }
 
   /** The inverse conj(q) / |q|^2 (7.8); the zero quaternion throws. */
   inverse(): Quaternion {
     const n2 = this.dot(this);
-    if (n2 === 0) throw new RangeError('Quaternion.inverse: the zero quaternion has no inverse');
-    return this.conjugate().scale(1 / n2);
+    if (squaresInRange(n2)) return this.conjugate().scale(1 / n2);
+    // |q|^2 underflows or overflows: divide by |q| twice.
+    const n = this.norm();
+    if (n === 0) throw new RangeError('Quaternion.inverse: the zero quaternion has no inverse');
+    const c = this.conjugate();
+    return new Quaternion(c.q0 / n / n, c.q1 / n / n, c.q2 / n / n, c.q3 / n / n);
   }
 
-  /** q / |q|, a unit quaternion; the zero quaternion throws. */
+  /** q / |q|, a unit quaternion; only the zero quaternion throws (any tiny q works). */
   normalize(): Quaternion {
     const n = this.norm();
     if (n === 0) throw new RangeError('Quaternion.normalize: cannot normalize the zero quaternion');
-    return this.scale(1 / n);
+    if (squaresInRange(n * n)) return this.scale(1 / n);
+    return new Quaternion(this.q0 / n, this.q1 / n, this.q2 / n, this.q3 / n);
   }
 
   /** Dot product in R^4; for unit quaternions cos of the angle between them (7.5). */
@@ -129,27 +149,29 @@ export class Quaternion {
 
   /**
    * Angle (degrees, 0..360) and unit axis of the rotation of this unit quaternion (7.11):
-   * phi = 2 arccos(q0), n = q / |q|. For q = (+-1, 0) the rotation is the identity and the axis is e1.
+   * phi = 2 arccos(q0), n = q / |q|. The angle is computed as phi = 2 atan2(|q|, q0), the same
+   * angle since q0 = cos(phi/2) and |q| = sin(phi/2), but precise for small angles, where arccos
+   * near 1 loses half the digits. For q = (+-1, 0) the rotation is the identity and the axis is e1.
    */
   toAxisAngle(): { angle: number; axis: Vec3 } {
-    this.requireUnit('Quaternion.toAxisAngle');
-    const angle = 2 * toDegrees(Math.acos(Math.min(1, Math.max(-1, this.q0))));
-    const v = this.vector();
+    const q = this.unit('Quaternion.toAxisAngle');
+    const v = q.vector();
+    const s = v.length();
+    const angle = 2 * toDegrees(Math.atan2(s, q.q0));
     // |q| = sin(phi/2) vanishes only for the identity rotation (phi = 0 or 360), whose axis is arbitrary.
-    const axis = v.length() < EPSILON ? Vec3.E1 : v.normalize();
+    const axis = isNegligible(s, 1, EPSILON) ? Vec3.E1 : v.normalize();
     return { angle, axis };
   }
 
   /** The image of v under the rotation of this unit quaternion: q * v * conj(q) (7.12). */
   rotate(v: Vec3): Vec3 {
-    this.requireUnit('Quaternion.rotate');
-    return this.multiply(Quaternion.fromVector(v)).multiply(this.conjugate()).vector();
+    const q = this.unit('Quaternion.rotate');
+    return q.multiply(Quaternion.fromVector(v)).multiply(q.conjugate()).vector();
   }
 
   /** The rotation matrix of this unit quaternion, without sine or cosine (7.16). */
   toMat3(): Mat3 {
-    this.requireUnit('Quaternion.toMat3');
-    const { q0, q1, q2, q3 } = this;
+    const { q0, q1, q2, q3 } = this.unit('Quaternion.toMat3');
     return Mat3.fromRows(
       2 * (q0 * q0 + q1 * q1) - 1, 2 * (q1 * q2 - q0 * q3),     2 * (q1 * q3 + q0 * q2),
       2 * (q1 * q2 + q0 * q3),     2 * (q0 * q0 + q2 * q2) - 1, 2 * (q2 * q3 - q0 * q1),
@@ -178,13 +200,19 @@ export class Quaternion {
   }
 
   toString(): string {
-    return `(${formatNumber(this.q0)}, ${formatNumber(this.q1)}, ${formatNumber(this.q2)}, ${formatNumber(this.q3)})`;
+    return `(${formatEntry(this.q0)}, ${formatEntry(this.q1)}, ${formatEntry(this.q2)}, ${formatEntry(this.q3)})`;
   }
 
-  private requireUnit(what: string): void {
+  /**
+   * This quaternion as a unit quaternion for `what`: itself if |q| = 1, normalised if |q| is
+   * within UNIT_TOLERANCE of 1 (the notes' rounded values), otherwise a RangeError.
+   */
+  private unit(what: string): Quaternion {
     const n = this.norm();
-    if (Math.abs(n - 1) > UNIT_TOLERANCE) {
+    if (n === 1) return this;
+    if (!isRoughlyUnit(n)) {
       throw new RangeError(`${what}: needs a unit quaternion, |q| = ${n}; call normalize() first`);
     }
+    return this.scale(1 / n);
   }
 }

@@ -1,6 +1,6 @@
 // Vec3: an immutable vector of R^3 (chapter 2). Every operation returns a new vector.
 
-import { EPSILON, approxEqual, formatNumber, toDegrees } from './common';
+import { EPSILON, approxEqual, formatEntry, squaresInRange, toDegrees } from './common';
 
 /** Immutable 3-vector with readonly components x, y, z. */
 export class Vec3 {
@@ -29,10 +29,10 @@ export class Vec3 {
     return new Vec3(a[0]!, a[1]!, a[2]!);
   }
 
-  /** Euclidean norm |v| = sqrt(v.v) (2.2). */
+  /** Euclidean norm |v| = sqrt(v.v) (2.2), without underflow or overflow (see squaresInRange). */
   length(): number {
-    // Math.sqrt of the sum, not Math.hypot: the same value here and several times faster in V8.
-    return Math.sqrt(this.x * this.x + this.y * this.y + this.z * this.z);
+    const s = this.x * this.x + this.y * this.y + this.z * this.z;
+    return squaresInRange(s) ? Math.sqrt(s) : Math.hypot(this.x, this.y, this.z);
   }
 
   /** this + v */
@@ -55,7 +55,7 @@ export class Vec3 {
     return new Vec3(-this.x, -this.y, -this.z);
   }
 
-  /** The unit vector v / |v|; a zero vector has no direction and throws. */
+  /** The unit vector v / |v|; only the zero vector has no direction and throws (any tiny v works). */
   normalize(): Vec3 {
     const len = this.length();
     if (len === 0) throw new RangeError('Vec3.normalize: cannot normalize the zero vector');
@@ -82,17 +82,22 @@ export class Vec3 {
    * atan2(|a x b|, a.b), the same angle, because arccos loses precision near 0 and 180 degrees.
    */
   angle(v: Vec3): number {
-    if (this.length() === 0 || v.length() === 0) {
-      throw new RangeError('Vec3.angle: the angle with a zero vector is undefined');
-    }
-    return toDegrees(Math.atan2(this.cross(v).length(), this.dot(v)));
+    const la = this.length();
+    const lb = v.length();
+    if (la === 0 || lb === 0) throw new RangeError('Vec3.angle: the angle with a zero vector is undefined');
+    // Very small or large vectors are normalised first, so a x b and a.b neither underflow nor overflow.
+    const [a, b] = squaresInRange(la * la * lb * lb) ? [this, v] : [this.normalize(), v.normalize()];
+    return toDegrees(Math.atan2(a.cross(b).length(), a.dot(b)));
   }
 
   /** Orthogonal projection onto the direction b: ((this.b) / (b.b)) b (2.2.3, 2.11). */
   projectOnto(b: Vec3): Vec3 {
     const bb = b.dot(b);
-    if (bb === 0) throw new RangeError('Vec3.projectOnto: cannot project onto the zero vector');
-    return b.scale(this.dot(b) / bb);
+    if (squaresInRange(bb)) return b.scale(this.dot(b) / bb);
+    // b.b underflows or overflows: project onto the unit vector u = b / |b| instead, (this.u) u.
+    if (b.length() === 0) throw new RangeError('Vec3.projectOnto: cannot project onto the zero vector');
+    const u = b.normalize();
+    return u.scale(this.dot(u));
   }
 
   /** Componentwise comparison with the relative tolerance eps. */
@@ -106,6 +111,6 @@ export class Vec3 {
   }
 
   toString(): string {
-    return `(${formatNumber(this.x)}, ${formatNumber(this.y)}, ${formatNumber(this.z)})`;
+    return `(${formatEntry(this.x)}, ${formatEntry(this.y)}, ${formatEntry(this.z)})`;
   }
 }

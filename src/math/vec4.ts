@@ -1,10 +1,17 @@
 // Vec4: an immutable vector of R^4, used for homogeneous coordinates (4.8) and clip coordinates (6.1).
 
-import { EPSILON, approxEqual, formatNumber } from './common';
+import { EPSILON, approxEqual, formatEntry, squaresInRange, toDegrees } from './common';
 import { Vec3 } from './vec3';
 
-/** Immutable 4-vector with readonly components x, y, z, w. */
+/**
+ * Immutable 4-vector with readonly components x, y, z, w: the algebra of Vec3 in R^4 (length add
+ * subtract scale negate normalize dot distance angle projectOnto equals toArray toString). The
+ * cross product exists only in R^3 and is left out.
+ */
 export class Vec4 {
+  /** The zero vector. */
+  static readonly ZERO = new Vec4(0, 0, 0, 0);
+
   constructor(
     readonly x: number,
     readonly y: number,
@@ -32,9 +39,10 @@ export class Vec4 {
     return new Vec4(a[0]!, a[1]!, a[2]!, a[3]!);
   }
 
-  /** Euclidean norm in R^4. */
+  /** Euclidean norm in R^4, without underflow or overflow (see squaresInRange). */
   length(): number {
-    return Math.sqrt(this.dot(this));
+    const s = this.dot(this);
+    return squaresInRange(s) ? Math.sqrt(s) : Math.hypot(this.x, this.y, this.z, this.w);
   }
 
   /** this + v */
@@ -57,11 +65,11 @@ export class Vec4 {
     return new Vec4(-this.x, -this.y, -this.z, -this.w);
   }
 
-  /** The unit vector v / |v|; the zero vector throws. */
+  /** The unit vector v / |v|; only the zero vector throws (any tiny v works). */
   normalize(): Vec4 {
     const len = this.length();
     if (len === 0) throw new RangeError('Vec4.normalize: cannot normalize the zero vector');
-    return this.scale(1 / len);
+    return new Vec4(this.x / len, this.y / len, this.z / len, this.w / len);
   }
 
   /** Dot product in R^4. */
@@ -72,6 +80,29 @@ export class Vec4 {
   /** Distance |v - this| in R^4. */
   distance(v: Vec4): number {
     return v.subtract(this).length();
+  }
+
+  /**
+   * Angle between this and v in degrees, 0..180, the angle of (2.9) in R^4. Computed as
+   * 2 atan2(|a |b| - b |a||, |a |b| + b |a||) (Kahan), which, unlike arccos, keeps its precision
+   * near 0 and 180 degrees; the zero vector throws.
+   */
+  angle(v: Vec4): number {
+    const la = this.length();
+    const lb = v.length();
+    if (la === 0 || lb === 0) throw new RangeError('Vec4.angle: the angle with a zero vector is undefined');
+    const a = this.normalize();
+    const b = v.normalize();
+    return toDegrees(2 * Math.atan2(a.subtract(b).length(), a.add(b).length()));
+  }
+
+  /** Orthogonal projection onto the direction b: ((this.b) / (b.b)) b (2.2.3) in R^4; b = 0 throws. */
+  projectOnto(b: Vec4): Vec4 {
+    const bb = b.dot(b);
+    if (squaresInRange(bb)) return b.scale(this.dot(b) / bb);
+    if (b.length() === 0) throw new RangeError('Vec4.projectOnto: cannot project onto the zero vector');
+    const u = b.normalize();
+    return u.scale(this.dot(u));
   }
 
   /** The first three components, without division by w. */
@@ -95,6 +126,6 @@ export class Vec4 {
   }
 
   toString(): string {
-    return `(${formatNumber(this.x)}, ${formatNumber(this.y)}, ${formatNumber(this.z)}, ${formatNumber(this.w)})`;
+    return `(${formatEntry(this.x)}, ${formatEntry(this.y)}, ${formatEntry(this.z)}, ${formatEntry(this.w)})`;
   }
 }

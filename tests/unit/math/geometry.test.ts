@@ -117,6 +117,25 @@ describe('geometry helpers', () => {
       expect(() => projectionMatrix(Vec3.ZERO)).toThrow(/zero vector/);
       expect(() => azimuthElevation(Vec3.ZERO)).toThrow(/zero vector/);
       expect(() => rotationAboutPoint(30, Vec3.ZERO, Vec3.E1)).toThrow(/zero vector/);
+      expect(() => rotationAboutPoint(Number.NaN, Vec3.E1, Vec3.E1)).toThrow(/^rotationAboutPoint: /);
+      expect(() => eulerYZY(0, Number.NaN, 0)).toThrow(/^eulerYZY: /);
+    });
+
+    it('nearly parallel line and nearly collinear points count as degenerate (relative to the sizes, DEGENERATE)', () => {
+      // d3 is 1e-13 of |d|: parallel to the x1x2 plane up to rounding.
+      expect(() => tracePoint(Vec3.E3, new Vec3(1, 2, 1e-13), 'x1x2')).toThrow(/parallel to the x1x2 plane/);
+      expect(tracePoint(Vec3.E3, new Vec3(1, 2, -1e-6), 'x1x2').t).toBeCloseTo(1e6, 3);
+      // C lies on AB but for rounding: 0.1 + 0.2 is not 0.3 in binary.
+      expect(() => triangleNormal(Vec3.ZERO, new Vec3(0.1, 0.2, 0.3), new Vec3(0.1 + 0.2, 0.2 + 0.4, 0.3 + 0.6))).toThrow(/one line/);
+    });
+
+    it('tiny but regular triangles and decompositions do not underflow', () => {
+      const n = triangleNormal(Vec3.ZERO, new Vec3(1e-120, 0, 0), new Vec3(0, 1e-120, 0));
+      expect(n.normalize()).toBeCloseToVec([0, 0, 1], 1e-15);
+      const { parallel, perpendicular, t } = orthogonalDecomposition(new Vec3(1, 2, 3), new Vec3(0, 1e-200, 0));
+      expect(parallel).toBeCloseToVec([0, 2, 0], 1e-15);
+      expect(perpendicular).toBeCloseToVec([1, 0, 3], 1e-15);
+      expect(t).toBeCloseTo(2e200, -185);
     });
   });
 });

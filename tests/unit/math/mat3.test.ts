@@ -100,6 +100,22 @@ describe('Mat3', () => {
       expect(Mat3.scale(1e-6, 1e-6, 1e-6).inverse().get(0, 0)).toBeCloseTo(1e6, 3);
     });
 
+    it('errors name the Mat3 function that was called, as Mat4\'s do', () => {
+      expect(() => Mat3.rotateX(Number.NaN)).toThrow(/^Mat3\.rotateX: the angle must be a finite number/);
+      expect(() => Mat3.rotateY(Infinity)).toThrow(/^Mat3\.rotateY: /);
+      expect(() => Mat3.rotateZ(Number.NaN)).toThrow(/^Mat3\.rotateZ: /);
+      expect(() => Mat3.rotate(Number.NaN, Vec3.E1)).toThrow(/^Mat3\.rotate: /);
+      expect(() => Mat3.scale(1, Number.NaN, 1)).toThrow(/^Mat3\.scale: /);
+      expect(() => Mat3.identity().multiplyScalar(Infinity)).toThrow(/^Mat3\.multiplyScalar: /);
+      expect(() => Mat3.scale(1e200, 1, 1).postMultiply(Mat3.scale(1e200, 1, 1))).toThrow(/^Mat3\.multiply: the result is not finite/);
+    });
+
+    it('a tiny or huge regular matrix is inverted without underflow: (1e-160 I)^-1 = 1e160 I', () => {
+      expect(Mat3.scale(1e-160, 1e-160, 1e-160).inverse()).toBeCloseToMat(Mat3.scale(1e160, 1e160, 1e160), 1e-15);
+      expect(Mat3.scale(1e150, 2e150, 4e150).inverse()).toBeCloseToMat(Mat3.scale(1e-150, 0.5e-150, 0.25e-150), 1e-15);
+      expect(() => Mat3.fromRows(1e-160, 2e-160, 0, 2e-160, 4e-160, 0, 0, 0, 1e-160).inverse()).toThrow(/singular/);
+    });
+
     it('zero rotation axis, wrong entry count, bad index, NaN entries', () => {
       expect(() => Mat3.rotate(30, Vec3.ZERO)).toThrow(/zero vector/);
       expect(() => Mat3.fromRows(1, 2, 3)).toThrow(/9 numbers/);

@@ -219,6 +219,32 @@ describe('Mat4', () => {
       expect(Mat4.ortho(-1, 1, -1, 1, -5, 5).get(2, 2)).toBeCloseTo(-0.2, 14);
     });
 
+    it('ortho and perspective with a box 1e-320 thin are refused instead of giving Infinity', () => {
+      expect(() => Mat4.ortho(0, 1e-320, -1, 1, 1, 10)).toThrow(/^Mat4\.ortho: the result is not finite .*the box is too thin/);
+      expect(() => Mat4.ortho(-1, 1, 0, 1e-320, 1, 10)).toThrow(RangeError);
+      expect(() => Mat4.perspective(0, 1e-320, -1, 1, 1, 10)).toThrow(/^Mat4\.perspective: the result is not finite/);
+      expect(() => Mat4.perspective(-1, 1, -1, 1, 1e-300, 1e300)).not.toThrow(); // tiny near, huge far: finite
+    });
+
+    it('products and points that overflow throw a RangeError naming the function', () => {
+      expect(() => Mat4.scale(1e200, 1, 1).postMultiply(Mat4.scale(1e200, 1, 1))).toThrow(/^Mat4\.multiply: the result is not finite/);
+      expect(() => Mat4.scale(1e308, 1, 1).add(Mat4.scale(1e308, 1, 1))).toThrow(/^Mat4\.add: /);
+      const p = Mat4.fromRows(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1e-320);
+      expect(() => p.transform(new Vec3(1e10, 0, 0))).toThrow(/^Mat4\.transform: the result is not finite/);
+    });
+
+    it('a tiny regular matrix is inverted without underflow: (1e-160 I)^-1 = 1e160 I', () => {
+      const tiny = Mat4.scale(1e-160, 1e-160, 1e-160); // and 1 in the corner
+      const m = Mat4.fromRows(1e-160, 0, 0, 0, 0, 1e-160, 0, 0, 0, 0, 1e-160, 0, 0, 0, 0, 1e-160);
+      expect(m.inverse()).toBeCloseToMat(Mat4.fromRows(1e160, 0, 0, 0, 0, 1e160, 0, 0, 0, 0, 1e160, 0, 0, 0, 0, 1e160), 1e-15);
+      expect(tiny.inverse()).toBeCloseToMat(Mat4.scale(1e160, 1e160, 1e160), 1e-15);
+    });
+
+    it('lookAt with very short vectors: no false "parallel" from underflow', () => {
+      const v = Mat4.lookAt(Vec3.ZERO, new Vec3(0, 0, -1e-200), new Vec3(0, 1e-200, 0));
+      expect(v).toBeCloseToMat(Mat4.identity(), 1e-15);
+    });
+
     it('rotate about the zero axis, lookAt2 with negative r, wrong counts, bad index, point at infinity', () => {
       expect(() => Mat4.rotate(30, 0, 0, 0)).toThrow(/zero vector/);
       expect(() => Mat4.rotate(Number.NaN, 1, 0, 0)).toThrow(/finite/);

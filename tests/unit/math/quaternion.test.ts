@@ -85,6 +85,51 @@ describe('Quaternion', () => {
     );
   });
 
+  it('toAxisAngle keeps small angles: 1e-6 and 1e-4 degrees come back to 1e-9 (2 arccos(q0) gives 0 and 1e-4 off)', () => {
+    // q0 = cos(phi/2) rounds to 1 for phi = 1e-6 degrees, so 2 arccos(q0) is 0; atan2(|q|, q0) is not.
+    for (const phi of [1e-6, 1e-4, 0.01]) {
+      const { angle, axis } = Quaternion.fromAxisAngle(phi, new Vec3(0, 3, 4)).toAxisAngle();
+      expect(Math.abs(angle - phi) / phi).toBeLessThan(1e-9);
+      expect(axis).toBeCloseToVec([0, 0.6, 0.8], 1e-9);
+    }
+    // Near 360 degrees (q0 near -1) as well:
+    const near360 = Quaternion.fromAxisAngle(360 - 1e-6, Vec3.E3).toAxisAngle();
+    expect(360 - near360.angle).toBeCloseTo(1e-6, 12);
+  });
+
+  describe('rounded unit quaternions (the notes print 3-4 digits)', () => {
+    // 7.4, example 3: |(-0.911, 0.2, 0.2, 0.3)| = 0.99996.
+    const printed = new Quaternion(-0.911, 0.2, 0.2, 0.3);
+
+    it('|q| = 0.99996 is accepted and normalised by every operation that reads q as a rotation', () => {
+      expect(printed.norm()).toBeCloseTo(0.99996, 5);
+      const unit = printed.normalize();
+      expect(printed.toAxisAngle().angle).toBeCloseTo(unit.toAxisAngle().angle, 12);
+      expect(printed.toAxisAngle().axis).toBeCloseToVec(unit.toAxisAngle().axis, 1e-12);
+      expect(printed.toMat3()).toBeCloseToMat(unit.toMat3(), 1e-12);
+      expect(printed.toMat4()).toBeCloseToMat(unit.toMat4(), 1e-12);
+      expect(printed.rotate(new Vec3(1, 2, 3))).toBeCloseToVec(unit.rotate(new Vec3(1, 2, 3)), 1e-12);
+      expect(Quaternion.slerp(printed, Quaternion.identity(), 0.3)).toBeCloseToVec(Quaternion.slerp(unit, Quaternion.identity(), 0.3), 1e-12);
+      expect(printed.toMat3().determinant()).toBeCloseTo(1, 12); // a rotation, not a rotation times 0.99992
+    });
+
+    it('norms within 1e-3 of 1 are accepted, clearly non-unit quaternions (0.998, 1.002, 2) are refused', () => {
+      expect(() => new Quaternion(0.9991, 0, 0, 0).toMat3()).not.toThrow();
+      expect(() => new Quaternion(1.0009, 0, 0, 0).rotate(Vec3.E1)).not.toThrow();
+      expect(() => new Quaternion(0.998, 0, 0, 0).toAxisAngle()).toThrow(/needs a unit quaternion, \|q\| = 0\.998; call normalize\(\) first/);
+      expect(() => new Quaternion(1.002, 0, 0, 0).toMat3()).toThrow(/^Quaternion\.toMat3: needs a unit quaternion/);
+      expect(() => new Quaternion(0, 2, 0, 0).rotate(Vec3.E1)).toThrow(/^Quaternion\.rotate: /);
+      expect(() => Quaternion.slerp(Quaternion.identity(), new Quaternion(0, 0, 0.5, 0), 0.5)).toThrow(/^Quaternion\.slerp: /);
+    });
+  });
+
+  it('tiny quaternions: normalize and inverse do not underflow to a false zero quaternion', () => {
+    const tiny = new Quaternion(0, 3e-200, 0, 4e-200);
+    expect(tiny.norm()).toBeCloseTo(5e-200, 210);
+    expect(tiny.normalize()).toBeCloseToVec([0, 0.6, 0, 0.8], 1e-15);
+    expect(new Quaternion(1e-200, 0, 0, 0).inverse().q0).toBeCloseTo(1e200, -185);
+  });
+
   describe('slerp (7.17)', () => {
     it('stays on the unit sphere and hits both ends', () => {
       fc.assert(

@@ -64,6 +64,17 @@ describe('Vec3', () => {
       expect(() => Vec3.E1.projectOnto(Vec3.ZERO)).toThrow(/zero vector/);
     });
 
+    it('tiny and huge vectors: no underflow to a false zero vector, no overflow (scaled length)', () => {
+      expect(new Vec3(1e-200, 0, 0).length()).toBe(1e-200);
+      expect(new Vec3(1e-200, 0, 0).normalize()).toBeCloseToVec([1, 0, 0], 1e-15);
+      expect(new Vec3(3e-200, 4e-200, 0).normalize()).toBeCloseToVec([0.6, 0.8, 0], 1e-15);
+      expect(new Vec3(5e-324, 0, 0).normalize()).toBeCloseToVec([1, 0, 0]); // the smallest double
+      expect(new Vec3(3e200, 0, 4e200).length()).toBeCloseTo(5e200, -188);
+      expect(new Vec3(1e-200, 0, 0).angle(new Vec3(0, 1e-200, 0))).toBeCloseTo(90, 12);
+      expect(new Vec3(1e-200, 1e-200, 0).angle(new Vec3(1e-200, 0, 0))).toBeCloseTo(45, 12);
+      expect(new Vec3(1, 2, 3).projectOnto(new Vec3(0, 1e-200, 0))).toBeCloseToVec([0, 2, 0], 1e-15);
+    });
+
     it('NaN or infinite components are refused', () => {
       expect(() => new Vec3(Number.NaN, 0, 0)).toThrow(RangeError);
       expect(() => new Vec3(0, Infinity, 0)).toThrow(/finite/);

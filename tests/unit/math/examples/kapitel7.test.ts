@@ -102,9 +102,9 @@ describe('7.4 Quaternionen und Drehungen', () => {
   });
 
   it('example 3: (-0.911, 0.2, 0.2, 0.3) is the rotation by 311.29 degrees about (0.4851, 0.4851, 0.7276) (7.11)', () => {
-    // The printed quaternion is rounded (|q| = 0.99996), so it is normalised first; that moves the
-    // angle by 0.01 degrees (311.298 instead of 311.288), within the rounding of the example.
-    const { angle, axis } = q(-0.911, 0.2, 0.2, 0.3).normalize().toAxisAngle();
+    // The printed quaternion is rounded (|q| = 0.99996); toAxisAngle accepts it and normalises it,
+    // which moves the angle by 0.01 degrees (311.298 instead of 311.288), within the example's rounding.
+    const { angle, axis } = q(-0.911, 0.2, 0.2, 0.3).toAxisAngle();
     expect(Math.abs(angle - 311.29)).toBeLessThan(0.01);
     expect(axis).toBeCloseToVec([0.4851, 0.4851, 0.7276], 1e-4);
   });
