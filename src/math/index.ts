@@ -5,6 +5,8 @@ export { Vec4 } from './vec4';
 export { Mat3 } from './mat3';
 export { Mat4 } from './mat4';
 export { Quaternion } from './quaternion';
+/** m x n matrices as rows (chapter 3): `MatrixMN.multiply(A, B)`, `MatrixMN.inverse(A)`, type `MatrixMN.Matrix`. */
+export * as MatrixMN from './matrix-mn';
 export {
   azimuthElevation,
   crossProductMatrix,
