@@ -102,8 +102,23 @@ $$X = Mx \\tag{1.1}$$
     expect(r.html).toContain('<span class="tok-c">// (1.1)</span>');
     expect(r.html).not.toContain('fig-b');
     expect(warnings.join('\n')).toMatch(/text\.html:9: figure fig-b left out of the build: src\/chapters\/ch1\/missing\.demo\.ts/);
-    // the omitted figure keeps the line count, so later error lines stay exact
-    expect(r.html.split('\n').length).toBeGreaterThan(0);
+    // the omitted figure keeps its lines, so what follows it stays on its source line
+    const lineWith = (s: string, needle: string) => s.split('\n').findIndex((l) => l.includes(needle));
+    expect(lineWith(text, 'Zwei</h2>')).toBe(14); // 0-based
+    expect(lineWith(r.html, 'Zwei</h2>')).toBe(lineWith(text, 'Zwei</h2>'));
+  });
+
+  it('an omitted figure keeps the line count, so a formula error after it names its source line', () => {
+    const src = [
+      '<section id="s-1-1" data-nr="1.1">',
+      '<h2>A</h2>',
+      '<figure class="demo" id="fig-b" data-demo="ch1/missing">',
+      '<figcaption>Fehlt</figcaption>',
+      '</figure>',
+      '<p>$\\frac{1}$</p>',
+      '</section>',
+    ].join('\n');
+    expect(() => processChapter(src, opts())).toThrow(/^text\.html:6: KaTeX cannot typeset/);
   });
 
   it('fails on a missing demo in a strict build, naming the figure', () => {
