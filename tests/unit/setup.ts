@@ -20,12 +20,18 @@ declare module 'vitest' {
   interface Matchers<T = any> extends MathMatchers<T> {}
 }
 
+/** A list of finite numbers, or null. */
+function numbers(v: unknown): number[] | null {
+  if (!(Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView)))) return null;
+  const a = Array.from(v as ArrayLike<unknown>);
+  return a.length > 0 && a.every((x) => typeof x === 'number' && Number.isFinite(x)) ? (a as number[]) : null;
+}
+
 function components(v: unknown): number[] | null {
   if (v instanceof Vec3) return [v.x, v.y, v.z];
   if (v instanceof Vec4) return [v.x, v.y, v.z, v.w];
   if (v instanceof Quaternion) return [v.q0, v.q1, v.q2, v.q3];
-  if (Array.isArray(v) || ArrayBuffer.isView(v)) return Array.from(v as ArrayLike<number>);
-  return null;
+  return numbers(v);
 }
 
 function rows(m: unknown): number[][] | null {
@@ -33,8 +39,19 @@ function rows(m: unknown): number[][] | null {
     const n = m instanceof Mat3 ? 3 : 4;
     return Array.from({ length: n }, (_, r) => Array.from({ length: n }, (_, c) => m.get(r, c)));
   }
-  if (Array.isArray(m) && m.every((row) => Array.isArray(row))) return m.map((row: number[]) => [...row]);
-  return null;
+  if (!Array.isArray(m) || m.length === 0) return null;
+  const r = m.map(numbers);
+  return r.every((row) => row !== null) ? (r as number[][]) : null;
+}
+
+/**
+ * Input that is not a vector / matrix of finite numbers, or a bad eps, is a mistake in the test,
+ * not a mismatch: it throws, so that `.not` cannot pass on garbage either.
+ */
+function requireInput(name: string, what: string, received: unknown, expected: unknown, ok: [unknown, unknown], eps: unknown): void {
+  if (ok[0] === null) throw new TypeError(`${name}: received is not a ${what} of finite numbers: ${String(received)}`);
+  if (ok[1] === null) throw new TypeError(`${name}: expected is not a ${what} of finite numbers: ${String(expected)}`);
+  if (!(typeof eps === 'number' && eps >= 0 && Number.isFinite(eps))) throw new TypeError(`${name}: eps must be a number >= 0, got ${String(eps)}`);
 }
 
 function close(a: number, b: number, eps: number): boolean {
@@ -49,9 +66,8 @@ expect.extend({
   toBeCloseToVec(received: unknown, expected: VecLike, eps = 1e-9) {
     const a = components(received);
     const b = components(expected);
-    if (a === null || b === null) {
-      return { pass: false, message: () => 'toBeCloseToVec: received and expected must be vectors' };
-    }
+    requireInput('toBeCloseToVec', 'vector', received, expected, [a, b], eps);
+    if (a === null || b === null) throw new TypeError('unreachable');
     const pass = a.length === b.length && a.every((x, i) => close(x, b[i]!, eps));
     return {
       pass,
@@ -61,9 +77,8 @@ expect.extend({
   toBeCloseToMat(received: unknown, expected: MatLike, eps = 1e-9) {
     const a = rows(received);
     const b = rows(expected);
-    if (a === null || b === null) {
-      return { pass: false, message: () => 'toBeCloseToMat: received and expected must be matrices' };
-    }
+    requireInput('toBeCloseToMat', 'matrix', received, expected, [a, b], eps);
+    if (a === null || b === null) throw new TypeError('unreachable');
     const pass =
       a.length === b.length && a.every((row, r) => row.length === b[r]!.length && row.every((x, c) => close(x, b[r]![c]!, eps)));
     return {
