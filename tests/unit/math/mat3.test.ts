@@ -4,6 +4,7 @@ import { mat3, mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { Mat3, Vec3 } from '../../../src/math';
 import { angleDeg, nonZeroVec3, vec3 } from './arbitraries';
+import { cofactorDet, cofactorInverse, rowsOf } from './reference';
 
 const coord = fc.double({ min: -10, max: 10, noNaN: true });
 const anyMat3 = fc.array(coord, { minLength: 9, maxLength: 9 }).map((e) => Mat3.fromRows(...e));
@@ -46,14 +47,28 @@ describe('Mat3', () => {
     );
   });
 
-  it('A A^-1 = I for well-conditioned matrices, and inverse agrees with gl-matrix', () => {
+  it('A A^-1 = I for well-conditioned matrices, and the inverse is adj(A) / det A by cofactors written in the test', () => {
     fc.assert(
       fc.property(anyMat3.filter((m) => Math.abs(m.determinant()) > 1), (a) => {
         expect(a.postMultiply(a.inverse())).toBeCloseToMat(Mat3.identity(), 1e-7);
-        const g = mat3.invert(mat3.create(), a.toArray())!;
-        expect(a.inverse()).toBeCloseToMat(Mat3.fromColumnMajor(g), 1e-4);
+        expect(a.inverse()).toBeCloseToMat(cofactorInverse(rowsOf(a, 3)), 1e-9);
       }),
     );
+  });
+
+  it('determinant is the cofactor expansion written in the test', () => {
+    fc.assert(
+      fc.property(anyMat3, (a) => {
+        const ref = cofactorDet(rowsOf(a, 3));
+        expect(Math.abs(a.determinant() - ref)).toBeLessThanOrEqual(1e-12 * 10 ** 3 * Math.max(1, Math.abs(ref)));
+      }),
+    );
+  });
+
+  it('the matrix of the system in 3.3 worked by hand: det = 16, A^-1 = (14 -6 -2; -1 5 -1; -24 8 8) / 16', () => {
+    const a = Mat3.fromRows(3, 2, 1, 2, 4, 1, 7, 2, 4);
+    expect(a.determinant()).toBeCloseTo(16, 13);
+    expect(a.inverse()).toBeCloseToMat([[14, -6, -2], [-1, 5, -1], [-24, 8, 8]].map((r) => r.map((v) => v / 16)), 1e-14);
   });
 
   it('rotations: R^T R = I, det R = 1, the same matrix as gl-matrix fromRotation', () => {

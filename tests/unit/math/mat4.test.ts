@@ -5,6 +5,7 @@ import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { Mat3, Mat4, Vec3, Vec4 } from '../../../src/math';
 import { angleDeg, anyMat4, invertibleMat4, nonZeroVec3, vec3 } from './arbitraries';
+import { cofactorDet, cofactorInverse, rowsOf } from './reference';
 
 const gl16 = () => new Array<number>(16).fill(0);
 const arr = (v: Vec3) => [v.x, v.y, v.z] as [number, number, number];
@@ -46,13 +47,12 @@ describe('Mat4', () => {
     );
   });
 
-  it('M M^-1 = M^-1 M = I, and inverse agrees with gl-matrix invert', () => {
+  it('M M^-1 = M^-1 M = I, and the inverse is adj(M) / det M by cofactors written in the test', () => {
     fc.assert(
       fc.property(invertibleMat4, (m) => {
         expect(m.postMultiply(m.inverse())).toBeCloseToMat(Mat4.identity(), 1e-9);
         expect(m.inverse().postMultiply(m)).toBeCloseToMat(Mat4.identity(), 1e-9);
-        const g = mat4.invert(gl16(), m.toArray())!;
-        expect(m.inverse()).toBeCloseToMat(Mat4.fromColumnMajor(g), 1e-4); // gl-matrix input is float32
+        expect(m.inverse()).toBeCloseToMat(cofactorInverse(rowsOf(m, 4)), 1e-9);
       }),
     );
     fc.assert(
@@ -62,13 +62,25 @@ describe('Mat4', () => {
     );
   });
 
-  it('determinant agrees with gl-matrix and det(A B) = det A det B', () => {
+  it('determinant is the cofactor expansion written in the test, and det(A B) = det A det B', () => {
+    fc.assert(
+      fc.property(anyMat4, (a) => {
+        const ref = cofactorDet(rowsOf(a, 4));
+        expect(Math.abs(a.determinant() - ref)).toBeLessThanOrEqual(1e-12 * 10 ** 4 * Math.max(1, Math.abs(ref)));
+      }),
+    );
     fc.assert(
       fc.property(invertibleMat4, invertibleMat4, (a, b) => {
-        expect(a.determinant()).toBeCloseTo(mat4.determinant(Array.from(a.toArray())), 3);
         expect(a.postMultiply(b).determinant()).toBeCloseTo(a.determinant() * b.determinant(), 6);
       }),
     );
+  });
+
+  it('a block-diagonal example worked by hand: det = (4 - 6)(40 - 42) = 4, the inverse block by block', () => {
+    const m = Mat4.fromRows(1, 2, 0, 0, 3, 4, 0, 0, 0, 0, 5, 6, 0, 0, 7, 8);
+    expect(m.determinant()).toBeCloseTo(4, 13);
+    // (1 2; 3 4)^-1 = (-2 1; 1.5 -0.5), (5 6; 7 8)^-1 = -1/2 (8 -6; -7 5)
+    expect(m.inverse()).toBeCloseToMat([[-2, 1, 0, 0], [1.5, -0.5, 0, 0], [0, 0, -4, 3], [0, 0, 3.5, -2.5]], 1e-14);
   });
 
   it('rotate: R^T R = I, det R = 1, equal to gl-matrix fromRotation; axis length does not matter', () => {

@@ -5,21 +5,12 @@ import fc from 'fast-check';
 import { mat3 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { Mat4, MatrixMN } from '../../../src/math';
+import { cofactorDet, cofactorInverse } from './reference';
 
 const M = MatrixMN;
 const coord = fc.double({ min: -10, max: 10, noNaN: true, noDefaultInfinity: true });
 const square = (n: number) => fc.array(fc.array(coord, { minLength: n, maxLength: n }), { minLength: n, maxLength: n });
 
-/** det A by cofactor (Laplace) expansion along the first row: independent of Gaussian elimination. */
-function cofactorDet(a: number[][]): number {
-  if (a.length === 1) return a[0]![0]!;
-  let sum = 0;
-  for (let j = 0; j < a.length; j++) {
-    const minor = a.slice(1).map((row) => row.filter((_, c) => c !== j));
-    sum += (j % 2 === 0 ? 1 : -1) * a[0]![j]! * cofactorDet(minor);
-  }
-  return sum;
-}
 
 describe('MatrixMN: products (3.2, 3.3)', () => {
   it('the Falk example of 3.3: (2x2)(2x3) -> 2x3', () => {
@@ -152,8 +143,8 @@ describe('MatrixMN: inverse, determinant, solve (3.4, Gauss algorithm)', () => {
         const inv = M.inverse(a);
         expect(M.multiply(a, inv)).toBeCloseToMat(M.identity(4), 1e-8);
         expect(M.multiply(inv, a)).toBeCloseToMat(M.identity(4), 1e-8);
-        const oracle = Mat4.fromRows(...a.flat()).inverse();
-        expect(inv).toBeCloseToMat(oracle, 1e-8);
+        expect(inv).toBeCloseToMat(Mat4.fromRows(...a.flat()).inverse(), 1e-8);
+        expect(inv).toBeCloseToMat(cofactorInverse(a), 1e-8);
       }),
       { numRuns: 100 },
     );
