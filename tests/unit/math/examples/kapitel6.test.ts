@@ -1,5 +1,6 @@
 // Worked examples of chapter 6 (Die Projektionsmatrix). The notes have few numbers here, so the
-// reference values are the notes' formulas evaluated by hand for chosen parameters.
+// reference values are the notes' formulas evaluated by hand for chosen parameters (written as
+// the numbers that came out, not as the formula again) and geometric properties.
 import { describe, expect, it } from 'vitest';
 import {
   Mat4,
@@ -10,6 +11,7 @@ import {
   stereoFrustumBounds,
   viewportTransform,
 } from '../../../../src/math';
+import { parallax } from '../../../../src/chapters/ch6/stereo';
 
 const v = (x: number, y: number, z: number) => new Vec3(x, y, z);
 
@@ -35,13 +37,15 @@ describe('6.1 Zentralprojektion', () => {
   const [l, r, b, t, n, f] = [-2, 1, -1, 1.5, 1, 10];
   const p = Mat4.perspective(l, r, b, t, n, f);
 
-  it('the frustum matrix (6.2) entry by entry', () => {
+  it('the frustum matrix (6.2) entry by entry, for l, r, b, t, n, f = -2, 1, -1, 1.5, 1, 10 by hand', () => {
+    // 2n/(r-l) = 2/3, (r+l)/(r-l) = -1/3, 2n/(t-b) = 2/2.5, (t+b)/(t-b) = 0.5/2.5,
+    // -(f+n)/(f-n) = -11/9, -2fn/(f-n) = -20/9.
     expect(p).toBeCloseToMat([
-      [(2 * n) / (r - l), 0, (r + l) / (r - l), 0],
-      [0, (2 * n) / (t - b), (t + b) / (t - b), 0],
-      [0, 0, -(f + n) / (f - n), (-2 * f * n) / (f - n)],
+      [2 / 3, 0, -1 / 3, 0],
+      [0, 0.8, 0.2, 0],
+      [0, 0, -11 / 9, -20 / 9],
       [0, 0, -1, 0],
-    ]);
+    ], 1e-15);
   });
 
   it('the frustum maps onto the standard cube: near corners to z_n = -1, far corners to z_n = +1', () => {
@@ -52,14 +56,11 @@ describe('6.1 Zentralprojektion', () => {
     expect(p.transform(v(r * s, b * s, -f))).toBeCloseToVec([1, -1, 1]);
   });
 
-  it('normalised device coordinates x_n, y_n, z_n as printed after the division', () => {
-    const [x, y, z] = [0.3, -0.7, -4];
-    const ndc = perspectiveDivide(p.transform(new Vec4(x, y, z, 1)));
-    expect(ndc).toBeCloseToVec([
-      ((-2 * n) / (r - l)) * (x / z) - (r + l) / (r - l),
-      ((-2 * n) / (t - b)) * (y / z) - (t + b) / (t - b),
-      (f + n) / (f - n) + ((2 * f * n) / (f - n)) * (1 / z),
-    ]);
+  it('normalised device coordinates of (0.3, -0.7, -4) after the division, worked by hand', () => {
+    // x_n = -2/3 (0.3 / -4) + 1/3 = 23/60, y_n = -0.8 (-0.7 / -4) - 0.2 = -0.34,
+    // z_n = 11/9 + 20/9 (1 / -4) = 2/3.
+    const ndc = perspectiveDivide(p.transform(new Vec4(0.3, -0.7, -4, 1)));
+    expect(ndc).toBeCloseToVec([23 / 60, -0.34, 2 / 3], 1e-14);
   });
 
   it('a viewing ray is mapped to a line parallel to the z_n-axis, and z_n grows with the distance', () => {
@@ -113,15 +114,10 @@ describe('6.3 Die Viewport-Transformation', () => {
 describe('6.4 3D Stereo-Darstellungen', () => {
   const [e, d, w, n] = [0.03, 2, 1.6, 0.5];
 
-  it('right camera: left = n/d (-w/2 - e), right = n/d (w/2 - e); left camera with +e', () => {
-    expect(stereoFrustumBounds('right', e, d, w, n)).toEqual({
-      left: expect.closeTo((n / d) * (-w / 2 - e), 12),
-      right: expect.closeTo((n / d) * (w / 2 - e), 12),
-    });
-    expect(stereoFrustumBounds('left', e, d, w, n)).toEqual({
-      left: expect.closeTo((n / d) * (-w / 2 + e), 12),
-      right: expect.closeTo((n / d) * (w / 2 + e), 12),
-    });
+  it('right camera: left = n/d (-w/2 - e), right = n/d (w/2 - e); left camera with +e (by hand)', () => {
+    // n/d = 0.25; right camera 0.25 (-0.8 - 0.03) = -0.2075 and 0.25 (0.8 - 0.03) = 0.1925.
+    expect(stereoFrustumBounds('right', e, d, w, n)).toEqual({ left: expect.closeTo(-0.2075, 14), right: expect.closeTo(0.1925, 14) });
+    expect(stereoFrustumBounds('left', e, d, w, n)).toEqual({ left: expect.closeTo(-0.1925, 14), right: expect.closeTo(0.2075, 14) });
   });
 
   it('both cameras see the same rectangle of the virtual screen (window model)', () => {
@@ -135,12 +131,23 @@ describe('6.4 3D Stereo-Darstellungen', () => {
     }
   });
 
-  it('parallax: zero on the screen, opposite signs in front of and behind it', () => {
-    // Image of a point of the central system on the screen plane z = -d, seen from camera x = c.
-    const onScreen = (p: Vec3, c: number) => c + ((p.x - c) * d) / -p.z;
-    const parallax = (p: Vec3) => onScreen(p, e) - onScreen(p, -e);
-    expect(parallax(v(0.1, 0, -d))).toBeCloseTo(0, 12);
-    expect(Math.sign(parallax(v(0.1, 0, -2 * d)))).toBe(-Math.sign(parallax(v(0.1, 0, -d / 2))));
+  it('parallax Δx = x_P\' - x_P\'\' (src/chapters/ch6/stereo.ts): > 0 behind the screen, 0 on it, < 0 in front of it', () => {
+    // By the intercept theorem, worked by hand for P = (0.1, 0, z), e = 0.03, d = 2:
+    // x_P' = e + (0.1 - e) d / |z|, x_P'' = -e + (0.1 + e) d / |z|, so Δx = 2e (1 - d / |z|).
+    const behind = parallax(v(0.1, 0, -4), e, d); // 0.03 + 0.07/2 = 0.065, -0.03 + 0.13/2 = 0.035
+    expect(behind.xRight).toBeCloseTo(0.065, 15);
+    expect(behind.xLeft).toBeCloseTo(0.035, 15);
+    expect(behind.dx).toBeCloseTo(0.03, 15);
+    expect(behind.verdict).toBe('hinter');
+    const on = parallax(v(0.1, 0, -d), e, d);
+    expect(on.dx).toBeCloseTo(0, 15);
+    expect(on.verdict).toBe('auf');
+    const front = parallax(v(0.1, 0, -1), e, d); // 0.03 + 0.14 = 0.17, -0.03 + 0.26 = 0.23
+    expect(front.dx).toBeCloseTo(-0.06, 15);
+    expect(front.verdict).toBe('vor');
+    // Δx does not depend on x: the same depth gives the same parallax anywhere on the screen.
+    expect(parallax(v(-3, 1, -4), e, d).dx).toBeCloseTo(0.03, 15);
+    expect(() => parallax(v(0, 0, 1), e, d)).toThrow(RangeError); // behind the cameras
   });
 
   it('the camera pair: the mono view moved relatively by -e and +e along x', () => {
