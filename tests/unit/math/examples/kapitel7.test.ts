@@ -4,7 +4,6 @@ import { Mat3, Quaternion, Vec3 } from '../../../../src/math';
 
 const q = (a: number, b: number, c: number, d: number) => new Quaternion(a, b, c, d);
 const v = (x: number, y: number, z: number) => new Vec3(x, y, z);
-const deg = Math.PI / 180;
 
 describe('7.1/7.2 Definition und Multiplikation', () => {
   const one = q(1, 0, 0, 0);
@@ -26,20 +25,18 @@ describe('7.1/7.2 Definition und Multiplikation', () => {
     expect(q(3, 1, 4, 5).multiply(q(2, 3, 1, 2))).toBeCloseToVec([-11, 14, 24, 5]);
   });
 
-  it('the product in scalar/vector form (a0 b0 - a.b, a0 b + b0 a + a x b) (7.3)', () => {
-    const a = q(3, 1, 4, 5);
-    const b = q(2, 3, 1, 2);
-    const va = a.vector();
-    const vb = b.vector();
-    const vec = vb.scale(a.q0).add(va.scale(b.q0)).add(va.cross(vb));
-    expect(a.multiply(b)).toBeCloseToVec([a.q0 * b.q0 - va.dot(vb), vec.x, vec.y, vec.z]);
+  it('the same example in scalar/vector form (a0 b0 - a.b, a0 b + b0 a + a x b) (7.3), worked by hand', () => {
+    // a0 b0 - a.b = 6 - (3 + 4 + 10) = -11;
+    // a0 b + b0 a + a x b = (9, 3, 6) + (2, 8, 10) + (1, 4, 5) x (3, 1, 2) = (11, 11, 16) + (3, 13, -11).
+    expect(v(1, 4, 5).cross(v(3, 1, 2))).toBeCloseToVec([3, 13, -11], 0);
+    expect(q(3, 1, 4, 5).multiply(q(2, 3, 1, 2))).toBeCloseToVec([-11, 14, 24, 5], 0);
   });
 
-  it('pure quaternions: a b = (-a.b, a x b)', () => {
-    const a = v(1, -2, 3);
-    const b = v(3, -2, 4);
-    const c = a.cross(b);
-    expect(Quaternion.fromVector(a).multiply(Quaternion.fromVector(b))).toBeCloseToVec([-a.dot(b), c.x, c.y, c.z]);
+  it('pure quaternions: a b = (-a.b, a x b); (1, -2, 3)(3, -2, 4) = (-19, -2, 5, 4) with a x b from 2.3', () => {
+    const a = Quaternion.fromVector(v(1, -2, 3));
+    const b = Quaternion.fromVector(v(3, -2, 4));
+    expect(a.multiply(b)).toBeCloseToVec([-19, -2, 5, 4], 0);
+    expect(b.multiply(a)).toBeCloseToVec([-19, 2, -5, -4], 0); // b x a = -(a x b)
   });
 
   it('not commutative, but a real factor commutes: 3 a = a 3', () => {
@@ -81,10 +78,14 @@ describe('7.3 Konjugation und Inversion', () => {
 });
 
 describe('7.4 Quaternionen und Drehungen', () => {
-  it('the quaternion of R(phi, n) is (cos(phi/2), sin(phi/2) n) (7.10), a unit quaternion', () => {
-    const x = Quaternion.fromAxisAngle(100, v(1, 2, 2));
-    expect(x).toBeCloseToVec([Math.cos(50 * deg), (Math.sin(50 * deg) * 1) / 3, (Math.sin(50 * deg) * 2) / 3, (Math.sin(50 * deg) * 2) / 3]);
-    expect(x.norm()).toBeCloseTo(1, 14);
+  it('the quaternion of R(phi, n) is (cos(phi/2), sin(phi/2) n) (7.10), a unit quaternion (by hand)', () => {
+    // 120 degrees about (1, 1, 1): cos 60 = 1/2 and sin 60 / sqrt(3) = 1/2.
+    expect(Quaternion.fromAxisAngle(120, v(1, 1, 1))).toBeCloseToVec([0.5, 0.5, 0.5, 0.5], 1e-15);
+    // 180 degrees about (0, 3, 4): (0, 0, 3/5, 4/5).
+    expect(Quaternion.fromAxisAngle(180, v(0, 3, 4))).toBeCloseToVec([0, 0, 0.6, 0.8], 1e-15);
+    // 90 degrees about -e2: (sqrt(2)/2, 0, -sqrt(2)/2, 0).
+    expect(Quaternion.fromAxisAngle(90, v(0, -7, 0))).toBeCloseToVec([Math.SQRT1_2, 0, -Math.SQRT1_2, 0], 1e-15);
+    expect(Quaternion.fromAxisAngle(100, v(1, 2, 2)).norm()).toBeCloseTo(1, 14);
   });
 
   it('R(phi, n) and R(-phi, -n) have the same quaternion', () => {
@@ -124,11 +125,9 @@ describe('7.4 Quaternionen und Drehungen', () => {
       [0.3333, 0.9107, -0.244],
       [-0.244, 0.3333, 0.9107],
     ], 5e-5);
-    // (7.15), without using |q| = 1 on the diagonal:
-    const { q0, q1, q2, q3 } = x;
-    expect(x.toMat3().get(0, 0)).toBeCloseTo(q0 * q0 + q1 * q1 - q2 * q2 - q3 * q3, 14);
-    expect(x.toMat3().get(1, 1)).toBeCloseTo(q0 * q0 - q1 * q1 + q2 * q2 - q3 * q3, 14);
-    expect(x.toMat3().get(2, 2)).toBeCloseTo(q0 * q0 - q1 * q1 - q2 * q2 + q3 * q3, 14);
+    // q = (1/2, 1/2, 1/2, 1/2), 120 degrees about (1, 1, 1), permutes the axes e1 -> e2 -> e3 -> e1;
+    // (7.15) by hand: diagonal 1/4 + 1/4 - 1/4 - 1/4 = 0, entry (1, 3) 2 (1/4 + 1/4) = 1, ...
+    expect(q(0.5, 0.5, 0.5, 0.5).toMat3()).toBeCloseToMat([[0, 0, 1], [1, 0, 0], [0, 1, 0]], 0);
   });
 
   it('consequence 2: 60 degrees about x, then 45 about z is q2 q1 = (0.8001, 0.4619, 0.1913, 0.3314), 73.72 degrees about (0.7701, 0.3190, 0.5525)', () => {
@@ -161,12 +160,21 @@ describe('7.5 Interpolation von Drehungen (SLERP)', () => {
     }
   });
 
-  it('the formula as printed: sin((1-t) phi)/sin(phi) q0 + sin(t phi)/sin(phi) q1, phi = arccos(q0.q1)', () => {
+  it('what (7.17) means geometrically: q(t) runs on the great circle through q0 and q1 at constant speed', () => {
+    // For quaternions of different axes: q(t) is a unit vector in the plane of q0 and q1 with
+    // angle t phi to q0 and (1 - t) phi to q1, phi = arccos(q0.q1); these determine q(t).
     const q0 = Quaternion.fromAxisAngle(20, v(0, 1, 0));
     const q1 = Quaternion.fromAxisAngle(80, v(1, 1, 0));
     const phi = Math.acos(q0.dot(q1));
-    const t = 0.3;
-    const expected = q0.scale(Math.sin((1 - t) * phi) / Math.sin(phi)).add(q1.scale(Math.sin(t * phi) / Math.sin(phi)));
-    expect(Quaternion.slerp(q0, q1, t)).toBeCloseToVec(expected);
+    for (const t of [0.1, 0.3, 0.5, 0.8]) {
+      const qt = Quaternion.slerp(q0, q1, t);
+      expect(qt.norm()).toBeCloseTo(1, 14);
+      expect(qt.dot(q0)).toBeCloseTo(Math.cos(t * phi), 14);
+      expect(qt.dot(q1)).toBeCloseTo(Math.cos((1 - t) * phi), 14);
+      // In the plane of q0 and q1: the Gram determinant of (q0, q1, qt) vanishes.
+      const g = [[1, q0.dot(q1), q0.dot(qt)], [q1.dot(q0), 1, q1.dot(qt)], [qt.dot(q0), qt.dot(q1), qt.dot(qt)]];
+      const gram = g[0]![0]! * (g[1]![1]! * g[2]![2]! - g[1]![2]! * g[2]![1]!) - g[0]![1]! * (g[1]![0]! * g[2]![2]! - g[1]![2]! * g[2]![0]!) + g[0]![2]! * (g[1]![0]! * g[2]![1]! - g[1]![1]! * g[2]![0]!);
+      expect(Math.abs(gram)).toBeLessThan(1e-14);
+    }
   });
 });
