@@ -29,12 +29,26 @@ describe('geometry helpers', () => {
     );
   });
 
-  it('tracePoint lies in the requested plane and on the line, for all three planes', () => {
+  it('tracePoint lies in the requested plane and on the line, for all three planes (by hand)', () => {
     const a = new Vec3(2, 5, 10);
     const d = new Vec3(4, -4, -6);
-    expect(tracePoint(a, d, 'x2x3').point).toBeCloseToVec([0, 7, 13]);
-    expect(tracePoint(a, d, 'x1x3').point).toBeCloseToVec([7, 0, 2.5]);
-    expect(tracePoint(a, d, 'x1x2').point.z).toBe(0);
+    // x1 = 2 + 4t = 0 at t = -1/2; x2 = 5 - 4t = 0 at t = 5/4; x3 = 10 - 6t = 0 at t = 5/3.
+    expect(tracePoint(a, d, 'x2x3')).toEqual({ point: expect.anything(), t: -0.5 });
+    expect(tracePoint(a, d, 'x2x3').point).toBeCloseToVec([0, 7, 13], 1e-15);
+    expect(tracePoint(a, d, 'x1x3').t).toBe(1.25);
+    expect(tracePoint(a, d, 'x1x3').point).toBeCloseToVec([7, 0, 2.5], 1e-15);
+    const s = tracePoint(a, d, 'x1x2');
+    expect(s.t).toBeCloseTo(5 / 3, 15);
+    expect(s.point).toBeCloseToVec([26 / 3, -5 / 3, 0], 1e-15);
+    // On the line: S - A is parallel to d, for random lines too.
+    fc.assert(
+      fc.property(vec3, nonZeroVec3, (p, dir) => {
+        fc.pre(Math.abs(dir.z) > 0.1);
+        const hit = tracePoint(p, dir, 'x1x2');
+        expect(hit.point).toBeCloseToVec(p.add(dir.scale(hit.t)), 1e-9);
+        expect(Math.abs(p.z + hit.t * dir.z)).toBeLessThan(1e-9 * Math.max(1, Math.abs(p.z)));
+      }),
+    );
   });
 
   it('orthogonalDecomposition: parallel + perpendicular = a, perpendicular is orthogonal to b (2.11)', () => {
@@ -80,15 +94,20 @@ describe('geometry helpers', () => {
     );
   });
 
-  it('rotationAboutPoint keeps every point of the axis fixed and equals T R T^-1', () => {
+  it('rotationAboutPoint keeps every point of the axis fixed and has the rotation as its linear part', () => {
+    // An affine map is fixed by its linear part and one fixed point, so these two properties say
+    // it is the rotation about the axis through p (4.8, example), without rebuilding T R T^-1.
     fc.assert(
       fc.property(angleDeg, nonZeroVec3, vec3, fc.double({ min: -5, max: 5, noNaN: true }), (angle, axis, p, s) => {
         const m = rotationAboutPoint(angle, axis, p);
         expect(m.transform(p.add(axis.scale(s)))).toBeCloseToVec(p.add(axis.scale(s)), 1e-9);
-        const t = Mat4.translate(p);
-        expect(m).toBeCloseToMat(t.postMultiply(Mat4.rotate(angle, axis)).postMultiply(t.inverse()), 1e-12);
+        expect(m.toMat3()).toBeCloseToMat(Mat3.rotate(angle, axis), 1e-12);
+        expect([m.get(3, 0), m.get(3, 1), m.get(3, 2), m.get(3, 3)]).toEqual([0, 0, 0, 1]);
       }),
     );
+    // By hand: 180 degrees about the x-axis moved to y = 2 mirrors the origin to (0, 4, 0).
+    expect(rotationAboutPoint(180, Vec3.E1, new Vec3(0, 2, 0)).transform(Vec3.ZERO)).toBeCloseToVec([0, 4, 0], 1e-15);
+    expect(rotationAboutPoint(90, Vec3.E3, new Vec3(1, 1, 0)).transform(new Vec3(3, 1, 7))).toBeCloseToVec([1, 3, 7], 1e-15);
   });
 
   it('azimuthElevation: straight ahead, to the right, straight up; inverse of the lookAt2 direction', () => {

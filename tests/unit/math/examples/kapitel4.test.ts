@@ -64,20 +64,20 @@ describe('4.2 Die Matrix einer linearen Abbildung', () => {
     expect(m).toBeCloseToMat([[2, -1, 0], [1, 1, 0], [0, 0, 1]]);
   });
 
-  it('example 1: rotation in the plane (4.5), counter-clockwise for positive angles', () => {
-    const r = Mat3.rotateZ(30);
-    expect(r).toBeCloseToMat([
-      [Math.cos(30 * deg), -Math.sin(30 * deg), 0],
-      [Math.sin(30 * deg), Math.cos(30 * deg), 0],
+  it('example 1: rotation in the plane (4.5), counter-clockwise for positive angles (30 degrees by hand)', () => {
+    const h = Math.sqrt(3) / 2; // cos 30 = sin 60
+    expect(Mat3.rotateZ(30)).toBeCloseToMat([
+      [h, -0.5, 0],
+      [0.5, h, 0],
       [0, 0, 1],
-    ]);
+    ], 1e-15);
     expect(Mat3.rotateZ(90).transform(Vec3.E1)).toBeCloseToVec(Vec3.E2);
   });
 
   it('example 2: R2 maps e1 to (cos, 0, -sin) and e3 to (sin, 0, cos); right-hand rule about every axis', () => {
-    const phi = 40;
-    expect(Mat3.rotateY(phi).transform(Vec3.E1)).toBeCloseToVec([Math.cos(phi * deg), 0, -Math.sin(phi * deg)]);
-    expect(Mat3.rotateY(phi).transform(Vec3.E3)).toBeCloseToVec([Math.sin(phi * deg), 0, Math.cos(phi * deg)]);
+    const h = Math.sqrt(3) / 2; // 60 degrees: cos = 1/2, sin = sqrt(3)/2
+    expect(Mat3.rotateY(60).transform(Vec3.E1)).toBeCloseToVec([0.5, 0, -h], 1e-15);
+    expect(Mat3.rotateY(60).transform(Vec3.E3)).toBeCloseToVec([h, 0, 0.5], 1e-15);
     expect(Mat3.rotateX(90).transform(Vec3.E2)).toBeCloseToVec(Vec3.E3);
     expect(Mat3.rotateY(90).transform(Vec3.E3)).toBeCloseToVec(Vec3.E1);
     expect(Mat3.rotateZ(90).transform(Vec3.E1)).toBeCloseToVec(Vec3.E2);
@@ -131,20 +131,18 @@ describe('4.5 Allgemeine Drehung im Raum', () => {
     expect(Mat4.rotate(30, 1, 1, 1).toMat3()).toBeCloseToMat(expected, 5e-5);
   });
 
-  it('Rodrigues as a vector formula (4.9) and in matrix form (4.10) agree with (4.11)', () => {
+  it('the geometry behind (4.9): x0 = (x.a) a stays, u = x - x0 turns by phi about a, right-handed', () => {
     const a = v(1, 1, 1).normalize();
-    const phi = 30 * deg;
     const x = v(2, -1, 0.5);
-    const rodrigues = a
-      .scale((1 - Math.cos(phi)) * x.dot(a))
-      .add(x.scale(Math.cos(phi)))
-      .add(a.cross(x).scale(Math.sin(phi)));
-    expect(Mat3.rotate(30, a).transform(x)).toBeCloseToVec(rodrigues);
-    const r410 = projectionMatrix(a)
-      .multiplyScalar(1 - Math.cos(phi))
-      .add(Mat3.identity().multiplyScalar(Math.cos(phi)))
-      .add(crossProductMatrix(a).multiplyScalar(Math.sin(phi)));
-    expect(Mat3.rotate(30, a)).toBeCloseToMat(r410);
+    const rx = Mat3.rotate(30, a).transform(x);
+    const x0 = a.scale(x.dot(a)); // the part along the axis, (0.5, 0.5, 0.5)
+    expect(x0).toBeCloseToVec([0.5, 0.5, 0.5], 1e-15);
+    const u = x.subtract(x0);
+    const ru = rx.subtract(x0);
+    expect(ru.dot(a)).toBeCloseTo(0, 14); //             still perpendicular to the axis
+    expect(ru.length()).toBeCloseTo(u.length(), 14); //  same length
+    expect(u.angle(ru)).toBeCloseTo(30, 12); //          turned by phi
+    expect(u.cross(ru).dot(a)).toBeGreaterThan(0); //     counter-clockwise seen from the tip of a
   });
 
   it('remark 1: the trace of a rotation is 1 + 2 cos(phi) (4.12), so the angle can be read off', () => {
@@ -225,13 +223,13 @@ describe('4.8 Affine Abbildungen', () => {
   it('standard matrices T, S, R1, R2, R3 and R(phi, a) as printed', () => {
     expect(Mat4.translate(1, 2, 3)).toBeCloseToMat([[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]]);
     expect(Mat4.scale(2, 3, 4)).toBeCloseToMat([[2, 0, 0, 0], [0, 3, 0, 0], [0, 0, 4, 0], [0, 0, 0, 1]]);
-    const c = Math.cos(25 * deg);
-    const s = Math.sin(25 * deg);
-    expect(Mat4.rotateX(25)).toBeCloseToMat([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]]);
-    expect(Mat4.rotateY(25)).toBeCloseToMat([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1]]);
-    expect(Mat4.rotateZ(25)).toBeCloseToMat([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]);
-    expect(Mat4.rotate(25, Vec3.E1)).toBeCloseToMat(Mat4.rotateX(25));
-    expect(Mat4.rotate(25, 0, 2, 0)).toBeCloseToMat(Mat4.rotateY(25)); // axis need not be unit length
-    expect(Mat4.rotate(25, v(0, 0, 1))).toBeCloseToMat(Mat4.rotateZ(25));
+    const c = 0.5; //          cos 60, by hand
+    const s = Math.sqrt(3) / 2; // sin 60
+    expect(Mat4.rotateX(60)).toBeCloseToMat([[1, 0, 0, 0], [0, c, -s, 0], [0, s, c, 0], [0, 0, 0, 1]], 1e-15);
+    expect(Mat4.rotateY(60)).toBeCloseToMat([[c, 0, s, 0], [0, 1, 0, 0], [-s, 0, c, 0], [0, 0, 0, 1]], 1e-15);
+    expect(Mat4.rotateZ(60)).toBeCloseToMat([[c, -s, 0, 0], [s, c, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], 1e-15);
+    expect(Mat4.rotate(60, Vec3.E1)).toBeCloseToMat(Mat4.rotateX(60), 1e-15);
+    expect(Mat4.rotate(60, 0, 2, 0)).toBeCloseToMat(Mat4.rotateY(60), 1e-15); // axis need not be unit length
+    expect(Mat4.rotate(60, v(0, 0, 1))).toBeCloseToMat(Mat4.rotateZ(60), 1e-15);
   });
 });
