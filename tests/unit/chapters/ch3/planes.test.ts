@@ -6,18 +6,15 @@ describe('ch3 planes of a 3x3 system', () => {
   it('the plane z = 0 cuts the cube in a square of side 2h', () => {
     const poly = planeInCube(new Vec3(0, 0, 1), 0, 2);
     expect(poly).toHaveLength(4);
-    for (const p of poly) {
-      expect(p.z).toBeCloseTo(0);
-      expect(Math.abs(p.x)).toBeCloseTo(2);
-      expect(Math.abs(p.y)).toBeCloseTo(2);
-    }
+    for (const p of poly) expect([Math.abs(p.x), Math.abs(p.y), p.z]).toBeCloseToVec([2, 2, 0], 1e-15);
   });
 
   it('the plane x + y + z = 0 cuts the cube in a regular hexagon, corners in order', () => {
     const poly = planeInCube(new Vec3(1, 1, 1), 0, 1);
     expect(poly).toHaveLength(6);
     const sides = poly.map((p, i) => p.distance(poly[(i + 1) % 6]!));
-    for (const s of sides) expect(s).toBeCloseTo(Math.SQRT2);
+    for (const s of sides) expect(s).toBeCloseTo(Math.SQRT2, 14);
+    for (const p of poly) expect(p.x + p.y + p.z).toBeCloseTo(0, 14); // corners like (1, -1, 0) lie in the plane
   });
 
   it('a plane outside the cube gives no polygon', () => {
@@ -28,11 +25,7 @@ describe('ch3 planes of a 3x3 system', () => {
     const A = Mat3.fromRows(3, 2, 1, 2, 4, 1, 7, 2, 4);
     const s = solve(A, new Vec3(6, 9, 7));
     expect(s.kind).toBe('unique');
-    if (s.kind === 'unique') {
-      expect(s.x.x).toBeCloseTo(1);
-      expect(s.x.y).toBeCloseTo(2);
-      expect(s.x.z).toBeCloseTo(-1);
-    }
+    if (s.kind === 'unique') expect(s.x).toBeCloseToVec([1, 2, -1], 1e-14);
   });
 
   it('singular matrix: third row = first + second', () => {
@@ -45,11 +38,8 @@ describe('ch3 line of two planes', () => {
   it('x = 1 and y = 2 meet in the line (1, 2, t), cut to |t| <= 3', () => {
     const seg = planeLineInCube(new Vec3(1, 0, 0), 1, new Vec3(0, 1, 0), 2, 3)!;
     expect(seg).not.toBeNull();
-    for (const p of seg) {
-      expect(p.x).toBeCloseTo(1);
-      expect(p.y).toBeCloseTo(2);
-      expect(Math.abs(p.z)).toBeCloseTo(3);
-    }
+    for (const p of seg) expect([p.x, p.y, Math.abs(p.z)]).toBeCloseToVec([1, 2, 3], 1e-15);
+    expect(seg[0].z).toBe(-seg[1].z); // the two ends of the segment on opposite faces
   });
 
   it('parallel planes have no line', () => {

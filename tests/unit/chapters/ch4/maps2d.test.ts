@@ -11,19 +11,15 @@ describe('ch4 maps of the plane', () => {
   });
 
   it('R(phi)^-1 = R(-phi) = R(phi)^τ (4.4)', () => {
-    const p = multiply(rotation(25), rotation(-25));
-    expect(p[0]![0]).toBeCloseTo(1);
-    expect(p[0]![1]).toBeCloseTo(0);
-    expect(transpose(rotation(25))[0]![1]).toBeCloseTo(rotation(-25)[0]![1]!);
+    expect(multiply(rotation(25), rotation(-25))).toBeCloseToMat([[1, 0], [0, 1]], 1e-15);
+    expect(transpose(rotation(25))).toBeCloseToMat(rotation(-25), 1e-15);
+    expect(rotation(30)).toBeCloseToMat([[Math.sqrt(3) / 2, -0.5], [0.5, Math.sqrt(3) / 2]], 1e-15); // by hand
   });
 
   it('reflections are their own inverse; the reflection in y = x swaps the coordinates', () => {
-    const D = reflection(45);
-    expect(D[0]![0]).toBeCloseTo(0);
-    expect(D[0]![1]).toBeCloseTo(1);
-    const I = multiply(reflection(20), reflection(20));
-    expect(I[0]![0]).toBeCloseTo(1);
-    expect(I[1]![0]).toBeCloseTo(0);
+    expect(reflection(45)).toBeCloseToMat([[0, 1], [1, 0]], 1e-15);
+    expect(reflection(0)).toEqual([[1, 0], [0, -1]]); // in the x-axis
+    expect(multiply(reflection(20), reflection(20))).toBeCloseToMat([[1, 0], [0, 1]], 1e-15);
   });
 
   it('composition example of 4.3: first (1 3; 2 7), then (2 0; 1 1) gives (2 6; 3 10)', () => {

@@ -13,26 +13,30 @@ describe('ch4 Rodrigues', () => {
     expect(x.z).toBeCloseTo(-0.244, 4);
   });
 
-  it('agrees with gl-matrix fromRotation for random axes, angles and points', () => {
+  it('agrees with gl-matrix fromRotation (in double precision) for random axes, angles and points', () => {
     const n = fc.double({ min: -3, max: 3, noNaN: true });
     fc.assert(fc.property(n, n, n, n, n, n, fc.double({ min: -360, max: 360, noNaN: true }), (ax, ay, az, x, y, z, phi) => {
       fc.pre(Math.hypot(ax, ay, az) > 1e-3);
       const a = new Vec3(ax, ay, az).normalize();
       const ours = rodrigues(new Vec3(x, y, z), a, phi);
-      const m = mat4.fromRotation(mat4.create(), (phi * Math.PI) / 180, [a.x, a.y, a.z])!;
-      const theirs = vec3.transformMat4(vec3.create(), [x, y, z], m);
-      expect(ours.x).toBeCloseTo(theirs[0]!, 4);
-      expect(ours.y).toBeCloseTo(theirs[1]!, 4);
-      expect(ours.z).toBeCloseTo(theirs[2]!, 4);
+      // Plain arrays, not mat4.create(): gl-matrix's default Float32Array would cost 7 digits.
+      const m = mat4.fromRotation(new Array<number>(16).fill(0) as unknown as mat4, (phi * Math.PI) / 180, [a.x, a.y, a.z])!;
+      const theirs = vec3.transformMat4([0, 0, 0], [x, y, z], m);
+      expect(ours).toBeCloseToVec(theirs, 1e-12);
     }));
   });
 
   it('decompose: x0 along a, u perpendicular, |v| = |u|', () => {
     const a = new Vec3(0, 0, 1);
     const { x0, u, v } = decompose(new Vec3(1, 2, 3), a);
-    expect(x0.z).toBe(3);
-    expect(u.dot(a)).toBeCloseTo(0);
-    expect(v.length()).toBeCloseTo(u.length());
+    // By hand: x0 = (0, 0, 3), u = (1, 2, 0), v = e3 x (1, 2, 3) = (-2, 1, 0); exact in binary.
+    expect([x0.x, x0.y, x0.z]).toEqual([0, 0, 3]);
+    expect([u.x, u.y, u.z]).toEqual([1, 2, 0]);
+    expect([v.x, v.y, v.z]).toEqual([-2, 1, 0]);
+    const b = new Vec3(1, 1, 1).normalize();
+    const d = decompose(new Vec3(2, -1, 0.5), b);
+    expect(d.u.dot(b)).toBeCloseTo(0, 15);
+    expect(d.v.length()).toBeCloseTo(d.u.length(), 15);
   });
 
   it('the trace gives the angle back (4.12)', () => {

@@ -47,6 +47,7 @@ describe('colour blend', () => {
     const fog = [0, 0, 0.8];
     expect(fogBlend(1, c, fog)).toEqual(c);
     expect(fogBlend(0, c, fog)).toEqual(fog);
-    expect(fogBlend(0.25, c, fog)).toEqual([0.25, 0.125, 0.6000000000000001]);
+    // 0.25 c + 0.75 fog by hand: (0.25, 0.125, 0.6); compared with a tolerance, not the float it rounds to.
+    expect(fogBlend(0.25, c, fog)).toBeCloseToVec([0.25, 0.125, 0.6], 1e-15);
   });
 });
