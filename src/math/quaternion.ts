@@ -204,12 +204,13 @@ export class Quaternion {
   }
 
   /**
-   * This quaternion as a unit quaternion for `what`: itself if |q| = 1, normalised if |q| is
-   * within UNIT_TOLERANCE of 1 (the notes' rounded values), otherwise a RangeError.
+   * This quaternion as a unit quaternion for `what`: itself if |q| = 1 up to rounding (as every
+   * quaternion from fromAxisAngle or normalize()), normalised if |q| is within UNIT_TOLERANCE of 1
+   * (the notes' rounded values), otherwise a RangeError.
    */
   private unit(what: string): Quaternion {
     const n = this.norm();
-    if (n === 1) return this;
+    if (isNegligible(n - 1, 1)) return this;
     if (!isRoughlyUnit(n)) {
       throw new RangeError(`${what}: needs a unit quaternion, |q| = ${n}; call normalize() first`);
     }

@@ -69,7 +69,8 @@ export class Vec4 {
   normalize(): Vec4 {
     const len = this.length();
     if (len === 0) throw new RangeError('Vec4.normalize: cannot normalize the zero vector');
-    return new Vec4(this.x / len, this.y / len, this.z / len, this.w / len);
+    if (squaresInRange(len * len)) return this.scale(1 / len);
+    return new Vec4(this.x / len, this.y / len, this.z / len, this.w / len); // 1 / len could overflow
   }
 
   /** Dot product in R^4. */
