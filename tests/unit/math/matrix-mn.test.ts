@@ -65,6 +65,13 @@ describe('MatrixMN: entrywise operations and shape (3.2)', () => {
     expect(() => M.add([[1, 2]], [[1], [2]])).toThrow(/1×2 and 2×1 differ in size/);
   });
 
+  it('the type MatrixMN.Matrix is read-only rows; functions return fresh number[][]', () => {
+    const a: MatrixMN.Matrix = [[1, 2], [3, 4]];
+    const t: number[][] = M.transpose(a);
+    t[0]![0] = 9;
+    expect(a[0]![0]).toBe(1);
+  });
+
   it('size refuses empty, ragged and non-finite input; describe, resize, build, clone', () => {
     expect(() => M.size([])).toThrow(/at least one row/);
     expect(() => M.size([[1, 2], [3]])).toThrow(/rows of different length/);
