@@ -1,10 +1,12 @@
 // The math library: pure functions and immutable values, no DOM, no WebGL. See README.md here.
-export { EPSILON, approxEqual, toDegrees, toRadians } from './common';
+export { DEGENERATE, EPSILON, UNIT_TOLERANCE, approxEqual, isNegligible, toDegrees, toRadians } from './common';
 export { Vec3 } from './vec3';
 export { Vec4 } from './vec4';
 export { Mat3 } from './mat3';
 export { Mat4 } from './mat4';
 export { Quaternion } from './quaternion';
+/** m x n matrices as rows (chapter 3): `MatrixMN.multiply(A, B)`, `MatrixMN.inverse(A)`, type `MatrixMN.Matrix`. */
+export * as MatrixMN from './matrix-mn';
 export {
   azimuthElevation,
   crossProductMatrix,

@@ -5,6 +5,7 @@ import { mat4 } from 'gl-matrix';
 import { describe, expect, it } from 'vitest';
 import { Mat3, Mat4, Vec3, Vec4 } from '../../../src/math';
 import { angleDeg, anyMat4, invertibleMat4, nonZeroVec3, vec3 } from './arbitraries';
+import { cofactorDet, cofactorInverse, rowsOf } from './reference';
 
 const gl16 = () => new Array<number>(16).fill(0);
 const arr = (v: Vec3) => [v.x, v.y, v.z] as [number, number, number];
@@ -46,13 +47,12 @@ describe('Mat4', () => {
     );
   });
 
-  it('M M^-1 = M^-1 M = I, and inverse agrees with gl-matrix invert', () => {
+  it('M M^-1 = M^-1 M = I, and the inverse is adj(M) / det M by cofactors written in the test', () => {
     fc.assert(
       fc.property(invertibleMat4, (m) => {
         expect(m.postMultiply(m.inverse())).toBeCloseToMat(Mat4.identity(), 1e-9);
         expect(m.inverse().postMultiply(m)).toBeCloseToMat(Mat4.identity(), 1e-9);
-        const g = mat4.invert(gl16(), m.toArray())!;
-        expect(m.inverse()).toBeCloseToMat(Mat4.fromColumnMajor(g), 1e-4); // gl-matrix input is float32
+        expect(m.inverse()).toBeCloseToMat(cofactorInverse(rowsOf(m, 4)), 1e-9);
       }),
     );
     fc.assert(
@@ -62,13 +62,25 @@ describe('Mat4', () => {
     );
   });
 
-  it('determinant agrees with gl-matrix and det(A B) = det A det B', () => {
+  it('determinant is the cofactor expansion written in the test, and det(A B) = det A det B', () => {
+    fc.assert(
+      fc.property(anyMat4, (a) => {
+        const ref = cofactorDet(rowsOf(a, 4));
+        expect(Math.abs(a.determinant() - ref)).toBeLessThanOrEqual(1e-12 * 10 ** 4 * Math.max(1, Math.abs(ref)));
+      }),
+    );
     fc.assert(
       fc.property(invertibleMat4, invertibleMat4, (a, b) => {
-        expect(a.determinant()).toBeCloseTo(mat4.determinant(Array.from(a.toArray())), 3);
         expect(a.postMultiply(b).determinant()).toBeCloseTo(a.determinant() * b.determinant(), 6);
       }),
     );
+  });
+
+  it('a block-diagonal example worked by hand: det = (4 - 6)(40 - 42) = 4, the inverse block by block', () => {
+    const m = Mat4.fromRows(1, 2, 0, 0, 3, 4, 0, 0, 0, 0, 5, 6, 0, 0, 7, 8);
+    expect(m.determinant()).toBeCloseTo(4, 13);
+    // (1 2; 3 4)^-1 = (-2 1; 1.5 -0.5), (5 6; 7 8)^-1 = -1/2 (8 -6; -7 5)
+    expect(m.inverse()).toBeCloseToMat([[-2, 1, 0, 0], [1.5, -0.5, 0, 0], [0, 0, -4, 3], [0, 0, 3.5, -2.5]], 1e-14);
   });
 
   it('rotate: R^T R = I, det R = 1, equal to gl-matrix fromRotation; axis length does not matter', () => {
@@ -217,6 +229,32 @@ describe('Mat4', () => {
       expect(() => Mat4.ortho(-1, 1, 2, 2, 1, 10)).toThrow(/bottom and top/);
       expect(() => Mat4.ortho(-1, 1, -1, 1, 3, 3)).toThrow(/near and far/);
       expect(Mat4.ortho(-1, 1, -1, 1, -5, 5).get(2, 2)).toBeCloseTo(-0.2, 14);
+    });
+
+    it('ortho and perspective with a box 1e-320 thin are refused instead of giving Infinity', () => {
+      expect(() => Mat4.ortho(0, 1e-320, -1, 1, 1, 10)).toThrow(/^Mat4\.ortho: the result is not finite .*the box is too thin/);
+      expect(() => Mat4.ortho(-1, 1, 0, 1e-320, 1, 10)).toThrow(RangeError);
+      expect(() => Mat4.perspective(0, 1e-320, -1, 1, 1, 10)).toThrow(/^Mat4\.perspective: the result is not finite/);
+      expect(() => Mat4.perspective(-1, 1, -1, 1, 1e-300, 1e300)).not.toThrow(); // tiny near, huge far: finite
+    });
+
+    it('products and points that overflow throw a RangeError naming the function', () => {
+      expect(() => Mat4.scale(1e200, 1, 1).postMultiply(Mat4.scale(1e200, 1, 1))).toThrow(/^Mat4\.multiply: the result is not finite/);
+      expect(() => Mat4.scale(1e308, 1, 1).add(Mat4.scale(1e308, 1, 1))).toThrow(/^Mat4\.add: /);
+      const p = Mat4.fromRows(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1e-320);
+      expect(() => p.transform(new Vec3(1e10, 0, 0))).toThrow(/^Mat4\.transform: the result is not finite/);
+    });
+
+    it('a tiny regular matrix is inverted without underflow: (1e-160 I)^-1 = 1e160 I', () => {
+      const tiny = Mat4.scale(1e-160, 1e-160, 1e-160); // and 1 in the corner
+      const m = Mat4.fromRows(1e-160, 0, 0, 0, 0, 1e-160, 0, 0, 0, 0, 1e-160, 0, 0, 0, 0, 1e-160);
+      expect(m.inverse()).toBeCloseToMat(Mat4.fromRows(1e160, 0, 0, 0, 0, 1e160, 0, 0, 0, 0, 1e160, 0, 0, 0, 0, 1e160), 1e-15);
+      expect(tiny.inverse()).toBeCloseToMat(Mat4.scale(1e160, 1e160, 1e160), 1e-15);
+    });
+
+    it('lookAt with very short vectors: no false "parallel" from underflow', () => {
+      const v = Mat4.lookAt(Vec3.ZERO, new Vec3(0, 0, -1e-200), new Vec3(0, 1e-200, 0));
+      expect(v).toBeCloseToMat(Mat4.identity(), 1e-15);
     });
 
     it('rotate about the zero axis, lookAt2 with negative r, wrong counts, bad index, point at infinity', () => {
