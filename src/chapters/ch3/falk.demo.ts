@@ -2,11 +2,12 @@
 // C = A · B where its row of A and its column of B cross, computed by (3.2). The picture shows
 // the three matrices as blocks of coloured cells (red positive, blue negative).
 import './tables.css';
-import { Vec3 } from '../../math';
+import { MatrixMN, Vec3 } from '../../math';
 import {
   Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MatrixEditor, MyShaders, note, type RGB, slot, Transform, VertexArray,
 } from '../../gl';
-import { canMultiply, describe, type Matrix, multiply, productTerms, resize } from './matrix';
+const { canMultiply, describe, multiply, productTerms, resize } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
+type Matrix = MatrixMN.Matrix;
 
 // The example of 3.3: (2 x 2) · (2 x 3) -> 2 x 3.
 const A0 = [[-2, 3], [3, -2]];

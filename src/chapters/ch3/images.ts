@@ -1,6 +1,9 @@
 // Small grayscale pictures for the bitmap figure of 3.1: each is an m x n matrix of brightness
 // values 0 (black) .. 255 (white), row 0 at the top as in an image file.
-import { build, type Matrix } from './matrix';
+import { MatrixMN } from '../../math';
+
+const { build } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
+type Matrix = MatrixMN.Matrix;
 
 export const ROWS = 8;
 export const COLS = 10;

@@ -1,10 +1,11 @@
 // The laws of the matrix product (3.3), checked on the reader's own 2 x 2 matrices: AB next to
 // BA (no commutative law), (AB)^τ = B^τ A^τ (3.4), and powers A^n. The picture shows what AB
 // and BA do to the letter F.
+import { MatrixMN } from '../../math';
 import {
   Demo, type Dispose, drawVertices, embed2, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixEditor, MatrixView, MyShaders, note, planeView, slot, Transform, VertexArray,
 } from '../../gl';
-import { equal, multiply, power, transpose } from './matrix';
+const { equal, multiply, power, transpose } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

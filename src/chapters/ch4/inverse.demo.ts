@@ -1,12 +1,12 @@
 // Inverse map (4.4): y = A x (4.8) is undone by x = A^-1 y. For a rotation the inverse is the
 // rotation by -phi and equals the transpose, R^-1 = R^τ (4.13); a scaling by 0 has no inverse.
-import { Mat3, Vec3 } from '../../math';
+import { Mat3, MatrixMN, Vec3 } from '../../math';
 import {
   Demo, type Dispose, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, slot, Transform, VertexArray,
 } from '../../gl';
-import { equal, transpose } from '../ch3/matrix';
 import { block2, drawDashed } from './draw';
 import { rotation, scaling, shear } from './maps2d';
+const { equal, transpose } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 
 type Kind = 'drehung' | 'streckung' | 'scherung';
 

@@ -2,11 +2,11 @@
 // vectors and as y^τ = x^τ A^τ with row vectors (by (3.4)), and how A sits in the column-major
 // Float32Array that gl-matrix and WebGL use.
 import './float32.css';
-import { Mat3, Mat4, Vec3, Vec4 } from '../../math';
+import { Mat3, Mat4, MatrixMN, Vec3, Vec4 } from '../../math';
 import {
   Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
-import { multiply, transpose } from '../ch3/matrix';
+const { multiply, transpose } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 9 });

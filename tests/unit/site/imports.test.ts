@@ -8,15 +8,8 @@ import { describe, expect, it } from 'vitest';
 const ROOT = resolve(__dirname, '../../..');
 const SRC = join(ROOT, 'src');
 
-/**
- * Imports that break a rule and are known, each with the reason. ch4 uses the m x n matrix
- * arithmetic of ch3/matrix.ts (row vectors, 2 x 2 products), which moves to src/math.
- */
-const KNOWN: Record<string, string> = {
-  'src/chapters/ch4/composition.demo.ts -> src/chapters/ch3/matrix': 'm x n arithmetic, moves to src/math',
-  'src/chapters/ch4/inverse.demo.ts -> src/chapters/ch3/matrix': 'm x n arithmetic, moves to src/math',
-  'src/chapters/ch4/row-column.demo.ts -> src/chapters/ch3/matrix': 'm x n arithmetic, moves to src/math',
-};
+/** Imports that break a rule and are known, each with the reason (none left). */
+const KNOWN: Record<string, string> = {};
 
 function sources(dir: string): string[] {
   return readdirSync(dir, { withFileTypes: true }).flatMap((e) => {

@@ -1,7 +1,8 @@
 import { describe, expect, it } from 'vitest';
-import { Mat3 } from '../../../../src/math';
-import { multiply, transpose } from '../../../../src/chapters/ch3/matrix';
+import { Mat3, MatrixMN } from '../../../../src/math';
 import { reflection, rotation, scaling, shear } from '../../../../src/chapters/ch4/maps2d';
+
+const { multiply, transpose } = MatrixMN;
 
 describe('ch4 maps of the plane', () => {
   it('rotation(phi) is the 2x2 block of Mat3.rotateZ (4.5)', () => {
