@@ -6,6 +6,7 @@ import {
   type SliderOptions, TextReadout, type ReadoutOptions, Toggle, type ToggleOptions, uid,
 } from './controls';
 import { type Client, type GLEventListener, host } from './host';
+import { wrapDegrees } from './pointer';
 import { ShaderError } from './shaders';
 import { prefersReducedMotion, testMode } from './testmode';
 
@@ -201,26 +202,64 @@ export class Demo implements Client {
     this.hint.hidden = this.keyHints.length === 0;
   }
 
-  /** Mouse/touch drag on the canvas orbits the camera: horizontal -> azimuth, vertical -> elevation. */
+  /**
+   * Dragging on the canvas orbits the camera. Mouse and pen: horizontal -> azimuth, vertical ->
+   * elevation. Touch: one finger sideways -> azimuth (a vertical swipe scrolls the page, the
+   * canvas has touch-action: pan-y), two fingers up or down -> elevation. Past the end of a
+   * full-circle azimuth range (-180..180) the drag wraps around. A press whose default an earlier
+   * listener prevented (a PointerHandles handle grabbed it) does not orbit.
+   */
   dragOrbit(options: DragOrbitOptions): void {
     const k = options.degreesPerPixel ?? 0.5;
-    let last: { x: number; y: number } | null = null;
-    this.canvas.classList.add('demo-draggable');
-    this.canvas.addEventListener('pointerdown', (e) => {
-      last = { x: e.clientX, y: e.clientY };
-      this.canvas.setPointerCapture(e.pointerId);
-      this.canvas.focus({ preventScroll: true });
+    const canvas = this.canvas;
+    const { azimuth, elevation } = options;
+    const turn = (dx: number) => (azimuth.value = wrapDegrees(azimuth.value - dx * k, azimuth.min, azimuth.max));
+    let last: { x: number; y: number; id: number; touch: boolean } | null = null;
+    const fingers = new Set<number>();   // touch pointers down on the canvas
+    canvas.classList.add('demo-draggable');
+    canvas.addEventListener('pointerdown', (e) => {
+      if (e.pointerType === 'touch') fingers.add(e.pointerId);
+      if (e.defaultPrevented) return;
+      if (fingers.size > 1) {            // a second finger: the pinch below takes over
+        last = null;
+        return;
+      }
+      last = { x: e.clientX, y: e.clientY, id: e.pointerId, touch: e.pointerType === 'touch' };
+      canvas.setPointerCapture(e.pointerId);
+      canvas.focus({ preventScroll: true });
+      e.preventDefault();                // no text selection while dragging
     });
-    this.canvas.addEventListener('pointermove', (e) => {
-      if (!last) return;
+    canvas.addEventListener('pointermove', (e) => {
+      if (!last || e.pointerId !== last.id) return;
       // Grab the scene: dragging right turns it to the right, dragging down shows it from higher up.
-      options.azimuth.value -= (e.clientX - last.x) * k;
-      options.elevation.value += (e.clientY - last.y) * k;
-      last = { x: e.clientX, y: e.clientY };
+      turn(e.clientX - last.x);
+      if (!last.touch) elevation.value += (e.clientY - last.y) * k;
+      last = { ...last, x: e.clientX, y: e.clientY };
     });
-    const end = () => (last = null);
-    this.canvas.addEventListener('pointerup', end);
-    this.canvas.addEventListener('pointercancel', end);
+    const end = (e: PointerEvent) => {
+      fingers.delete(e.pointerId);
+      if (last?.id === e.pointerId) last = null;
+    };
+    canvas.addEventListener('pointerup', end);
+    canvas.addEventListener('pointercancel', end);
+    // Two fingers: the mean height of the touches drives the elevation. Touch events, not pointer
+    // events, because only a cancelable touchmove keeps the page from scrolling under them.
+    let pinchY: number | null = null;
+    const meanY = (t: TouchList) => (t[0]!.clientY + t[1]!.clientY) / 2;
+    const pinch = (e: TouchEvent) => {
+      if (e.touches.length < 2) {
+        pinchY = null;
+        return;
+      }
+      e.preventDefault();
+      const y = meanY(e.touches);
+      if (pinchY !== null) elevation.value += (y - pinchY) * k;
+      pinchY = y;
+    };
+    canvas.addEventListener('touchstart', pinch, { passive: false });
+    canvas.addEventListener('touchmove', pinch, { passive: false });
+    canvas.addEventListener('touchend', pinch);
+    canvas.addEventListener('touchcancel', () => (pinchY = null));
   }
 
   /** A live matrix readout (4x4 or 3x3), updated after every frame. */

@@ -14,5 +14,6 @@ export { formatNumber, parseNumber } from './format';
 export { testMode } from './testmode';
 export * from './shapes';
 export { Labels, type LabelOptions } from './labels';
+export { PointerHandles, canvasPoint, canvasPointOf, insideNdc, ndcAt, projectToNdc, unproject, viewPointAt, wrapDegrees, type ClientPoint, type HandleOptions, type PointerHandlesOptions, type View, type ViewportRect } from './pointer';
 
 installDebugHook();

@@ -1,7 +1,7 @@
 // A bitmap as a matrix (3.1): an 8 x 10 grayscale picture drawn pixel by pixel from its matrix
 // A = (a_ij), and the same matrix as numbers. Hovering a pixel or a number picks a_ij.
-import { Vec3 } from '../../math';
-import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Mat4, Vec3 } from '../../math';
+import { Demo, type Dispose, initShaders, MyShaders, Transform, VertexArray, viewPointAt } from '../../gl';
 import { drawOutline, drawPolygon } from '../ch4/draw';
 import { slot } from '../ch4/panel';
 import { COLS, IMAGES, type ImageName, ROWS } from './images';
@@ -29,10 +29,10 @@ export function mount(figure: HTMLElement): Dispose {
     const td = (e.target as HTMLElement).closest('td');
     if (td) pick(Number(td.dataset.i), Number(td.dataset.j));
   });
+  const pixels = { matrix: Mat4.ortho(0, COLS, 0, ROWS, -1, 1) };   // the P of init: one unit per pixel
   demo.canvas.addEventListener('pointermove', (e) => {
-    const r = demo.canvas.getBoundingClientRect();
-    const j = Math.floor(((e.clientX - r.left) / r.width) * COLS);
-    const i = Math.floor(((e.clientY - r.top) / r.height) * ROWS);
+    const p = viewPointAt(demo.canvas, e, pixels);
+    const i = Math.floor(ROWS - p.y), j = Math.floor(p.x);         // row i counted from the top
     if (i >= 0 && i < ROWS && j >= 0 && j < COLS) pick(i, j);
   });
   let shownImage = '';

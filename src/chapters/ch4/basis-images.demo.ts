@@ -1,8 +1,8 @@
 // A linear map of the plane given by the images of the basis vectors (4.2, Satz 4.2.1): the
 // columns of A are T(e1) and T(e2) (4.3). Grid, letter F and a segment AB with a division point
 // X are mapped by y = A x (4.2): the origin stays, lines stay lines, X' divides A'B' as X divides AB.
-import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Mat4, Vec3 } from '../../math';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, PointerHandles, Transform, VertexArray } from '../../gl';
 import { block2, COLORS, drawArrow, drawDot, drawLine, drawPoints, embed2, gridLines, lerp, LETTER_F, LETTER_F_TRIANGLES, planeView } from './draw';
 import { MatrixView, slot } from './panel';
 
@@ -23,32 +23,22 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'det A', value: () => formatNumber(A().determinant(), 2) });
   demo.describe(() => `Lineare Abbildung mit T(e1) = ${pt(new Vec3(e1x.value, e1y.value, 0))} und T(e2) = ${pt(new Vec3(e2x.value, e2y.value, 0))}`);
 
-  // Drag the tip of T(e1) or T(e2).
+  // Drag the tip of T(e1) or T(e2): a press within 0.5 of a tip grabs it, the tip follows the pointer.
   let bounds = planeView(4, 3, 3.2);
-  let dragging: 'e1' | 'e2' | null = null;
-  const plane = (e: PointerEvent) => {
-    const r = demo.canvas.getBoundingClientRect();
-    return bounds.toPlane(e.clientX - r.left, e.clientY - r.top, r.width, r.height);
-  };
-  demo.canvas.classList.add('demo-draggable');
-  demo.canvas.addEventListener('pointerdown', (e) => {
-    const p = plane(e);
-    const d1 = p.distance(new Vec3(e1x.value, e1y.value, 0));
-    const d2 = p.distance(new Vec3(e2x.value, e2y.value, 0));
-    if (Math.min(d1, d2) > 0.5) return;
-    dragging = d1 <= d2 ? 'e1' : 'e2';
-    demo.canvas.setPointerCapture(e.pointerId);
+  const handles = new PointerHandles(demo, {
+    view: () => ({ matrix: Mat4.ortho(bounds.left, bounds.right, bounds.bottom, bounds.top, -1, 1) }),
+    radius: { units: 0.5 },
+    drag: 'absolute',
   });
-  demo.canvas.addEventListener('pointermove', (e) => {
-    if (!dragging) return;
-    const p = plane(e);
-    const [sx, sy] = dragging === 'e1' ? [e1x, e1y] : [e2x, e2y];
-    sx.value = Math.round(p.x * 20) / 20;
-    sy.value = Math.round(p.y * 20) / 20;
-  });
-  const end = () => (dragging = null);
-  demo.canvas.addEventListener('pointerup', end);
-  demo.canvas.addEventListener('pointercancel', end);
+  for (const [sx, sy] of [[e1x, e1y], [e2x, e2y]] as const) {
+    handles.add({
+      get: () => new Vec3(sx.value, sy.value, 0),
+      set: (p) => {
+        sx.value = Math.round(p.x * 20) / 20;
+        sy.value = Math.round(p.y * 20) / 20;
+      },
+    });
+  }
 
   let vArray: VertexArray;
   let transform: Transform;

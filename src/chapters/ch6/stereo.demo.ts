@@ -4,7 +4,7 @@
 // camera) and P'' (left camera) on the screen. Right: the pictures of both cameras side by side,
 // and below them both in one as a red/cyan anaglyph.
 import { Mat4, stereoFrustumBounds, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, initShaders, Labels, MyShaders, PointerHandles, Transform, VertexArray } from '../../gl';
 import { beginView, box, fit, loop, type Rect, segments, title } from '../ch5/scene';
 import { parallax } from './stereo';
 
@@ -42,26 +42,19 @@ export function mount(figure: HTMLElement): Dispose {
   let plan: Rect = { x: 0, y: 0, width: 1, height: 1 };
   let planBox = { l: -1, r: 1, b: -1, t: 1 };   // the ortho bounds of the top view: x and -z
 
-  // Drag P in the top view.
-  let dragging = false;
-  const moveP = (ev: PointerEvent) => {
-    const box = demo.canvas.getBoundingClientRect();
-    const sx = ((ev.clientX - box.left) / box.width) * demo.canvas.width;
-    const sy = (1 - (ev.clientY - box.top) / box.height) * demo.canvas.height;
-    const u = (sx - plan.x) / plan.width;
-    const v = (sy - plan.y) / plan.height;
-    if (u < 0 || u > 1 || v < 0 || v > 1) return false;
-    px.value = planBox.l + u * (planBox.r - planBox.l);
-    pz.value = -(planBox.b + v * (planBox.t - planBox.b));
-    return true;
-  };
-  demo.canvas.classList.add('demo-draggable');
-  demo.canvas.addEventListener('pointerdown', (ev) => {
-    dragging = moveP(ev);
-    if (dragging) demo.canvas.setPointerCapture(ev.pointerId);
+  // Drag P in the top view: a mouse press anywhere there puts P under the pointer; a finger must touch P.
+  const TOP = Mat4.lookAt(new Vec3(0, 20, 0), new Vec3(0, 0, 0), new Vec3(0, 0, -1));   // V of the top view in display: x to the right, -z up
+  const handles = new PointerHandles(demo, {
+    view: () => ({ matrix: Mat4.ortho(planBox.l, planBox.r, planBox.b, planBox.t, 1, 40).postMultiply(TOP), viewport: plan }),
   });
-  demo.canvas.addEventListener('pointermove', (ev) => dragging && moveP(ev));
-  demo.canvas.addEventListener('pointerup', () => (dragging = false));
+  handles.add({
+    get: P,
+    set: (p) => {
+      px.value = p.x;
+      pz.value = p.z;
+    },
+    anywhere: true,
+  });
 
   // The scene in the central Kamera-System: P (yellow), three posts in front of, on and behind the screen.
   function zeichneSzene(gl: WebGL2RenderingContext) {
