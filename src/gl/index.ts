@@ -13,6 +13,7 @@ export { Choice, MatrixReadout, Slider, TextReadout, Toggle, type MatrixLike } f
 export { formatNumber, parseNumber } from './format';
 export { testMode } from './testmode';
 export * from './shapes';
+export { drawDashedLine, drawDisc, drawFlatArrow, drawRing, drawThickLine, type ScreenFacing, screenFacing } from './lines';
 export { Labels, type LabelOptions } from './labels';
 export { PointerHandles, canvasPoint, canvasPointOf, insideNdc, ndcAt, projectToNdc, unproject, viewPointAt, wrapDegrees, type ClientPoint, type HandleOptions, type PointerHandlesOptions, type View, type ViewportRect } from './pointer';
 

@@ -1,12 +1,15 @@
 // The vector figures of chapter 2 share one set-up: an orthographic camera on the xy-plane (2D)
-// or orbiting the origin (3D), points the reader drags with the mouse, and a few drawing
-// primitives made of triangles (arrows, dots, bands, translucent polygons) so that they stay
-// visible where WebGL lines are only one pixel wide. Everything is drawn with vShader1/fShader1
-// through VertexArray and Transform, as in the notes' programs.
-import { Mat4, Vec3, Vec4 } from '../../math';
-import { type Demo, formatNumber, initShaders, MyShaders, parseNumber, type Slider, Transform, VertexArray } from '../../gl';
-import { Labels } from '../../gl/labels';
-import { arcPoints } from '../../gl/shapes';
+// or orbiting the origin (3D, demo.dragOrbit), points the reader drags (PointerHandles of
+// src/gl/pointer.ts) or types in, and the chapter's colours. The drawing is src/gl's: thick
+// camera-facing lines, flat arrows, dots and rings of src/gl/lines.ts, so that they stay visible
+// where WebGL lines are only one pixel wide; everything through VertexArray and Transform with
+// vShader1/fShader1, as in the notes' programs.
+import { Mat4, Vec3 } from '../../math';
+import {
+  arcPoints, type ClientPoint, type Demo, drawDashedLine, drawDisc, drawFlatArrow, drawLines, drawRing, drawSegment, drawThickLine,
+  formatNumber, initShaders, Labels, MyShaders, parseNumber, PointerHandles, type ScreenFacing, screenFacing, type Slider, Transform,
+  VertexArray,
+} from '../../gl';
 
 /** An RGB colour (0..1) with optional opacity. */
 export type Color = readonly [number, number, number, number?];
@@ -64,16 +67,14 @@ export class Handle {
   }
 }
 
-const SNAP_PX = 18;   // a press within this many CSS pixels of a handle grabs it
-
 /**
  * The drawing surface of one chapter-2 figure. Create it in mount, call `init` in the
  * listener's init and `begin` at the start of display; then draw.
  */
 export class Scene {
   readonly handles: Handle[] = [];
-  /** Called with the pointer position (CSS pixels on the canvas) while it moves over the canvas without dragging; null when it leaves. */
-  onHover: ((p: { x: number; y: number } | null) => void) | null = null;
+  /** Called with the pointer while it moves over the canvas without dragging; null when it leaves. */
+  onHover: ((p: ClientPoint | null) => void) | null = null;
   readonly azimuth: Slider | null = null;
   readonly elevation: Slider | null = null;
   program!: WebGLProgram;
@@ -89,6 +90,7 @@ export class Scene {
   private readonly inputs = new Map<Handle, HTMLInputElement[]>();
   private readonly snap: number;
   private readonly limit: number;
+  private readonly pointer: PointerHandles;
 
   constructor(private readonly demo: Demo, private readonly options: SceneOptions) {
     this.snap = options.snap ?? 0.1;
@@ -98,6 +100,12 @@ export class Scene {
       this.elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: options.elevation ?? 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
     }
     this.labels = new Labels(demo.overlay);
+    // Points are dragged parallel to the screen, by as much as the pointer moves; a press beside them orbits (3D).
+    this.pointer = new PointerHandles(demo, {
+      view: () => ({ matrix: this.P.postMultiply(this.V) }),
+      onHover: (p) => this.onHover?.(p),
+    });
+    if (this.azimuth && this.elevation) demo.dragOrbit({ azimuth: this.azimuth, elevation: this.elevation });
     // The draggable points can also be typed in (keyboard, exact values): a disclosure below the demo.
     this.fields = document.createElement('details');
     this.fields.className = 'ch2-points';
@@ -108,7 +116,6 @@ export class Scene {
       h.reset();
       this.showFields(h);
     }));
-    this.listen();
   }
 
   /** A draggable point, initially at `at`. */
@@ -118,7 +125,7 @@ export class Scene {
       this.demo.redraw();
     });
     this.handles.push(h);
-    this.demo.canvas.classList.add('demo-draggable');
+    this.pointer.add({ get: () => h.value, set: (p) => (h.value = this.constrain(p)) });
     this.addFields(h);
     return h;
   }
@@ -211,17 +218,9 @@ export class Scene {
     return (2 * this.options.extent) / Math.max(1, this.demo.canvas.clientWidth || this.width);
   }
 
-  /** Right, up and towards-the-viewer directions of the camera in world coordinates (rows of V). */
-  cameraAxes(): { right: Vec3; up: Vec3; back: Vec3 } {
-    const row = (r: number) => new Vec3(this.V.get(r, 0), this.V.get(r, 1), this.V.get(r, 2));
-    return { right: row(0), up: row(1), back: row(2) };
-  }
-
-  /** Position of a world point on the canvas in CSS pixels. */
-  project(p: Vec3): { x: number; y: number } {
-    const clip = this.P.postMultiply(this.V).transform(new Vec4(p.x, p.y, p.z, 1));
-    const rect = this.demo.canvas;
-    return { x: ((clip.x / clip.w + 1) / 2) * rect.clientWidth, y: ((1 - clip.y / clip.w) / 2) * rect.clientHeight };
+  /** The camera seen from the Welt-System, for the camera-facing shapes of gl/lines.ts. */
+  get facing(): ScreenFacing {
+    return screenFacing(this.V, this.unit);
   }
 
   // ---------------------------------------------------------------- drawing
@@ -230,45 +229,30 @@ export class Scene {
     this.vArray.setColor(c[0], c[1], c[2], alpha ?? c[3] ?? 1);
   }
 
+  /** Draws in colour c; see-through colours do not write depth, so they hide nothing behind them. */
+  private paint(gl: WebGL2RenderingContext, c: Color, draw: () => void): void {
+    this.color(c);
+    const translucent = (c[3] ?? 1) < 1;
+    if (translucent) gl.depthMask(false);
+    draw();
+    if (translucent) gl.depthMask(true);
+  }
+
   /** Triangles from a flat list of corners (3 per triangle), unlit. */
   triangles(gl: WebGL2RenderingContext, corners: Vec3[], color: Color): void {
-    const va = this.vArray;
-    va.rewindBuffer(gl);
-    this.color(color);
-    for (const p of corners) va.putVertex(p.x, p.y, p.z);
-    va.copyBuffer(gl);
-    const translucent = (color[3] ?? 1) < 1;
-    if (translucent) gl.depthMask(false);   // see-through surfaces do not hide what lies behind
-    va.drawArrays(gl, gl.TRIANGLES);
-    if (translucent) gl.depthMask(true);
+    this.paint(gl, color, () => drawLines(gl, this.vArray, corners, gl.TRIANGLES, 'Scene.triangles'));
   }
 
   /** A thin line (one pixel). */
   line(gl: WebGL2RenderingContext, a: Vec3, b: Vec3, color: Color): void {
-    const va = this.vArray;
-    va.rewindBuffer(gl);
     this.color(color);
-    va.putVertex(a.x, a.y, a.z);
-    va.putVertex(b.x, b.y, b.z);
-    va.copyBuffer(gl);
-    va.drawArrays(gl, gl.LINES);
+    drawSegment(gl, this.vArray, a, b);
   }
 
   /** A dashed thin line. */
   dashed(gl: WebGL2RenderingContext, a: Vec3, b: Vec3, color: Color): void {
-    const d = b.subtract(a);
-    const n = Math.max(1, Math.round(d.length() / (8 * this.unit)));
-    const va = this.vArray;
-    va.rewindBuffer(gl);
     this.color(color);
-    for (let i = 0; i < n; i += 2) {
-      const p = a.add(d.scale(i / n));
-      const q = a.add(d.scale(Math.min(1, (i + 1) / n)));
-      va.putVertex(p.x, p.y, p.z);
-      va.putVertex(q.x, q.y, q.z);
-    }
-    va.copyBuffer(gl);
-    va.drawArrays(gl, gl.LINES);
+    drawDashedLine(gl, this.vArray, a, b, this.facing);
   }
 
   /** A band of `widthPx` CSS pixels from a to b, facing the camera. */
@@ -278,64 +262,22 @@ export class Scene {
 
   /** A polyline drawn as a band facing the camera. */
   polyBand(gl: WebGL2RenderingContext, points: Vec3[], color: Color, widthPx = 3): void {
-    const { back, right } = this.cameraAxes();
-    const w = (widthPx / 2) * this.unit;
-    const corners: Vec3[] = [];
-    for (let i = 0; i + 1 < points.length; i++) {
-      const p = points[i]!, q = points[i + 1]!;
-      let side = q.subtract(p).cross(back);
-      if (side.length() < 1e-9) side = right;
-      const s = side.normalize().scale(w);
-      corners.push(p.add(s), p.subtract(s), q.add(s), q.add(s), p.subtract(s), q.subtract(s));
-    }
-    if (corners.length > 0) this.triangles(gl, corners, color);
+    this.paint(gl, color, () => drawThickLine(gl, this.vArray, points, this.facing, widthPx));
   }
 
   /** An arrow from `from` to `to`: a band with a triangular head, facing the camera. */
   arrow(gl: WebGL2RenderingContext, from: Vec3, to: Vec3, color: Color, widthPx = 3): void {
-    const d = to.subtract(from);
-    const len = d.length();
-    if (len < 1e-9) {
-      this.dot(gl, from, color, widthPx);
-      return;
-    }
-    const { back, right } = this.cameraAxes();
-    const headLen = Math.min(len * 0.45, 14 * this.unit);
-    const dir = d.scale(1 / len);
-    let side = dir.cross(back);
-    if (side.length() < 1e-6) side = right;    // seen end-on
-    side = side.normalize();
-    const base = to.subtract(dir.scale(headLen));
-    this.band(gl, from, base, color, widthPx);
-    const hw = headLen * 0.42;
-    this.triangles(gl, [to, base.add(side.scale(hw)), base.subtract(side.scale(hw))], color);
+    this.paint(gl, color, () => drawFlatArrow(gl, this.vArray, from, to, this.facing, widthPx));
   }
 
   /** A round dot of `radiusPx` CSS pixels facing the camera. */
   dot(gl: WebGL2RenderingContext, p: Vec3, color: Color, radiusPx = 5): void {
-    const { right, up } = this.cameraAxes();
-    const r = radiusPx * this.unit;
-    const corners: Vec3[] = [];
-    const n = 20;
-    for (let i = 0; i < n; i++) {
-      const a0 = (2 * Math.PI * i) / n, a1 = (2 * Math.PI * (i + 1)) / n;
-      corners.push(p,
-        p.add(right.scale(r * Math.cos(a0))).add(up.scale(r * Math.sin(a0))),
-        p.add(right.scale(r * Math.cos(a1))).add(up.scale(r * Math.sin(a1))));
-    }
-    this.triangles(gl, corners, color);
+    this.paint(gl, color, () => drawDisc(gl, this.vArray, p, this.facing, radiusPx));
   }
 
   /** A ring of `radiusPx` CSS pixels around p facing the camera: the mark of a draggable point. */
   ring(gl: WebGL2RenderingContext, p: Vec3, color: Color = COLORS.white, radiusPx = 8): void {
-    const { right, up } = this.cameraAxes();
-    const r = radiusPx * this.unit;
-    const pts: Vec3[] = [];
-    for (let i = 0; i <= 32; i++) {
-      const t = (2 * Math.PI * i) / 32;
-      pts.push(p.add(right.scale(r * Math.cos(t))).add(up.scale(r * Math.sin(t))));
-    }
-    this.polyBand(gl, pts, color, 1.5);
+    this.paint(gl, color, () => drawRing(gl, this.vArray, p, this.facing, radiusPx));
   }
 
   /** Rings around every handle. */
@@ -396,16 +338,13 @@ export class Scene {
   axes(gl: WebGL2RenderingContext, length: number, options: { grid?: boolean; labels?: boolean } = {}): void {
     const L = length;
     if (options.grid ?? this.options.mode === '2d') {
-      const va = this.vArray;
-      va.rewindBuffer(gl);
-      this.color(COLORS.grid);
+      const grid: Vec3[] = [];
       for (let i = -Math.floor(L); i <= Math.floor(L); i++) {
         if (i === 0) continue;
-        va.putVertex(i, -L, 0); va.putVertex(i, L, 0);
-        va.putVertex(-L, i, 0); va.putVertex(L, i, 0);
+        grid.push(new Vec3(i, -L, 0), new Vec3(i, L, 0), new Vec3(-L, i, 0), new Vec3(L, i, 0));
       }
-      va.copyBuffer(gl);
-      va.drawArrays(gl, gl.LINES);
+      this.color(COLORS.grid);
+      drawLines(gl, this.vArray, grid);
     }
     const tip = L;
     const at = 0.94 * L;
@@ -427,74 +366,6 @@ export class Scene {
   }
 
   // ---------------------------------------------------------------- pointer
-
-  private listen(): void {
-    const canvas = this.demo.canvas;
-    let grabbed: Handle | null = null;
-    let last: { x: number; y: number } | null = null;
-    let start: Vec3 | null = null;
-    let moved = { x: 0, y: 0 };
-    const local = (e: PointerEvent) => {
-      const r = canvas.getBoundingClientRect();
-      return { x: e.clientX - r.left, y: e.clientY - r.top };
-    };
-    canvas.addEventListener('pointerdown', (e) => {
-      const p = local(e);
-      grabbed = this.pick(p);
-      if (!grabbed && !this.azimuth) return;
-      last = p;
-      start = grabbed?.value ?? null;
-      moved = { x: 0, y: 0 };
-      canvas.setPointerCapture(e.pointerId);
-      canvas.focus({ preventScroll: true });
-      e.preventDefault();
-    });
-    canvas.addEventListener('pointermove', (e) => {
-      const p = local(e);
-      if (!last) {
-        canvas.style.cursor = this.pick(p) ? 'move' : '';
-        this.onHover?.(p);
-        return;
-      }
-      const dx = p.x - last.x, dy = p.y - last.y;
-      last = p;
-      if (grabbed && start) {
-        moved = { x: moved.x + dx, y: moved.y + dy };
-        grabbed.value = this.constrain(start.add(this.screenToWorld(moved.x, moved.y)));
-      } else if (this.azimuth && this.elevation) {
-        this.azimuth.value -= dx * 0.5;
-        this.elevation.value += dy * 0.5;
-      }
-    });
-    const end = () => {
-      grabbed = null;
-      last = null;
-    };
-    canvas.addEventListener('pointerleave', () => this.onHover?.(null));
-    canvas.addEventListener('pointerup', end);
-    canvas.addEventListener('pointercancel', end);
-  }
-
-  /** The handle nearest to a canvas position (CSS pixels), if close enough. */
-  pick(p: { x: number; y: number }): Handle | null {
-    let best: Handle | null = null;
-    let bestDist = SNAP_PX;
-    for (const h of this.handles) {
-      const q = this.project(h.value);
-      const d = Math.hypot(q.x - p.x, q.y - p.y);
-      if (d < bestDist) {
-        best = h;
-        bestDist = d;
-      }
-    }
-    return best;
-  }
-
-  /** A drag by (dx, dy) CSS pixels as a world vector parallel to the screen. */
-  private screenToWorld(dx: number, dy: number): Vec3 {
-    const { right, up } = this.cameraAxes();
-    return right.scale(dx * this.unit).add(up.scale(-dy * this.unit));
-  }
 
   private constrain(v: Vec3): Vec3 {
     const s = this.snap, L = this.limit;

@@ -2,7 +2,7 @@
 // (Phong shading, 2.4.4). Each part can be switched off; at the pointer the demo computes the
 // three parts with the same formulas (src/math/lighting.ts) and shows them.
 import { diffuseIntensity, Mat4, SHADING_DEFAULTS, specularIntensity, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, formatNumber, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, VertexArray, viewPointAt } from '../../gl';
 import { Scene } from './scene';
 
 const R = 1.5;                         // radius of the sphere, centre at the origin
@@ -60,8 +60,8 @@ export function mount(figure: HTMLElement): Dispose {
   });
   scene.onHover = (pt) => {
     if (!pt) return;
-    const c = demo.canvas, e = 2.4, h = (e * c.clientHeight) / c.clientWidth;
-    const x = (pt.x / c.clientWidth) * 2 * e - e, y = h - (pt.y / c.clientHeight) * 2 * h;
+    // The pointer in the Kamera-System (P⁻¹ of the NDC), whose x and y are relative to the sphere's centre.
+    const { x, y } = viewPointAt(demo.canvas, pt, { matrix: scene.getP() });
     if (x * x + y * y > R * R * 0.995) return;      // outside the sphere: keep the last point
     probe = { x, y };
     demo.redraw();
