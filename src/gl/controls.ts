@@ -1,7 +1,9 @@
 // The controls of a demo: labelled slider with number field, toggle, select, radio group,
-// button, matrix readout and text readout. Each control owns its value; setting `value`
-// updates the DOM and asks the demo to redraw. Demo (demo.ts) creates them; authors use
+// button, typed point fields, matrix readout and text readout. Each control owns its value
+// (the point fields show points their demo owns); setting `value` updates the DOM and asks the
+// demo to redraw. Demo (demo.ts) creates them; authors use
 // `demo.slider(...)` etc., not these classes directly.
+import { Vec3 } from '../math';
 import { decimalsOf, formatNumber, parseNumber } from './format';
 
 let nextId = 0;
@@ -259,6 +261,87 @@ export class Choice<T extends string> implements Resettable {
     this.current = v;
     this.options.onChange?.(v);
     this.changed();
+  }
+}
+
+export interface PointFieldOptions {
+  /** The point's name, e.g. 'A': the row's label; the fields are named 'A: x₁', 'A: x₂', ... */
+  name: string;
+  /** 2: fields for x₁, x₂; 3: also x₃. */
+  dims: 2 | 3;
+  /** The point now. */
+  get(): Vec3;
+  /** A coordinate was typed: the point with it (already clamped). */
+  set(p: Vec3): void;
+  /** Typed coordinates are clamped to [-limit, limit]. */
+  limit: number;
+  /** Decimals shown. */
+  decimals: number;
+}
+
+/**
+ * Points typed in as numbers (the keyboard's and the exact way to move draggable points): a
+ * disclosure with one row of fields per point, shown below the demo once the first point is
+ * added. Text that is no number is refused and the old value stays; a number is clamped.
+ */
+export class PointFields {
+  readonly element: HTMLDetailsElement;
+  private readonly rows: { show(): void }[] = [];
+
+  constructor(summary: string, private readonly parent: HTMLElement) {
+    this.element = el('details', 'demo-points');
+    this.element.append(el('summary', undefined, summary));
+  }
+
+  /** A row of fields for one point; its `show()` shows that point's value again. */
+  add(options: PointFieldOptions): { show(): void } {
+    if (!this.element.isConnected) this.parent.append(this.element);
+    const row = el('div', 'demo-control');
+    row.append(el('span', 'demo-label', `${options.name}:`));
+    const inputs: HTMLInputElement[] = [];
+    for (let k = 0; k < options.dims; k++) {
+      const input = el('input', 'demo-number');
+      Object.assign(input, { type: 'text', inputMode: 'decimal', autocomplete: 'off', size: 5 });
+      input.setAttribute('aria-label', `${options.name}: x${'₁₂₃'[k]}`);
+      const commit = () => {
+        const typed = parseNumber(input.value);
+        if (typed === null) {
+          input.setAttribute('aria-invalid', 'true');
+          input.title = 'Keine Zahl – der bisherige Wert bleibt.';
+          return;
+        }
+        input.removeAttribute('aria-invalid');
+        input.title = '';
+        const p = options.get();
+        const c = [p.x, p.y, p.z];
+        c[k] = Math.min(options.limit, Math.max(-options.limit, typed));
+        options.set(new Vec3(c[0]!, c[1]!, c[2]!));
+        shown.show();
+      };
+      input.addEventListener('input', () => input.removeAttribute('aria-invalid'));
+      input.addEventListener('change', commit);
+      input.addEventListener('keydown', (e) => e.key === 'Enter' && commit());
+      inputs.push(input);
+      row.append(input);
+    }
+    const shown = {
+      show: () => {
+        const p = options.get();
+        const c = [p.x, p.y, p.z];
+        inputs.forEach((input, k) => {
+          if (input.getAttribute('aria-invalid') !== 'true') input.value = formatNumber(c[k]!, options.decimals);
+        });
+      },
+    };
+    this.rows.push(shown);
+    this.element.append(row);
+    shown.show();
+    return shown;
+  }
+
+  /** Shows every point's value again (after a reset); a field holding refused text keeps it. */
+  show(): void {
+    for (const row of this.rows) row.show();
   }
 }
 

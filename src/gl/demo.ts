@@ -2,7 +2,7 @@
 // page's shared GL host. See README.md for the contract and a complete example.
 import './controls.css';
 import {
-  Choice, type ChoiceOptions, keySymbol, MatrixReadout, type MatrixOptions, type Resettable, Slider,
+  Choice, type ChoiceOptions, keySymbol, MatrixReadout, type MatrixOptions, PointFields, type Resettable, Slider,
   type SliderOptions, TextReadout, type ReadoutOptions, Toggle, type ToggleOptions, uid,
 } from './controls';
 import { type Client, type GLEventListener, host } from './host';
@@ -175,6 +175,15 @@ export class Demo implements Client {
     const c = new Choice(options, 'radio', () => this.redraw());
     this.addControl(c.element, c);
     return c;
+  }
+
+  /**
+   * Fields to type points in, in a disclosure below the demo (`summary` is its title), e.g. for
+   * the handles of pointer.ts: `demo.pointFields('Punkte als Zahlen eingeben').add({ name: 'A', dims: 2, get, set, limit: 5, decimals: 1 })`.
+   * Call `show()` after the points moved by other means.
+   */
+  pointFields(summary: string): PointFields {
+    return new PointFields(summary, this.body);
   }
 
   /** A button; the demo redraws after onClick. */

@@ -9,11 +9,11 @@ export { ATTRIB, MyShaders, ShaderError, initShaders } from './shaders';
 export { VertexArray } from './vertex-array';
 export { Transform } from './transform';
 export { Texture, checkerboard, loadTextureImage, type MagFilter, type MinFilter, type Pixels, type TextureOptions, type TextureSource, type Wrap } from './texture';
-export { Choice, MatrixReadout, Slider, TextReadout, Toggle, type MatrixLike } from './controls';
+export { Choice, MatrixReadout, PointFields, Slider, TextReadout, Toggle, type MatrixLike, type PointFieldOptions } from './controls';
 export { formatNumber, parseNumber } from './format';
 export { testMode } from './testmode';
 export * from './shapes';
-export { drawDashedLine, drawDisc, drawFlatArrow, drawRing, drawThickLine, type ScreenFacing, screenFacing } from './lines';
+export { bandTriangles, dashSegments, discTriangles, drawDashedLine, drawDisc, drawFlatArrow, drawRing, drawThickLine, flatArrowParts, type ScreenFacing, screenFacing } from './lines';
 export { Labels, type LabelOptions } from './labels';
 export { PointerHandles, canvasPoint, canvasPointOf, insideNdc, ndcAt, projectToNdc, unproject, viewPointAt, wrapDegrees, type ClientPoint, type HandleOptions, type PointerHandlesOptions, type View, type ViewportRect } from './pointer';
 

@@ -34,8 +34,10 @@ export function screenFacing(V: Mat4, pixel: number): ScreenFacing {
   return { right: row(0), up: row(1), back: row(2), pixel };
 }
 
-/** A polyline as a band `widthPx` CSS pixels wide, facing the camera (corners not mitred). */
-export function drawThickLine(gl: WebGL2RenderingContext, vArray: VertexArray, points: readonly Vec3[], facing: ScreenFacing, widthPx = 3): void {
+// ------------------------------------------------------------------ pure builders
+
+/** The triangles (three corners each) of a polyline as a band `widthPx` wide facing the camera. */
+export function bandTriangles(points: readonly Vec3[], facing: ScreenFacing, widthPx = 3): Vec3[] {
   const w = (widthPx / 2) * facing.pixel;
   const corners: Vec3[] = [];
   for (let i = 0; i + 1 < points.length; i++) {
@@ -45,63 +47,85 @@ export function drawThickLine(gl: WebGL2RenderingContext, vArray: VertexArray, p
     const s = side.normalize().scale(w);
     corners.push(p.add(s), p.subtract(s), q.add(s), q.add(s), p.subtract(s), q.subtract(s));
   }
-  drawLines(gl, vArray, corners, gl.TRIANGLES, 'drawThickLine');
+  return corners;
 }
 
-/** The segment AB dashed: one-pixel lines `dashPx` CSS pixels long with gaps as long. */
-export function drawDashedLine(gl: WebGL2RenderingContext, vArray: VertexArray, A: Vec3, B: Vec3, facing: ScreenFacing, dashPx = 8): void {
+/** The dashes of AB as pairs of end points (for gl.LINES): `dashPx` long, gaps as long, the first at A. */
+export function dashSegments(A: Vec3, B: Vec3, facing: ScreenFacing, dashPx = 8): Vec3[] {
   const d = B.subtract(A);
   const n = Math.max(1, Math.round(d.length() / (dashPx * facing.pixel)));
   const points: Vec3[] = [];
   for (let i = 0; i < n; i += 2) points.push(A.add(d.scale(i / n)), A.add(d.scale(Math.min(1, (i + 1) / n))));
-  drawLines(gl, vArray, points, gl.LINES, 'drawDashedLine');
+  return points;
+}
+
+/** The point at angle t (radians) on the circle of radius r about p in the screen plane. */
+function onScreenCircle(p: Vec3, facing: ScreenFacing, r: number, t: number): Vec3 {
+  return p.add(facing.right.scale(r * Math.cos(t))).add(facing.up.scale(r * Math.sin(t)));
+}
+
+/** A disc of `radiusPx` about p facing the camera: a fan of 20 triangles. */
+export function discTriangles(p: Vec3, facing: ScreenFacing, radiusPx = 5): Vec3[] {
+  const r = radiusPx * facing.pixel;
+  const corners: Vec3[] = [];
+  const n = 20;
+  for (let i = 0; i < n; i++) {
+    corners.push(p, onScreenCircle(p, facing, r, (2 * Math.PI * i) / n), onScreenCircle(p, facing, r, (2 * Math.PI * (i + 1)) / n));
+  }
+  return corners;
 }
 
 /**
- * A flat arrow from A to B: a band `widthPx` wide and a triangular head (at most 14 CSS pixels
- * long, 45 % of the arrow), facing the camera. A zero arrow is drawn as a dot.
+ * A flat arrow from A to B: the shaft (from A to the head's base) and the head triangle (tip B,
+ * at most 14 CSS pixels long, 45 % of the arrow, 0.84 times as wide as long), facing the camera.
+ * Null for a zero arrow.
  */
-export function drawFlatArrow(gl: WebGL2RenderingContext, vArray: VertexArray, A: Vec3, B: Vec3, facing: ScreenFacing, widthPx = 3): void {
+export function flatArrowParts(A: Vec3, B: Vec3, facing: ScreenFacing): { shaft: [Vec3, Vec3]; head: [Vec3, Vec3, Vec3] } | null {
   const d = B.subtract(A);
   const len = d.length();
-  if (len < 1e-9) {
-    drawDisc(gl, vArray, A, facing, widthPx);
-    return;
-  }
+  if (len < 1e-9) return null;
   const headLen = Math.min(len * 0.45, 14 * facing.pixel);
   const dir = d.scale(1 / len);
   let side = dir.cross(facing.back);
   if (side.length() < 1e-6) side = facing.right;
   side = side.normalize();
   const base = B.subtract(dir.scale(headLen));
-  drawThickLine(gl, vArray, [A, base], facing, widthPx);
   const hw = headLen * 0.42;
-  drawLines(gl, vArray, [B, base.add(side.scale(hw)), base.subtract(side.scale(hw))], gl.TRIANGLES, 'drawFlatArrow');
+  return { shaft: [A, base], head: [B, base.add(side.scale(hw)), base.subtract(side.scale(hw))] };
 }
 
-/** A round dot of `radiusPx` CSS pixels at p, facing the camera (a fan of 20 triangles). */
-export function drawDisc(gl: WebGL2RenderingContext, vArray: VertexArray, p: Vec3, facing: ScreenFacing, radiusPx = 5): void {
-  const { right, up } = facing;
-  const r = radiusPx * facing.pixel;
-  const corners: Vec3[] = [];
-  const n = 20;
-  for (let i = 0; i < n; i++) {
-    const a0 = (2 * Math.PI * i) / n, a1 = (2 * Math.PI * (i + 1)) / n;
-    corners.push(p,
-      p.add(right.scale(r * Math.cos(a0))).add(up.scale(r * Math.sin(a0))),
-      p.add(right.scale(r * Math.cos(a1))).add(up.scale(r * Math.sin(a1))));
+// ------------------------------------------------------------------ drawing
+
+/** A polyline as a band `widthPx` CSS pixels wide, facing the camera (corners not mitred). */
+export function drawThickLine(gl: WebGL2RenderingContext, vArray: VertexArray, points: readonly Vec3[], facing: ScreenFacing, widthPx = 3): void {
+  drawLines(gl, vArray, bandTriangles(points, facing, widthPx), gl.TRIANGLES, 'drawThickLine');
+}
+
+/** The segment AB dashed: one-pixel lines `dashPx` CSS pixels long with gaps as long. */
+export function drawDashedLine(gl: WebGL2RenderingContext, vArray: VertexArray, A: Vec3, B: Vec3, facing: ScreenFacing, dashPx = 8): void {
+  drawLines(gl, vArray, dashSegments(A, B, facing, dashPx), gl.LINES, 'drawDashedLine');
+}
+
+/** A flat arrow from A to B, `widthPx` wide with a triangular head (see flatArrowParts); a zero arrow is a dot. */
+export function drawFlatArrow(gl: WebGL2RenderingContext, vArray: VertexArray, A: Vec3, B: Vec3, facing: ScreenFacing, widthPx = 3): void {
+  const parts = flatArrowParts(A, B, facing);
+  if (!parts) {
+    drawDisc(gl, vArray, A, facing, widthPx);
+    return;
   }
-  drawLines(gl, vArray, corners, gl.TRIANGLES, 'drawDisc');
+  drawThickLine(gl, vArray, parts.shaft, facing, widthPx);
+  drawLines(gl, vArray, parts.head, gl.TRIANGLES, 'drawFlatArrow');
+}
+
+/** A round dot of `radiusPx` CSS pixels at p, facing the camera. */
+export function drawDisc(gl: WebGL2RenderingContext, vArray: VertexArray, p: Vec3, facing: ScreenFacing, radiusPx = 5): void {
+  drawLines(gl, vArray, discTriangles(p, facing, radiusPx), gl.TRIANGLES, 'drawDisc');
 }
 
 /** A ring of `radiusPx` CSS pixels around p, `widthPx` wide, facing the camera: the mark of a draggable point. */
 export function drawRing(gl: WebGL2RenderingContext, vArray: VertexArray, p: Vec3, facing: ScreenFacing, radiusPx = 8, widthPx = 1.5): void {
-  const { right, up } = facing;
   const r = radiusPx * facing.pixel;
   const points: Vec3[] = [];
-  for (let i = 0; i <= 32; i++) {
-    const t = (2 * Math.PI * i) / 32;
-    points.push(p.add(right.scale(r * Math.cos(t))).add(up.scale(r * Math.sin(t))));
-  }
+  for (let i = 0; i <= 32; i++) points.push(onScreenCircle(p, facing, r, (2 * Math.PI * i) / 32));
   drawThickLine(gl, vArray, points, facing, widthPx);
 }

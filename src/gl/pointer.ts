@@ -192,7 +192,7 @@ export class PointerHandles {
     let best: HandleOptions | null = null;
     let bestDist = Infinity;
     for (const h of this.list) {
-      const d = at ? distance2(canvasPointOf(canvas, view, h.get()), at) : h.get().distance(here!);
+      const d = at ? pixelDistance(canvasPointOf(canvas, view, h.get()), at) : h.get().distance(here!);
       if (d <= limit && d < bestDist) {
         best = h;
         bestDist = d;
@@ -207,7 +207,8 @@ export class PointerHandles {
   }
 
   private press(e: PointerEvent): void {
-    if (this.grabbed) return;
+    if (this.grabbed && e.pointerType === 'touch' && e.pointerId !== this.grabbed.pointerId) return;   // a second finger
+    this.grabbed = null;
     const handle = this.hit(e, e.pointerType);
     if (!handle) return;
     const view = this.options.view();
@@ -244,6 +245,6 @@ export class PointerHandles {
   }
 }
 
-function distance2(a: { x: number; y: number }, b: { x: number; y: number }): number {
+function pixelDistance(a: { x: number; y: number }, b: { x: number; y: number }): number {
   return Math.hypot(a.x - b.x, a.y - b.y);
 }

@@ -2,7 +2,8 @@
 // page, a sideways drag orbits (azimuth only), two fingers change the elevation, and a finger on
 // a draggable point drags the point instead of the page. The touches go through CDP
 // (Input.dispatchTouchEvent), so Chromium runs its own gesture handling and touch-action as on a
-// phone. Last, on the desktop: an orbit drag past 180° azimuth wraps round to −180°.
+// phone. Then, on the desktop: an orbit drag past 180° azimuth wraps round to −180°, and the
+// bitmap of chapter 3 marks the pixel under the mouse.
 import type { CDPSession, Locator, Page } from '@playwright/test';
 import { canvasOf, expect, openDemo, openPage, parseGerman, sliderOf, test } from './fixtures';
 
@@ -124,4 +125,13 @@ test('orbit dragging wraps past ±180° azimuth (mouse)', async ({ page }) => {
   await page.mouse.move(box.x + box.width - 20 - 2 * (180 - az) - 20, y, { steps: 10 });
   await page.mouse.up();
   await expect.poll(() => sliderValue(figure, 'Azimut')).toBe(-170);
+});
+
+test('ch3 bitmap: the pixel under the mouse (viewPointAt of gl/pointer.ts) is the one marked', async ({ page }) => {
+  const bitmap = await openDemo(page, 'ch3/bitmap');
+  const marked = bitmap.locator('.demo-text').filter({ hasText: 'Markiert' });
+  const box = (await canvasOf(bitmap).boundingBox())!;
+  // 10 columns, 8 rows: the middle of column 7 (0-based 6) and row 3 (0-based 2), counted from the top.
+  await page.mouse.move(box.x + (6.5 / 10) * box.width, box.y + (2.5 / 8) * box.height);
+  await expect(marked).toContainText('(Zeile 3, Spalte 7)');
 });

@@ -7,7 +7,7 @@
 import { Mat4, Vec3 } from '../../math';
 import {
   arcPoints, type ClientPoint, type Demo, drawDashedLine, drawDisc, drawFlatArrow, drawLines, drawRing, drawSegment, drawThickLine,
-  formatNumber, initShaders, Labels, MyShaders, parseNumber, PointerHandles, type ScreenFacing, screenFacing, type Slider, Transform,
+  formatNumber, initShaders, Labels, MyShaders, PointerHandles, type PointFields, type ScreenFacing, screenFacing, type Slider, Transform,
   VertexArray,
 } from '../../gl';
 
@@ -86,8 +86,7 @@ export class Scene {
   private V = Mat4.identity();
   private P = Mat4.identity();
   private readonly labels: Labels;
-  private readonly fields: HTMLDetailsElement;
-  private readonly inputs = new Map<Handle, HTMLInputElement[]>();
+  private readonly fields: PointFields;
   private readonly snap: number;
   private readonly limit: number;
   private readonly pointer: PointerHandles;
@@ -107,71 +106,27 @@ export class Scene {
     });
     if (this.azimuth && this.elevation) demo.dragOrbit({ azimuth: this.azimuth, elevation: this.elevation });
     // The draggable points can also be typed in (keyboard, exact values): a disclosure below the demo.
-    this.fields = document.createElement('details');
-    this.fields.className = 'ch2-points';
-    const summary = document.createElement('summary');
-    summary.textContent = 'Punkte als Zahlen eingeben';
-    this.fields.append(summary);
-    demo.onReset(() => this.handles.forEach((h) => {
-      h.reset();
-      this.showFields(h);
-    }));
+    this.fields = demo.pointFields('Punkte als Zahlen eingeben');
+    demo.onReset(() => {
+      this.handles.forEach((h) => h.reset());
+      this.fields.show();
+    });
   }
 
-  /** A draggable point, initially at `at`. */
+  /** A draggable point, initially at `at`, that can be typed in too. */
   handle(name: string, at: Vec3): Handle {
+    let row: { show(): void } | null = null;
     const h = new Handle(name, at, () => {
-      this.showFields(h);
+      row?.show();
       this.demo.redraw();
     });
     this.handles.push(h);
     this.pointer.add({ get: () => h.value, set: (p) => (h.value = this.constrain(p)) });
-    this.addFields(h);
-    return h;
-  }
-
-  private addFields(h: Handle): void {
-    if (!this.fields.isConnected) this.demo.overlay.parentElement!.append(this.fields);
-    const row = document.createElement('div');
-    row.className = 'demo-control';
-    row.append(Object.assign(document.createElement('span'), { className: 'demo-label', textContent: `${h.name}:` }));
-    const dims = this.options.mode === '2d' ? 2 : 3;
-    const inputs: HTMLInputElement[] = [];
-    for (let k = 0; k < dims; k++) {
-      const input = document.createElement('input');
-      Object.assign(input, { type: 'text', inputMode: 'decimal', autocomplete: 'off', size: 5, className: 'demo-number' });
-      input.setAttribute('aria-label', `${h.name}: x${'₁₂₃'[k]}`);
-      const commit = () => {
-        const typed = parseNumber(input.value);
-        if (typed === null) {
-          input.setAttribute('aria-invalid', 'true');
-          input.title = 'Keine Zahl – der bisherige Wert bleibt.';
-          return;
-        }
-        input.removeAttribute('aria-invalid');
-        input.title = '';
-        const c = [h.value.x, h.value.y, h.value.z];
-        c[k] = Math.min(this.limit, Math.max(-this.limit, typed));
-        h.value = new Vec3(c[0]!, c[1]!, c[2]!);
-        this.showFields(h);
-      };
-      input.addEventListener('input', () => input.removeAttribute('aria-invalid'));
-      input.addEventListener('change', commit);
-      input.addEventListener('keydown', (e) => e.key === 'Enter' && commit());
-      inputs.push(input);
-      row.append(input);
-    }
-    this.inputs.set(h, inputs);
-    this.fields.append(row);
-    this.showFields(h);
-  }
-
-  private showFields(h: Handle): void {
-    const c = [h.value.x, h.value.y, h.value.z];
-    const decimals = Math.min(3, (String(this.snap).split('.')[1] ?? '').length || 1);
-    this.inputs.get(h)?.forEach((input, k) => {
-      if (input.getAttribute('aria-invalid') !== 'true') input.value = formatNumber(c[k]!, decimals);
+    row = this.fields.add({
+      name, dims: this.options.mode === '2d' ? 2 : 3, get: () => h.value, set: (p) => (h.value = p), limit: this.limit,
+      decimals: Math.min(3, (String(this.snap).split('.')[1] ?? '').length || 1),
     });
+    return h;
   }
 
   /** Listener init: program, VertexArray and Transform. */
