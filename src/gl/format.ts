@@ -53,9 +53,9 @@ export function parseNumber(text: string): number | null {
 
 /** Decimals a step needs to be shown exactly: 1 -> 0, 0.05 -> 2. */
 export function decimalsOf(step: number): number {
-  const s = String(step);
-  const e = /e-(\d+)$/.exec(s);
-  if (e) return Number(e[1]);
-  const dot = s.indexOf('.');
-  return dot < 0 ? 0 : s.length - dot - 1;
+  // Exponent notation (1.5e-7): the mantissa's decimals plus the exponent.
+  const [mantissa = '', exponent = '0'] = String(step).split('e');
+  const dot = mantissa.indexOf('.');
+  const decimals = (dot < 0 ? 0 : mantissa.length - dot - 1) - Number(exponent);
+  return Math.max(0, decimals);
 }

@@ -52,6 +52,12 @@ describe('decimalsOf', () => {
     expect(decimalsOf(0.1)).toBe(1);
     expect(decimalsOf(1e-7)).toBe(7);
   });
+
+  it('counts the mantissa of exponent notation too: 1.5e-7 = 0.00000015 needs 8', () => {
+    expect(decimalsOf(1.5e-7)).toBe(8);
+    expect(decimalsOf(2.25e-10)).toBe(12);
+    expect(decimalsOf(1e21)).toBe(0);
+  });
 });
 
 describe('excerpt (shader error context)', () => {
