@@ -85,9 +85,13 @@ export class VertexArray {
 
   /** Copies the vertices into the GL buffer. */
   copyBuffer(gl: WebGL2RenderingContext): void {
-    gl.bindBuffer(gl.ARRAY_BUFFER, this.buffer);
-    gl.bufferSubData(gl.ARRAY_BUFFER, 0, this.data, 0, this.count * FLOATS);
-    gl.bindBuffer(gl.ARRAY_BUFFER, null);
+    // bufferSubData reads a length of 0 as "up to the end of the source": an empty array
+    // would send all maxVerts vertices, old ones included. So nothing is sent then.
+    if (this.count > 0) {
+      gl.bindBuffer(gl.ARRAY_BUFFER, this.buffer);
+      gl.bufferSubData(gl.ARRAY_BUFFER, 0, this.data, 0, this.count * FLOATS);
+      gl.bindBuffer(gl.ARRAY_BUFFER, null);
+    }
     this.copied = this.count;
   }
 
@@ -96,8 +100,12 @@ export class VertexArray {
     this.drawArrays2(gl, mode, 0, this.copied);
   }
 
-  /** Draws the copied vertices `start` .. `start + count - 1`. */
+  /** Draws the copied vertices `start` .. `start + count - 1`; throws RangeError for a range outside them. */
   drawArrays2(gl: WebGL2RenderingContext, mode: GLenum, start: number, count: number): void {
+    // Integers only: GL would truncate 2.5 to 2 and NaN to 0 without a word.
+    if (!Number.isInteger(start) || !Number.isInteger(count)) {
+      throw new RangeError(`drawArrays2: start and count must be integers, got start = ${start}, count = ${count}`);
+    }
     if (start < 0 || count < 0 || start + count > this.copied) {
       throw new RangeError(`drawArrays2: vertices ${start}..${start + count - 1} requested, ${this.copied} copied`);
     }
