@@ -43,7 +43,7 @@ export default defineConfig({
     // The path WebKit takes (no WebGL2 on an OffscreenCanvas): the same baselines must hold on it.
     {
       name: 'chromium-element',
-      testMatch: ['**/ch[1-8].e2e.ts', '**/programs.e2e.ts'],
+      testMatch: ['**/ch[1-8].e2e.ts', '**/programs.e2e.ts', '**/gl-errors.e2e.ts'],
       metadata: { glPath: 'element+2d' },
       grepInvert: /glossary term|one h1/,     // page-shell checks, the same on every path
     },

@@ -16,6 +16,8 @@ export interface GlDebug {
   /** How often the context was lost, and how often it came back, since the page loaded. */
   readonly losses: number;
   readonly restores: number;
+  /** gl.getError() of the shared context: 0 (NO_ERROR) unless a GL call since the last look failed. */
+  glError(): number;
   /** Live GL objects by kind. */
   resources(): Record<string, number>;
   /** Advance every playing animation by n frames of 1/60 s; resolves after they drew. */
@@ -60,6 +62,7 @@ export function installDebugHook(): void {
     get lost() { return host.lost; },
     get losses() { return host.losses; },
     get restores() { return host.restores; },
+    glError: () => host.context()?.getError() ?? 0,
     resources: () => ({ ...host.counts }),
     step: (n) => host.step(n),
     nextPass: () => host.nextPass(),

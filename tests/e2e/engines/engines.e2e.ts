@@ -11,7 +11,7 @@ import { type ChildProcess, spawn } from 'node:child_process';
 import { writeFileSync } from 'node:fs';
 import { createInterface } from 'node:readline';
 import { type Engine, type EngineName, launch, missing } from './drivers';
-import { figureNames, type FigureShot, firstSlider, frameCounts, glPath, loseAndRestore, mathmlProblems, pageErrors, ready, shootFigure } from './in-page';
+import { figureNames, type FigureShot, firstSlider, frameCounts, glError, glPath, loseAndRestore, mathmlProblems, pageErrors, ready, shootFigure } from './in-page';
 import { decodeDataUrl, layoutDifference, layoutProblems, type Picture } from './layout';
 import { expect, test } from '../fixtures';
 import { readingPages } from '../site-pages';
@@ -163,6 +163,7 @@ for (const path of readingPages()) {
       }
       expect.soft(problems, `${name}: figures unlike Chromium`).toEqual([]);
       if (names.length > 0) expect.soft(await engine.run(glPath), `${name}: runtime path`).toBe(EXPECTED_PATH[name]);
+      expect.soft(await engine.run(glError), `${name}: gl.getError() after every figure drew`).toBe(0);
 
       // The first figure with a slider: a key on the slider redraws the figure (every figure's
       // keys are the a11y suite's, in Chromium; here what counts is the engine's key handling).

@@ -96,6 +96,11 @@ export async function loseAndRestore(): Promise<{ losses: number; restores: numb
   return { losses: window.__gl!.losses, restores: window.__gl!.restores };
 }
 
+/** gl.getError() of the shared context (0: NO_ERROR). */
+export function glError(): number {
+  return window.__gl?.glError() ?? 0;
+}
+
 /** What test mode recorded: script errors, console errors and warnings, CSP violations. */
 export function pageErrors(): string[] {
   return [...(window.__pageErrors ?? ['window.__pageErrors missing: not in test mode?'])];
