@@ -80,10 +80,10 @@ export function installDebugHook(): void {
       await host.nextPass();
     },
     stats: () => ({
-      demos: [...host.clients].map((c) => ({
-        demo: c.canvas.closest<HTMLElement>('figure')?.dataset.demo ?? '',
-        frames: c.frames,
-        firstFrameMs: c.firstFrameMs,
+      demos: host.stats().map((s) => ({
+        demo: s.canvas.closest<HTMLElement>('figure')?.dataset.demo ?? '',
+        frames: s.frames,
+        firstFrameMs: s.firstFrameMs,
       })),
       frameMs: [...host.frameMs],
     }),

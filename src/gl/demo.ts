@@ -54,24 +54,10 @@ export const NO_WEBGL_MESSAGE =
  */
 export class Demo implements Client {
   readonly canvas: HTMLCanvasElement;
-  readonly owned = new Set<object>();
+  /** Width / height of the canvas. */
   readonly aspect: number;
+  /** The notes' GLEventListener given to `start` (the host calls it). */
   listener: GLEventListener = { init() {}, display() {} };
-  width = 0;
-  height = 0;
-  visible = false;
-  seen = false;
-  near = false;
-  dirty = true;
-  failed = false;
-  initialized = false;
-  needsReshape = true;
-  time = 0;
-  lastTick: number | null = null;
-  pendingSteps = 0;
-  frames = 0;
-  visibleSince: number | null = null;
-  firstFrameMs: number | null = null;
 
   private readonly figure: HTMLElement;
   private readonly body: HTMLElement;
@@ -309,8 +295,7 @@ export class Demo implements Client {
 
   /** Redraw on the next animation frame (controls do this themselves). */
   redraw(): void {
-    this.dirty = true;
-    if (this.started) host.request();
+    host.redraw(this);
   }
 
   /** Playing state of an animated demo. */
@@ -321,7 +306,7 @@ export class Demo implements Client {
   set playing(on: boolean) {
     if (!this.options.animated || on === this.isPlaying) return;
     this.isPlaying = on;
-    this.lastTick = null;
+    host.playingChanged(this);
     this.showPlaying();
     this.redraw();
   }
@@ -348,7 +333,6 @@ export class Demo implements Client {
       this.showMessage(NO_WEBGL_MESSAGE, 'demo-nowebgl');
       // Nothing to control: only the message stays, as tall as its text.
       this.body.classList.add('demo-unavailable');
-      this.failed = true;
       return () => this.body.remove();
     }
     host.add(this);
@@ -361,8 +345,8 @@ export class Demo implements Client {
   }
 
   /** Host: after each drawn frame. */
-  afterFrame(): void {
-    this.figure.dataset.frames = String(this.frames);
+  afterFrame(frames: number): void {
+    this.figure.dataset.frames = String(frames);
     // While an animation plays, the readouts follow ten times a second: nobody reads faster,
     // and each change of the page's text costs the browser a relayout and a repaint.
     const now = performance.now();

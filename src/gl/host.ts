@@ -44,34 +44,40 @@ export interface GLEventListener {
   display(gl: WebGL2RenderingContext, frame: Frame): void;
 }
 
-/** One demo as the host sees it (implemented by Demo in demo.ts). */
+/** One demo as the host sees it: what a Demo (demo.ts) hands over, nothing of the host's bookkeeping. */
 export interface Client {
   readonly canvas: HTMLCanvasElement;
   readonly listener: GLEventListener;
   /** Width / height; the pixel height is the pixel width divided by it, rounded. */
   readonly aspect: number;
-  /** Drawing buffer size in device pixels (0 until laid out). */
-  width: number;
-  height: number;
-  visible: boolean;
-  near: boolean;            // within a screen height of the viewport: init ahead of time
-  seen: boolean;            // the IntersectionObserver has reported at least once
-  dirty: boolean;
-  playing: boolean;
-  failed: boolean;
-  initialized: boolean;
-  needsReshape: boolean;
-  time: number;
-  lastTick: number | null;  // performance.now() of the previous animation frame
-  pendingSteps: number;     // test mode: frames to advance on the next pass
-  frames: number;
-  visibleSince: number | null;
-  firstFrameMs: number | null;
-  readonly owned: Set<object>;
-  /** After each drawn frame (update readouts, data-frames). */
-  afterFrame(): void;
+  readonly playing: boolean;
+  /** After each drawn frame (update readouts, data-frames); `frames` drawn so far. */
+  afterFrame(frames: number): void;
   /** init/reshape/display threw. */
   fail(error: unknown): void;
+}
+
+/** The host's bookkeeping of one demo, private to this module. */
+class Slot {
+  /** Drawing buffer size in device pixels (0 until laid out). */
+  width = 0;
+  height = 0;
+  visible = false;
+  near = false;            // within a screen height of the viewport: init ahead of time
+  seen = false;            // the IntersectionObserver has reported at least once
+  dirty = true;
+  failed = false;
+  initialized = false;
+  needsReshape = true;
+  time = 0;
+  lastTick: number | null = null;  // performance.now() of the previous animation frame
+  pendingSteps = 0;        // test mode: frames to advance on the next pass
+  frames = 0;
+  visibleSince: number | null = null;
+  firstFrameMs: number | null = null;
+  /** GL objects created while this demo's init/reshape/display ran. */
+  readonly owned = new Set<object>();
+  constructor(readonly client: Client) {}
 }
 
 type Kind = 'buffers' | 'textures' | 'programs' | 'vertexArrays' | 'framebuffers' | 'renderbuffers' | 'shaders' | 'samplers' | 'queries';
@@ -97,11 +103,11 @@ class Host {
   /** Chosen with the context; null until the browser has answered whether bitmap crops show. */
   path: GlPath | null = null;
   private pathChosen: Promise<void> | null = null;
-  private readonly targets = new WeakMap<Client, ImageBitmapRenderingContext | CanvasRenderingContext2D>();
+  private readonly targets = new WeakMap<Slot, ImageBitmapRenderingContext | CanvasRenderingContext2D>();
   lost = false;
-  readonly clients = new Set<Client>();
-  private owner: Client | null = null;
-  private readonly objects = new Map<object, { kind: Kind; owner: Client | null }>();
+  private readonly slots = new Map<Client, Slot>();
+  private owner: Slot | null = null;
+  private readonly objects = new Map<object, { kind: Kind; owner: Slot | null }>();
   private readonly deleters = new Map<Kind, (o: object) => void>();
   readonly counts: Record<Kind, number> = {
     buffers: 0, textures: 0, programs: 0, vertexArrays: 0, framebuffers: 0, renderbuffers: 0, shaders: 0, samplers: 0, queries: 0,
@@ -117,13 +123,13 @@ class Host {
   pendingMounts = 0;
   private raf = 0;
   /** The demo drawn alone in the previous pass: drawn alone again, it gets the buffer at its size. */
-  private drawnAlone: Client | null = null;
+  private drawnAlone: Slot | null = null;
   private printHooked = false;
   private passWaiters: (() => void)[] = [];
   private io: IntersectionObserver | null = null;
   private nearIo: IntersectionObserver | null = null;
   private ro: ResizeObserver | null = null;
-  private readonly byCanvas = new Map<Element, Client>();
+  private readonly byCanvas = new Map<Element, Slot>();
 
   /**
    * Size in device pixels of the demo being drawn right now (the shared drawing buffer is
@@ -163,8 +169,9 @@ class Host {
       addEventListener(beforeSnapshotEvent, () => this.drawForPrint());
       this.printHooked = true;
     }
-    this.clients.add(client);
-    this.byCanvas.set(client.canvas, client);
+    const slot = new Slot(client);
+    this.slots.set(client, slot);
+    this.byCanvas.set(client.canvas, slot);
     this.io ??= new IntersectionObserver((entries) => this.onIntersect(entries));
     this.nearIo ??= new IntersectionObserver((entries) => this.onNear(entries), { rootMargin: '100% 0px' });
     this.ro ??= new ResizeObserver((entries) => this.onResize(entries));
@@ -174,25 +181,46 @@ class Host {
   }
 
   remove(client: Client): void {
-    this.clients.delete(client);
-    if (this.drawnAlone === client) this.drawnAlone = null;
+    const slot = this.slots.get(client);
+    if (!slot) return;
+    this.slots.delete(client);
+    if (this.drawnAlone === slot) this.drawnAlone = null;
     this.byCanvas.delete(client.canvas);
     this.io?.unobserve(client.canvas);
     this.nearIo?.unobserve(client.canvas);
     this.ro?.unobserve(client.canvas);
-    this.release(client);
+    this.release(slot);
     this.checkReady();
   }
 
-  /** Deletes every GL object the client created. */
-  release(client: Client): void {
+  /** The demo changed (a control, its own state): it draws on the next pass. */
+  redraw(client: Client): void {
+    const slot = this.slots.get(client);
+    if (!slot) return;
+    slot.dirty = true;
+    this.request();
+  }
+
+  /** The demo started or stopped playing: its clock goes on from where it stood, without a jump. */
+  playingChanged(client: Client): void {
+    const slot = this.slots.get(client);
+    if (slot) slot.lastTick = null;
+  }
+
+  /** Per demo: frames drawn and ms from becoming visible to the first frame (test mode, bench). */
+  stats(): { canvas: HTMLCanvasElement; frames: number; firstFrameMs: number | null }[] {
+    return [...this.slots.values()].map((s) => ({ canvas: s.client.canvas, frames: s.frames, firstFrameMs: s.firstFrameMs }));
+  }
+
+  /** Deletes every GL object the demo created. */
+  private release(slot: Slot): void {
     if (this.gl && !this.lost) {
-      for (const o of [...client.owned]) {
+      for (const o of [...slot.owned]) {
         const kind = this.objects.get(o)?.kind;
         if (kind) this.deleters.get(kind)?.(o);    // an object the host never recorded is not guessed at
       }
     }
-    client.owned.clear();
+    slot.owned.clear();
   }
 
   /** Schedules a render pass on the next animation frame. */
@@ -208,7 +236,7 @@ class Host {
 
   /** Test mode: advance every playing animation by n frames of 1/60 s on the next pass. */
   step(n: number): Promise<void> {
-    for (const c of this.clients) if (c.playing) c.pendingSteps += n;
+    for (const c of this.slots.values()) if (c.client.playing) c.pendingSteps += n;
     return this.nextPass();
   }
 
@@ -220,18 +248,18 @@ class Host {
       // The browser has not answered yet how frames may reach the figures: ask again after it did.
       void this.pathChosen?.then(() => this.request());
     } else if (gl && !this.lost) {
-      const todo = [...this.clients].filter((c) => c.visible && !c.failed && c.width > 0 && c.height > 0
-        && (c.dirty || c.pendingSteps > 0 || (c.playing && !testMode)));
+      const todo = [...this.slots.values()].filter((c) => c.visible && !c.failed && c.width > 0 && c.height > 0
+        && (c.dirty || c.pendingSteps > 0 || (c.client.playing && !testMode)));
       const streak = todo.length === 1 && todo[0] === this.drawnAlone;
       if (todo.length > 0) this.drawnAlone = todo.length === 1 ? todo[0]! : null;
       for (const c of todo) {
         const frame = this.render(gl, c, now, streak);
         if (frame) landed.push(frame);
       }
-      if ([...this.clients].some((c) => c.visible && c.playing && !c.failed && !testMode)) this.request();
+      if ([...this.slots.values()].some((c) => c.visible && c.client.playing && !c.failed && !testMode)) this.request();
       // Linking shaders is the slow part of a first frame (SwiftShader: 5-100 ms): demos about
       // to scroll into view run init ahead of time, one per animation frame.
-      const ahead = [...this.clients].find((c) => c.near && !c.visible && !c.initialized && !c.failed && c.width > 0);
+      const ahead = [...this.slots.values()].find((c) => c.near && !c.visible && !c.initialized && !c.failed && c.width > 0);
       if (ahead) {
         this.initAhead(gl, ahead);
         this.request();
@@ -246,14 +274,14 @@ class Host {
   }
 
   /** Draws one frame of `c`; resolves when the frame is on the demo's canvas. */
-  private render(gl: WebGL2RenderingContext, c: Client, now: number, exactSize: boolean): Promise<void> | null {
+  private render(gl: WebGL2RenderingContext, c: Slot, now: number, exactSize: boolean): Promise<void> | null {
     const t0 = performance.now();
     const canvas = this.canvas!;
     this.sizeBufferFor(c, exactSize);
     let dt = 0;
     if (testMode) {
       dt = c.pendingSteps / 60;
-    } else if (c.playing) {
+    } else if (c.client.playing) {
       dt = c.lastTick === null ? 0 : Math.min((now - c.lastTick) / 1000, 0.1);
       c.lastTick = now;
     }
@@ -266,7 +294,7 @@ class Host {
       resetState(gl, c.width, c.height);
       if (!c.initialized) {
         const ti = performance.now();
-        c.listener.init(gl);
+        c.client.listener.init(gl);
         tInit = performance.now() - ti;
         c.initialized = true;
         c.needsReshape = true;
@@ -274,20 +302,20 @@ class Host {
       }
       if (c.needsReshape) {
         c.needsReshape = false;
-        c.listener.reshape?.(gl, c.width, c.height);
+        c.client.listener.reshape?.(gl, c.width, c.height);
         resetState(gl, c.width, c.height);
       }
       c.time += dt;
       // Whatever the previous demo left in the shared drawing buffer is gone.
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
       const td = performance.now();
-      c.listener.display(gl, { time: c.time, dt, width: c.width, height: c.height });
+      c.client.listener.display(gl, { time: c.time, dt, width: c.width, height: c.height });
       tDisplay = performance.now() - td;
     } catch (error) {
       this.owner = null;
       c.failed = true;
       this.release(c);
-      c.fail(error);
+      c.client.fail(error);
       return null;
     }
     this.owner = null;
@@ -323,10 +351,10 @@ class Host {
   }
 
   /** The context of the demo's canvas that receives its frames (its kind follows the path). */
-  private target(c: Client): ImageBitmapRenderingContext | CanvasRenderingContext2D {
+  private target(c: Slot): ImageBitmapRenderingContext | CanvasRenderingContext2D {
     let target = this.targets.get(c);
     if (!target) {
-      target = this.path === 'offscreen+bitmap' ? c.canvas.getContext('bitmaprenderer')! : c.canvas.getContext('2d')!;
+      target = this.path === 'offscreen+bitmap' ? c.client.canvas.getContext('bitmaprenderer')! : c.client.canvas.getContext('2d')!;
       this.targets.set(c, target);
     }
     return target;
@@ -336,10 +364,10 @@ class Host {
    * Hands a finished frame of width x height pixels to the demo's canvas; null when the browser
    * refused to cut it out (the demo stays dirty and draws again on the next pass).
    */
-  private present(c: Client, target: ImageBitmapRenderingContext, bitmap: ImageBitmap | null, width: number, height: number): void {
-    if (!bitmap || !this.clients.has(c) || c.width !== width || c.height !== height) {
+  private present(c: Slot, target: ImageBitmapRenderingContext, bitmap: ImageBitmap | null, width: number, height: number): void {
+    if (!bitmap || this.slots.get(c.client) !== c || c.width !== width || c.height !== height) {
       bitmap?.close();       // disposed or resized meanwhile: a newer frame follows
-      if (!bitmap && this.clients.has(c)) {
+      if (!bitmap && this.slots.get(c.client) === c) {
         c.dirty = true;
         this.request();
       }
@@ -350,11 +378,11 @@ class Host {
   }
 
   /** Bookkeeping once a frame is on the demo's canvas. */
-  private shown(c: Client): void {
+  private shown(c: Slot): void {
     c.frames++;
     this.framesDrawn++;
     if (c.firstFrameMs === null && c.visibleSince !== null) c.firstFrameMs = performance.now() - c.visibleSince;
-    c.afterFrame();
+    c.client.afterFrame(c.frames);
   }
 
   /**
@@ -364,7 +392,7 @@ class Host {
   private drawForPrint(): void {
     const gl = this.gl;
     if (!gl || this.lost || !this.path) return;
-    for (const c of this.clients) {
+    for (const c of this.slots.values()) {
       if (!c.failed && c.width > 0 && c.height > 0 && (c.frames === 0 || c.dirty)) void this.render(gl, c, performance.now(), true);
     }
   }
@@ -374,7 +402,7 @@ class Host {
    * multisampled buffer costs SwiftShader 100-300 ms (bench/site.bench.ts), which is why demos
    * about to come into view get it ahead of their first frame (initAhead).
    */
-  private sizeBufferFor(c: Client, exactly: boolean): void {
+  private sizeBufferFor(c: Slot, exactly: boolean): void {
     const canvas = this.canvas!;
     if (exactly && (canvas.width !== c.width || canvas.height !== c.height)) {
       canvas.width = c.width;
@@ -385,12 +413,12 @@ class Host {
     }
   }
 
-  private initAhead(gl: WebGL2RenderingContext, c: Client): void {
+  private initAhead(gl: WebGL2RenderingContext, c: Slot): void {
     this.sizeBufferFor(c, false);
     this.owner = c;
     try {
       resetState(gl, c.width, c.height);
-      c.listener.init(gl);
+      c.client.listener.init(gl);
       c.initialized = true;
       c.needsReshape = true;
       c.dirty = true;
@@ -398,7 +426,7 @@ class Host {
       c.failed = true;
       this.owner = null;
       this.release(c);
-      c.fail(error);
+      c.client.fail(error);
     }
     this.owner = null;
   }
@@ -419,7 +447,7 @@ class Host {
       c.visible = e.isIntersecting;
       if (c.visible) {
         c.visibleSince ??= performance.now();
-        if (c.frames === 0 || c.playing) c.dirty = true;
+        if (c.frames === 0 || c.client.playing) c.dirty = true;
       } else {
         c.lastTick = null;   // an animation off-screen stands still, without a jump on return
       }
@@ -435,12 +463,12 @@ class Host {
       const w = box ? box.inlineSize : Math.round(e.contentRect.width * devicePixelRatio);
       // From the width and the demo's aspect, not from the layout, whose fractional heights
       // snap to different pixel counts at different places on the page.
-      const h = Math.max(1, Math.round(w / c.aspect));
+      const h = Math.max(1, Math.round(w / c.client.aspect));
       if (w === c.width && h === c.height) continue;
       c.width = w;
       c.height = h;
-      c.canvas.width = w;
-      c.canvas.height = h;
+      c.client.canvas.width = w;
+      c.client.canvas.height = h;
       c.needsReshape = true;
       c.dirty = true;
     }
@@ -455,7 +483,7 @@ class Host {
     this.objects.clear();
     for (const k of Object.keys(this.counts) as Kind[]) this.counts[k] = 0;
     clearShaderCache(this.gl!);
-    for (const c of this.clients) {
+    for (const c of this.slots.values()) {
       c.owned.clear();
       c.initialized = false;
     }
@@ -464,7 +492,7 @@ class Host {
   private onRestored(): void {
     this.lost = false;
     this.restores++;
-    for (const c of this.clients) {
+    for (const c of this.slots.values()) {
       c.dirty = true;
       c.lastTick = null;
     }
@@ -474,7 +502,7 @@ class Host {
   /** Sets <html data-ready="true"> in test mode once every visible demo has drawn (or failed). */
   checkReady(): void {
     if (!testMode || this.pendingMounts > 0) return;
-    const settled = [...this.clients].every((c) => c.failed || (c.seen && (!c.visible || c.frames > 0)));
+    const settled = [...this.slots.values()].every((c) => c.failed || (c.seen && (!c.visible || c.frames > 0)));
     if (settled) document.documentElement.dataset.ready = 'true';
   }
 
