@@ -46,6 +46,11 @@ export default defineConfig({
       testMatch: ['**/ch[1-8].e2e.ts', '**/programs.e2e.ts', '**/gl-errors.e2e.ts'],
       metadata: { glPath: 'element+2d' },
       grepInvert: /glossary term|one h1/,     // page-shell checks, the same on every path
+      // The baselines were taken on Chromium's own path, whose frames leave by
+      // transferToImageBitmap; read from a <canvas> by drawImage, a few pixels of some pictures
+      // round the other way (ch5: 9-67 of 280,000 pixels, each channel off by 1 of 255). This
+      // threshold (pixelmatch's YIQ distance) takes exactly that and no 2-step difference in grey.
+      expect: { toHaveScreenshot: { maxDiffPixels: 0, threshold: 0.004 } },
     },
     // Every reading page in Firefox and WebKitGTK against Chromium's pictures (tests/e2e/engines).
     { name: 'engines', testMatch: '**/engines/*.e2e.ts' },
