@@ -410,13 +410,10 @@ export function showFigureError(figure: HTMLElement, text: string): void {
   figure.dataset.error = text;
 }
 
-/** The caption as a reader sees it: formulas by their visible glyphs, not their TeX source. */
+/** The caption as a reader sees it: formulas (MathML) by their glyphs. */
 function captionText(figure: HTMLElement): string | undefined {
   const caption = figure.querySelector('figcaption');
-  if (!caption) return undefined;
-  const copy = caption.cloneNode(true) as HTMLElement;
-  for (const tex of copy.querySelectorAll('.katex-mathml')) tex.remove();
-  return copy.textContent?.trim().replace(/\s+/g, ' ') || undefined;
+  return caption?.textContent?.trim().replace(/\s+/g, ' ') || undefined;
 }
 
 function div(className: string): HTMLDivElement {

@@ -1,6 +1,6 @@
 // Browser side of the page shell: colour-scheme toggle, table-of-contents highlight, and print
 // snapshots of the live figures. Everything else on the page was built at build time.
-import 'katex/dist/katex.min.css';
+import './math.css';
 import './site.css';
 import { beforeSnapshotEvent } from '../gl/print';
 

@@ -11,10 +11,9 @@ for (const path of sitePages()) {
   test(`${path}: axe finds no serious or critical violation`, async ({ page }) => {
     await page.goto(`${path}?test`);
     await waitReady(page);
-    // KaTeX's visual HTML is aria-hidden (assistive technology reads its MathML, which is
-    // checked); leaving it out, and asking for violations only, saves most of axe's time on
-    // formula-heavy pages (kapitel/2: 23 s -> 13 s).
-    const axe = await new AxeBuilder({ page }).exclude('.katex-html').options({ resultTypes: ['violations'] }).analyze();
+    // Formulas are MathML, read by assistive technology as they are shown; asking for
+    // violations only saves most of axe's time on formula-heavy pages.
+    const axe = await new AxeBuilder({ page }).options({ resultTypes: ['violations'] }).analyze();
     const serious = axe.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical');
     expect(serious.map((v) => `${v.id}: ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`)).toEqual([]);
   });

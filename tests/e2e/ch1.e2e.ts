@@ -351,8 +351,8 @@ test('kapitel/1.html: all 15 figures mount in place, formulas are typeset, no co
   ]);
   await expectEveryFigureMounted(page, names.length);
   // KaTeX at build time: the equations (1.1) and (1.2) with their anchors, and no typesetting errors.
-  expect(await page.locator('.katex').count()).toBeGreaterThan(20);
-  await expect(page.locator('.katex-error')).toHaveCount(0);
+  expect(await page.locator('main math').count()).toBeGreaterThan(20);
+  await expect(page.locator('main merror')).toHaveCount(0);
   await expect(page.locator('#eq-1-1')).toContainText('(1.1)');
   await expect(page.locator('#eq-1-2')).toContainText('(1.2)');
   expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);   // one shared context for all figures

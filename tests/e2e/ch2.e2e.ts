@@ -251,7 +251,7 @@ test('chapter 2 page: every figure mounted, formulas typeset, no errors', async 
   await expectEveryFigureMounted(page, DEMOS.length);
   for (const name of DEMOS) await expect(page.locator(`figure[data-demo="ch2/${name}"] details.code`)).toHaveCount(1);
   for (let n = 1; n <= 18; n++) await expect(page.locator(`#eq-2-${n}`)).toHaveCount(1);
-  expect(await page.locator('.katex').count()).toBeGreaterThan(200);
-  await expect(page.locator('.katex-error')).toHaveCount(0);
+  expect(await page.locator('main math').count()).toBeGreaterThan(200);
+  await expect(page.locator('main merror')).toHaveCount(0);
   await expect(page.locator('aside.erratum')).toContainText('Richtig ist');
 });

@@ -124,8 +124,8 @@ test('planes: x = A^-1 b for the example, singular A says "singulär"', async ({
 test('page: chapter 3 has all figures mounted, formulas typeset, no errors', async ({ page }) => {
   await openPage(page, 'kapitel/3.html');
   await expectEveryFigureMounted(page, DEMOS.length);
-  expect(await page.locator('.katex').count()).toBeGreaterThan(40);
-  await expect(page.locator('.katex-error')).toHaveCount(0);
+  expect(await page.locator('main math').count()).toBeGreaterThan(40);
+  await expect(page.locator('main merror')).toHaveCount(0);
   for (const tag of ['3.1', '3.2', '3.3', '3.4', '3.5', '3.6', '3.7', '3.8']) {
     await expect(page.locator(`#eq-${tag.replace('.', '-')}`)).toHaveCount(1);
   }

@@ -188,7 +188,7 @@ test('affine: a point moves, a normal does not; the rotation about an axis throu
 test('page: chapter 4 has all figures mounted, formulas typeset, no errors', async ({ page }) => {
   await openPage(page, 'kapitel/4.html');
   await expectEveryFigureMounted(page, DEMOS.length);
-  expect(await page.locator('.katex').count()).toBeGreaterThan(60);
-  await expect(page.locator('.katex-error')).toHaveCount(0);
+  expect(await page.locator('main math').count()).toBeGreaterThan(60);
+  await expect(page.locator('main merror')).toHaveCount(0);
   for (let n = 1; n <= 16; n++) await expect(page.locator(`#eq-4-${n}`)).toHaveCount(1);
 });

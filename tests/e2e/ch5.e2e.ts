@@ -154,10 +154,10 @@ test('ortsbasis: x\' = M⁻¹ x and the check M x\' = x follow the sliders', asy
 
 test('the chapter page: formulas typeset, every figure mounted, no console errors or foreign requests', async ({ page }) => {
   await openPage(page, 'kapitel/5.html');
-  const formulas = page.locator('main .katex');
+  const formulas = page.locator('main math');
   expect(await formulas.count()).toBeGreaterThan(40);
-  await expect(page.locator('main .katex-error')).toHaveCount(0);
-  for (const n of [1, 2, 3, 4]) await expect(page.locator(`#eq-5-${n} .katex-display`)).toContainText(`(5.${n})`);
+  await expect(page.locator('main merror')).toHaveCount(0);
+  for (const n of [1, 2, 3, 4]) await expect(page.locator(`#eq-5-${n} .eq-tag`)).toHaveText(`(5.${n})`);
   await expectEveryFigureMounted(page, DEMOS.length);
   for (const name of DEMOS) await expect(page.locator(`figure[data-demo="ch5/${name}"]`)).toHaveCount(1);
   await expect(page.locator('aside.erratum')).toContainText('14.34');

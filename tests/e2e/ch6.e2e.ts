@@ -151,9 +151,9 @@ test('fenstermodell: turning the cube moves its vanishing points; edges parallel
 
 test('the chapter page: formulas typeset, every figure mounted, no console errors or foreign requests', async ({ page }) => {
   await openPage(page, 'kapitel/6.html');
-  expect(await page.locator('main .katex').count()).toBeGreaterThan(40);
-  await expect(page.locator('main .katex-error')).toHaveCount(0);
-  for (const n of [1, 2]) await expect(page.locator(`#eq-6-${n} .katex-display`)).toContainText(`(6.${n})`);
+  expect(await page.locator('main math').count()).toBeGreaterThan(40);
+  await expect(page.locator('main merror')).toHaveCount(0);
+  for (const n of [1, 2]) await expect(page.locator(`#eq-6-${n} .eq-tag`)).toHaveText(`(6.${n})`);
   await expectEveryFigureMounted(page, DEMOS.length);
   for (const name of DEMOS) await expect(page.locator(`figure[data-demo="ch6/${name}"]`)).toHaveCount(1);
 });

@@ -201,8 +201,8 @@ test.describe('7.5 SLERP', () => {
 
 async function checkPage(page: Page, path: string, figures: number): Promise<void> {
   await openPage(page, path);
-  await expect(page.locator('.katex-error')).toHaveCount(0);
-  expect(await page.locator('.katex').count()).toBeGreaterThan(20);
+  await expect(page.locator('main merror')).toHaveCount(0);
+  expect(await page.locator('main math').count()).toBeGreaterThan(20);
   const all = page.locator('figure.demo');
   await expect(all).toHaveCount(figures);
   for (let i = 0; i < figures; i++) {

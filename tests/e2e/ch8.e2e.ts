@@ -125,8 +125,8 @@ test.describe('8.2 textures', () => {
 
 test('chapter 8 page: formulas typeset, both figures mounted, no errors or foreign requests', async ({ page }) => {
   await openPage(page, 'kapitel/8.html');
-  await expect(page.locator('.katex-error')).toHaveCount(0);
-  expect(await page.locator('.katex').count()).toBeGreaterThan(10);
+  await expect(page.locator('main merror')).toHaveCount(0);
+  expect(await page.locator('main math').count()).toBeGreaterThan(10);
   const figures = page.locator('figure.demo');
   await expect(figures).toHaveCount(2);
   for (let i = 0; i < 2; i++) {

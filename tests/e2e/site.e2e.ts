@@ -83,16 +83,21 @@ test('chapter 1: TOC numbers match the sections of the notes and every entry lin
 test('chapter 1: formulas are typeset at build time with MathML, numbered (1.1), (1.2) and linkable', async ({ page }) => {
   await page.route('**/*.js', (route) => route.abort()); // no script: the math must already be in the HTML
   await page.goto('kapitel/1.html');
-  const formulas = page.locator('main .katex');
-  expect(await formulas.count()).toBeGreaterThan(100);
-  expect(await page.locator('main .katex .katex-mathml math').count()).toBe(await formulas.count());
-  await expect(page.locator('#eq-1-1 .katex-display')).toContainText('(1.1)');
-  await expect(page.locator('#eq-1-2 .katex-display')).toContainText('(1.2)');
+  expect(await page.locator('main math').count()).toBeGreaterThan(100);
+  await expect(page.locator('main merror')).toHaveCount(0);
+  await expect(page.locator('#eq-1-1 .eq-tag')).toHaveText('(1.1)');
+  await expect(page.locator('#eq-1-2 .eq-tag')).toHaveText('(1.2)');
+  // laid out as MathML (not as unknown inline elements): a fraction stacks its numerator over its denominator
+  const stacked = await page.locator('main mfrac').first().evaluate((f) => {
+    const [num, den] = [f.children[0]!.getBoundingClientRect(), f.children[1]!.getBoundingClientRect()];
+    return num.bottom <= den.top + 1;
+  });
+  expect(stacked).toBe(true);
   await expect(page.locator('a[href="#eq-1-1"]').first()).toHaveText('(1.1)');
   // no formula left untypeset: no "$" in the visible text outside code
   const leftover = await page.locator('main').evaluate((main) => {
     const clone = main.cloneNode(true) as HTMLElement;
-    clone.querySelectorAll('code, pre, .katex').forEach((n) => n.remove());
+    clone.querySelectorAll('code, pre, math').forEach((n) => n.remove());
     return clone.textContent?.match(/.{0,30}\$.{0,30}/g) ?? [];
   });
   expect(leftover).toEqual([]);

@@ -1,7 +1,9 @@
-// Formulas at build time: `$…$` inline and `$$…$$` display math in a page text become KaTeX HTML
-// with MathML (for screen readers), so the browser does no math rendering at all.
-import katex from 'katex';
-import { decodeEntities, lineOf, SiteBuildError } from './html.ts';
+// Formulas at build time: `$…$` inline and `$$…$$` display math in a page text become MathML
+// (by Temml), which all three browser engines lay out natively in the Latin Modern Math font
+// (src/site/fonts). One <math> element is what the reader sees and what a screen reader reads:
+// a tenth of the size of KaTeX's HTML rendering beside its MathML, and no script runs for it.
+import temml from 'temml';
+import { decodeEntities, escapeHtml, lineOf, SiteBuildError } from './html.ts';
 
 /** Macros available in every formula of the site. */
 export const mathMacros: Readonly<Record<string, string>> = {
@@ -69,9 +71,10 @@ function renderText(html: string, start: number, end: number, file: string, equa
     const tex = decodeEntities(html.slice(i + open, close));
     let rendered = typeset(tex, display, file, lineOf(html, i), equations);
     const after = close + open;
-    // keep punctuation right after inline math on the same line as the formula
+    // Punctuation right after inline math goes into the formula's last piece, so that it stays on
+    // the formula's (last) line even where the formula breaks.
     const punct = display ? '' : (/^[.,;:!?)]+/.exec(html.slice(after, Math.min(end, after + 4)))?.[0] ?? '');
-    if (punct !== '') rendered = `<span class="nowrap">${rendered}${punct}</span>`;
+    if (punct !== '') rendered = rendered.replace(/(<\/mrow>)?<\/math>$/, `<mtext>${punct}</mtext>$1</math>`);
     out += html.slice(textStart, i) + rendered;
     i = after + punct.length;
     textStart = i;
@@ -94,26 +97,25 @@ function findClose(html: string, from: number, end: number, display: boolean): n
 
 function typeset(tex: string, display: boolean, file: string, line: number, equations: Equation[]): string {
   if (tex.trim() === '') throw new SiteBuildError(file, line, 'empty formula');
+  const tagged = display ? /\\tag\s*\{([^}]*)\}/.exec(tex) : null;
+  // The number is set beside the formula by the page, not inside it: centred formula, number at the margin, in every engine.
+  const body = tagged ? tex.slice(0, tagged.index) + tex.slice(tagged.index + tagged[0].length) : tex;
   let rendered: string;
   try {
-    rendered = katex.renderToString(tex, {
-      displayMode: display,
-      output: 'htmlAndMathml',
-      throwOnError: true,
-      strict: 'warn',
-      macros: { ...mathMacros },
-    });
+    // wrap 'tex': inline math may break after a top-level relation or operator, as in TeX
+    rendered = temml.renderToString(body, { displayMode: display, wrap: 'tex', throwOnError: true, macros: { ...mathMacros } });
   } catch (err) {
     const reason = err instanceof Error ? err.message : String(err);
-    throw new SiteBuildError(file, line, `KaTeX cannot typeset ${display ? '$$' : '$'}${tex.trim()}${display ? '$$' : '$'}: ${reason}`);
+    throw new SiteBuildError(file, line, `cannot typeset ${display ? '$$' : '$'}${tex.trim()}${display ? '$$' : '$'}: ${reason.trim()}`);
   }
   if (!display) return rendered;
-  const tag = /\\tag\*?\s*\{([^}]*)\}/.exec(tex)?.[1]?.trim();
-  if (tag === undefined) return `<span class="equation">${rendered}</span>`;
-  const eq: Equation = { tag, id: equationId(tag) };
-  if (equations.some((e) => e.id === eq.id)) throw new SiteBuildError(file, line, `equation (${tag}) is tagged twice`);
+  if (!tagged) return `<span class="equation">${rendered}</span>`;
+  const eq: Equation = { tag: tagged[1]!.trim(), id: equationId(tagged[1]!.trim()) };
+  if (eq.tag === '') throw new SiteBuildError(file, line, 'empty \\tag{}');
+  if (/\\tag\b/.test(body)) throw new SiteBuildError(file, line, `a formula has one \\tag, this one more: ${snippet(tex, 0, tex.length)}`);
+  if (equations.some((e) => e.id === eq.id)) throw new SiteBuildError(file, line, `equation (${eq.tag}) is tagged twice`);
   equations.push(eq);
-  return `<span class="equation" id="${eq.id}">${rendered}</span>`;
+  return `<span class="equation tagged" id="${eq.id}">${rendered}<span class="eq-tag">(${escapeHtml(eq.tag)})</span></span>`;
 }
 
 function snippet(html: string, at: number, end: number): string {

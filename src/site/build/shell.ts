@@ -84,7 +84,8 @@ const startDescription = 'Interaktive Ausgabe der Vorlesung „Mathematische Gru
 
 /**
  * Declared in every page, so the policy holds on any static server: scripts only from the site
- * itself (no inline script, no eval); inline styles stay allowed for KaTeX's style attributes.
+ * itself (no inline script, no eval); inline styles stay allowed for the style attributes in
+ * Temml's MathML.
  */
 export const contentSecurityPolicy = [
   "default-src 'self'", "script-src 'self'", "style-src 'self' 'unsafe-inline'", "img-src 'self' data: blob:",

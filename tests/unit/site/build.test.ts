@@ -19,11 +19,12 @@ const opts = (over: Partial<ChapterOptions> = {}): ChapterOptions => ({
 });
 
 describe('renderMath', () => {
-  it('typesets inline and display math with MathML and leaves other text alone', () => {
+  it('typesets inline and display math as MathML and leaves other text alone', () => {
     const { html } = renderMath('<p>Es gilt $a^2$ und</p>\n$$ b \\tag{1.3} $$', 'f');
-    expect(html).toContain('<p>Es gilt <span class="katex"><span class="katex-mathml"><math');
-    expect(html).toContain('<span class="equation" id="eq-1-3"><span class="katex-display">');
+    expect(html).toContain('<p>Es gilt <math><msup><mi>a</mi><mn>2</mn></msup></math> und</p>');
+    expect(html).toMatch(/^<span class="equation tagged" id="eq-1-3"><math display="block"[^>]*><mi>b<\/mi><\/math><span class="eq-tag">\(1\.3\)<\/span><\/span>$/m);
     expect(html).not.toContain('$');
+    expect(html).not.toContain('tml-tag'); // the number is not inside the formula
   });
 
   it('numbers tagged equations and refuses a tag used twice', () => {
@@ -44,10 +45,13 @@ describe('renderMath', () => {
     expect(html).toContain('<mtable');
   });
 
-  it('names file, line and formula when KaTeX fails, and rejects unclosed math', () => {
-    expect(() => renderMath('ok\n\n$\\frac{1}$', 'src/x.html')).toThrow(/^src\/x\.html:3: KaTeX cannot typeset \$\\frac\{1\}\$/);
+  it('names file, line and formula when a formula cannot be typeset, and rejects unclosed math', () => {
+    expect(() => renderMath('ok\n\n$\\frac{1}$', 'src/x.html')).toThrow(/^src\/x\.html:3: cannot typeset \$\\frac\{1\}\$: Unexpected end of input/);
+    expect(() => renderMath('$\\nosuchmacro$', 'src/x.html')).toThrow(/^src\/x\.html:1: cannot typeset \$\\nosuchmacro\$: Unsupported function name: \\nosuchmacro/);
     expect(() => renderMath('<p>Kosten $5</p>', 'src/x.html')).toThrow(/src\/x\.html:1: formula opened with \$ is not closed/);
-    expect(() => renderMath('$x \\tag{1}$', 'f')).toThrow(/f:1: KaTeX cannot typeset .*\\tag works only in display/);
+    expect(() => renderMath('$x \\tag{1}$', 'f')).toThrow(/f:1: cannot typeset .*\\tag works only in display/);
+    expect(() => renderMath('$$x \\tag{1} \\tag{2}$$', 'f')).toThrow(/f:1: a formula has one \\tag/);
+    expect(() => renderMath('$$x \\tag{ }$$', 'f')).toThrow(/f:1: empty \\tag\{\}/);
   });
 });
 
@@ -75,7 +79,7 @@ $$X = Mx \\tag{1.1}$$
     expect(r.toc.map((e) => [e.nr, e.id, e.children.map((c) => c.nr)])).toEqual([
       ['1.1', 's-1-1', ['1.1.1']], ['1.2', 's-1-2', []],
     ]);
-    expect(r.toc[0]!.titleHtml).toContain('class="katex"');
+    expect(r.toc[0]!.titleHtml).toContain('<math><mi>x</mi></math>');
     expect(r.html).toContain('<h2><a class="secnr" href="#s-1-1">1.1</a> Eins');
     expect(r.labels.get('s-1-1-1')).toBe('Abschnitt 1.1.1');
     expect(r.labels.get('eq-1-1')).toBe('(1.1)');
@@ -97,7 +101,7 @@ $$X = Mx \\tag{1.1}$$
     const r = processChapter(text, opts());
     expect(r.figures).toEqual([{ id: 'fig-a', demo: 'ch1/my-first-3d', label: 'Abbildung 1.1' }]);
     expect(r.omitted).toEqual([{ id: 'fig-b', demo: 'ch1/missing' }]);
-    expect(r.html).toContain('<figcaption><a class="fig-nr" href="#fig-a">Abbildung 1.1</a> Bild <span class="katex">');
+    expect(r.html).toContain('<figcaption><a class="fig-nr" href="#fig-a">Abbildung 1.1</a> Bild <math><mi>M</mi></math></figcaption>');
     expect(r.html).toContain('<details class="code"><summary>Code</summary><p class="code-file">src/chapters/ch1/my-first-3d.demo.ts</p>');
     expect(r.html).toContain('<span class="tok-c">// (1.1)</span>');
     expect(r.html).not.toContain('fig-b');
@@ -118,7 +122,7 @@ $$X = Mx \\tag{1.1}$$
       '<p>$\\frac{1}$</p>',
       '</section>',
     ].join('\n');
-    expect(() => processChapter(src, opts())).toThrow(/^text\.html:6: KaTeX cannot typeset/);
+    expect(() => processChapter(src, opts())).toThrow(/^text\.html:6: cannot typeset/);
   });
 
   it('fails on a missing demo in a strict build, naming the figure', () => {
@@ -191,6 +195,6 @@ describe('helpers', () => {
 describe('inline math and punctuation', () => {
   it('keeps a period after inline math on the formula line', () => {
     const { html } = renderMath('<p>also $z + a_3$. Weiter $x$ und</p>', 'f');
-    expect(html).toMatch(/<span class="nowrap"><span class="katex">.*<\/span>\.<\/span> Weiter <span class="katex">/);
+    expect(html).toBe('<p>also <math><mrow><mi>z</mi><mo>+</mo></mrow><mrow><msub><mi>a</mi><mn>3</mn></msub><mtext>.</mtext></mrow></math> Weiter <math><mi>x</mi></math> und</p>');
   });
 });
