@@ -8,7 +8,9 @@ type Theme = 'auto' | 'light' | 'dark';
 
 const themeKey = 'lehrbuch-theme';
 const themeLabels: Record<Theme, string> = { auto: 'automatisch', light: 'hell', dark: 'dunkel' };
-const themeShort: Record<Theme, string> = { auto: '◐ Auto', light: '☀ Hell', dark: '☾ Dunkel' };
+// The visible word is part of the accessible name (WCAG 2.5.3); the sign beside it is decoration.
+const themeWord: Record<Theme, string> = { auto: 'Auto', light: 'Hell', dark: 'Dunkel' };
+const themeSign: Record<Theme, string> = { auto: '◐', light: '☀', dark: '☾' };
 const nextTheme: Record<Theme, Theme> = { auto: 'light', light: 'dark', dark: 'auto' };
 
 /** Wire up the page shell. Safe to call on every page, once. */
@@ -30,7 +32,7 @@ function initScrollableRegions(doc: Document): void {
     }
   };
   update();
-  void doc.fonts?.ready.then(update);   // KaTeX's fonts arrive after the first layout and widen formulas
+  void doc.fonts?.ready.then(update);   // the math font arrives after the first layout and widens formulas
   let pending = 0;
   doc.defaultView?.addEventListener('resize', () => {
     cancelAnimationFrame(pending);
@@ -58,8 +60,11 @@ function initTheme(doc: Document): void {
   const button = doc.querySelector<HTMLButtonElement>('.theme-toggle');
   if (!button) return;
   const label = (): void => {
-    button.textContent = themeShort[theme];
-    button.setAttribute('aria-label', `Farbschema: ${themeLabels[theme]}`);
+    const sign = doc.createElement('span');
+    sign.setAttribute('aria-hidden', 'true');
+    sign.textContent = `${themeSign[theme]} `;
+    button.replaceChildren(sign, themeWord[theme]);
+    button.setAttribute('aria-label', `Farbschema: ${themeWord[theme]}`);
     button.title = `Farbschema: ${themeLabels[theme]} – umschalten auf ${themeLabels[nextTheme[theme]]}`;
   };
   label();

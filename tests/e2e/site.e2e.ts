@@ -175,20 +175,21 @@ test('theme toggle cycles auto -> hell -> dunkel and is remembered; prefers-colo
   await page.goto('kapitel/1.html');
   const toggle = page.locator('.theme-toggle');
   const bg = (): Promise<string> => page.evaluate(() => getComputedStyle(document.body).backgroundColor);
-  await expect(toggle).toHaveAccessibleName('Farbschema: automatisch');
+  await expect(toggle).toHaveAccessibleName('Farbschema: Auto');
+  await expect(toggle).toHaveText('◐ Auto'); // the visible word is in the accessible name (WCAG 2.5.3)
   const light = await bg();
   await toggle.click();
-  await expect(toggle).toHaveAccessibleName('Farbschema: hell');
+  await expect(toggle).toHaveAccessibleName('Farbschema: Hell');
   await toggle.click();
-  await expect(toggle).toHaveAccessibleName('Farbschema: dunkel');
+  await expect(toggle).toHaveAccessibleName('Farbschema: Dunkel');
   await expect(page.locator('html')).toHaveAttribute('data-theme', 'dark');
   const dark = await bg();
   expect(dark).not.toBe(light);
   await page.reload();
-  await expect(toggle).toHaveAccessibleName('Farbschema: dunkel');
+  await expect(toggle).toHaveAccessibleName('Farbschema: Dunkel');
   expect(await bg()).toBe(dark);
   await toggle.click();
-  await expect(toggle).toHaveAccessibleName('Farbschema: automatisch');
+  await expect(toggle).toHaveAccessibleName('Farbschema: Auto');
   await page.emulateMedia({ colorScheme: 'dark' });
   expect(await bg()).toBe(dark);
 });

@@ -23,6 +23,8 @@ export interface Engine {
   press(selector: string, key: 'ArrowLeft' | 'ArrowRight'): Promise<void>;
   /** Console errors and warnings the browser itself reported since the last `open` (Firefox only; WebKit has none to read). */
   consoleProblems(): string[];
+  /** The viewport as a PNG (for looking at a page in this engine; no test compares these). */
+  screenshot(): Promise<Buffer>;
   close(): Promise<void>;
 }
 
@@ -72,6 +74,10 @@ class Firefox implements Engine {
     return [...this.problems];
   }
 
+  async screenshot(): Promise<Buffer> {
+    return Buffer.from(await this.page.screenshot());
+  }
+
   async close(): Promise<void> {
     await this.browser.close();
   }
@@ -119,6 +125,10 @@ class WebKit implements Engine {
 
   consoleProblems(): string[] {
     return [];
+  }
+
+  async screenshot(): Promise<Buffer> {
+    return Buffer.from(await this.driver.takeScreenshot(), 'base64');
   }
 
   async close(): Promise<void> {

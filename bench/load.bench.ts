@@ -1,0 +1,85 @@
+// Page load of the built site in headless Chromium + SwiftShader (this machine), every page cold
+// (a new browser context each load), median of 5 loads, served on loopback like an offline host.
+// Prints the figures with their targets (issue 13) and says which are met; never fails.
+//   npm run bench:load                      the build in dist/
+//   npm run bench:load -- --compare=DIR     and an older build beside it, loads interleaved
+// Measured per page: HTML bytes, elements, first contentful paint, DOMContentLoaded, the longest
+// main-thread task while loading (PerformanceObserver 'longtask', from before the first byte
+// is parsed) and the sum of task time over 50 ms (what Lighthouse calls blocking time).
+import { spawn, type ChildProcess } from 'node:child_process';
+import { readFileSync, statSync } from 'node:fs';
+import { join, resolve } from 'node:path';
+import { chromium, type Browser } from '@playwright/test';
+import { chromiumArgs } from '../playwright.config';
+import { fmt, median, pages, table, verdict } from './report';
+
+const LOADS = Number(process.env.BENCH_LOADS ?? 5);
+const target = { fcp: 600, dcl: 900, longTask: 200, htmlKb: 400 };
+
+interface Build { readonly label: string; readonly dir: string; readonly port: number; server?: ChildProcess }
+
+const arg = (name: string) => process.argv.find((a) => a.startsWith(`--${name}=`))?.slice(name.length + 3);
+const builds: Build[] = [{ label: 'new', dir: 'dist', port: Number(process.env.BENCH_PORT ?? 4490) }];
+const compare = arg('compare');
+if (compare) builds.unshift({ label: 'old', dir: resolve(compare), port: builds[0]!.port + 1 });
+
+const observeLongTasks = () => {
+  const w = window as unknown as { __longTasks: number[] };
+  w.__longTasks = [];
+  new PerformanceObserver((list) => { for (const e of list.getEntries()) w.__longTasks.push(e.duration); }).observe({ type: 'longtask', buffered: true });
+};
+
+interface Load { fcp: number; dcl: number; longest: number; blocking: number; elements: number }
+
+async function load(browser: Browser, build: Build, path: string): Promise<Load> {
+  const context = await browser.newContext({ viewport: { width: 1200, height: 900 } });
+  const page = await context.newPage();
+  await page.addInitScript(observeLongTasks);
+  await page.goto(`http://127.0.0.1:${build.port}/lehrbuch/${path}`, { waitUntil: 'load' });
+  await page.waitForTimeout(500); // let the figures in view draw: their work counts as loading
+  const r = await page.evaluate(() => {
+    const nav = performance.getEntriesByType('navigation')[0] as PerformanceNavigationTiming;
+    const fcp = performance.getEntriesByName('first-contentful-paint')[0]?.startTime ?? NaN;
+    const tasks = (window as unknown as { __longTasks: number[] }).__longTasks;
+    return {
+      fcp, dcl: nav.domContentLoadedEventEnd, elements: document.getElementsByTagName('*').length,
+      longest: Math.max(0, ...tasks), blocking: tasks.reduce((a, d) => a + Math.max(0, d - 50), 0),
+    };
+  });
+  await context.close();
+  return r;
+}
+
+async function main(): Promise<void> {
+  for (const b of builds) {
+    b.server = spawn('node', ['scripts/serve.mjs', `--port=${b.port}`, '--base=/lehrbuch/', `--dir=${b.dir}`], { stdio: 'ignore' });
+  }
+  await new Promise((r) => setTimeout(r, 500));
+  const browser = await chromium.launch({ executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: chromiumArgs });
+  try {
+    console.log(`Page load, ${new Date().toISOString().slice(0, 10)}, ${readFileSync('/proc/cpuinfo', 'utf8').match(/model name\s*:\s*(.*)/)?.[1] ?? 'unknown CPU'}, headless Chromium + SwiftShader, median of ${LOADS} cold loads`);
+    const rows: (string | number)[][] = [];
+    for (const path of pages(builds.at(-1)!.dir)) {
+      const runs = new Map<string, Load[]>(builds.map((b) => [b.label, []]));
+      for (let i = 0; i < LOADS; i++) for (const b of builds) runs.get(b.label)!.push(await load(browser, b, path));
+      for (const b of builds) {
+        const r = runs.get(b.label)!;
+        const m = (k: keyof Load) => median(r.map((x) => x[k]));
+        const kb = statSync(join(b.dir, path)).size / 1024;
+        const chapter = path.startsWith('kapitel/');
+        rows.push([
+          path, b.label, fmt(kb, 0), chapter ? verdict(kb <= target.htmlKb) : '', m('elements'),
+          fmt(m('fcp'), 0), verdict(m('fcp') <= target.fcp), fmt(m('dcl'), 0), verdict(m('dcl') <= target.dcl),
+          fmt(m('longest'), 0), verdict(m('longest') <= target.longTask), fmt(m('blocking'), 0),
+        ]);
+      }
+    }
+    table(`Page load (targets: HTML ≤ ${target.htmlKb} kB per chapter, FCP ≤ ${target.fcp} ms, DCL ≤ ${target.dcl} ms, no task over ${target.longTask} ms)`,
+      ['page', 'build', 'HTML kB', 'met', 'elements', 'FCP ms', 'met', 'DCL ms', 'met', 'longest task ms', 'met', 'blocking ms'], rows);
+  } finally {
+    await browser.close();
+    for (const b of builds) b.server?.kill();
+  }
+}
+
+await main();
