@@ -22,22 +22,29 @@ export function initSiteUi(doc: Document = document): void {
   initScrollableRegions(doc);
 }
 
-/** Wide formulas, tables and code scroll sideways on narrow screens; make those reachable by keyboard. */
+/**
+ * Wide formulas, tables and code scroll sideways on narrow screens; make those reachable by
+ * keyboard. Checked when the browser has laid them out (ResizeObserver), never by forcing a layout
+ * of the whole page before its first paint.
+ */
 function initScrollableRegions(doc: Document): void {
-  const update = (): void => {
-    for (const el of doc.querySelectorAll<HTMLElement>('main .equation, main table, main pre')) {
-      const scrolls = el.scrollWidth > el.clientWidth;
-      if (scrolls && !el.hasAttribute('tabindex')) el.tabIndex = 0;
-      else if (!scrolls && el.getAttribute('tabindex') === '0') el.removeAttribute('tabindex');
-    }
+  const regions = [...doc.querySelectorAll<HTMLElement>('main .equation, main table, main pre')];
+  const update = (el: Element): void => {
+    const scrolls = el.scrollWidth > el.clientWidth;
+    if (scrolls && !el.hasAttribute('tabindex')) el.setAttribute('tabindex', '0');
+    else if (!scrolls && el.getAttribute('tabindex') === '0') el.removeAttribute('tabindex');
   };
-  update();
-  void doc.fonts?.ready.then(update);   // the math font arrives after the first layout and widens formulas
-  let pending = 0;
-  doc.defaultView?.addEventListener('resize', () => {
-    cancelAnimationFrame(pending);
-    pending = requestAnimationFrame(update);
-  });
+  const view = doc.defaultView;
+  if (view && 'ResizeObserver' in view) {
+    // The box and its content: the content widens when the math font arrives, the box when the
+    // window does. (Asking document.fonts.ready here would itself force a layout.)
+    const regionOf = new Map<Element, Element>();
+    for (const el of regions) for (const part of [el, el.firstElementChild]) if (part) regionOf.set(part, el);
+    const observer = new view.ResizeObserver((entries) => { for (const e of entries) update(regionOf.get(e.target)!); });
+    for (const part of regionOf.keys()) observer.observe(part);
+  } else {
+    view?.requestAnimationFrame(() => regions.forEach(update));
+  }
 }
 
 function storedTheme(): Theme {

@@ -220,6 +220,15 @@ test('phone layout: no horizontal scrolling, TOC above the text, wide formulas s
   const toc = await page.locator('.toc').boundingBox();
   const text = await page.locator('.chapter-text').boundingBox();
   expect(toc!.y + toc!.height).toBeLessThanOrEqual(text!.y);
+  // a formula wider than the phone scrolls in its own box, reachable by keyboard; once the
+  // screen is wide enough it fits and leaves the tab order again
+  await page.goto('kapitel/7.html');
+  const wide = page.locator('#eq-7-15');
+  expect(await wide.evaluate((e) => e.scrollWidth > e.clientWidth)).toBe(true);
+  await expect(wide).toHaveAttribute('tabindex', '0');
+  await expect(page.locator('#eq-7-2')).not.toHaveAttribute('tabindex');
+  await page.setViewportSize({ width: 1200, height: 900 });
+  await expect(wide).not.toHaveAttribute('tabindex');
 });
 
 test('print stylesheet hides navigation and code, keeps text, formulas and each figure as its picture', async ({ page }) => {
