@@ -1,8 +1,8 @@
 // The controls of a demo: labelled slider with number field, toggle, select, radio group,
-// button, typed point fields, matrix readout and text readout. Each control owns its value
-// (the point fields show points their demo owns); setting `value` updates the DOM and asks the
-// demo to redraw. Demo (demo.ts) creates them; authors use
-// `demo.slider(...)` etc., not these classes directly.
+// button, typed point fields, matrix readout and text readout (the matrix editor is in
+// matrix-panel.ts). Each control owns its value (the point fields show points their demo owns);
+// setting `value` updates the DOM and asks the demo to redraw. Demo (demo.ts) creates them;
+// authors use `demo.slider(...)` etc., not these classes directly.
 import { Vec3 } from '../math';
 import { decimalsOf, formatNumber, parseNumber } from './format';
 
@@ -19,10 +19,37 @@ function el<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, t
   return e;
 }
 
-/** A control whose value can be reset to its initial one. */
-export interface Resettable {
+/**
+ * A control as its Demo lists it (`demo.controls()`): by name, with its value, for the reset
+ * button and for whatever saves and restores a figure's state.
+ */
+export interface Control<T = unknown> {
+  /** Unique within the demo: the control's label. */
+  readonly name: string;
+  readonly value: T;
+  /**
+   * Sets a value that comes from outside the program (a link, a test): a number is clamped into
+   * the control's range; a value of the wrong kind throws a RangeError naming the control, and
+   * the old value stays.
+   */
+  setValue(value: unknown): void;
+  /** Back to the initial value. */
   reset(): void;
 }
+
+/** The RangeError of a refused `setValue`. */
+export function refused(name: string, value: unknown, expected: string): RangeError {
+  let shown: string;
+  try {
+    shown = JSON.stringify(value) ?? String(value);
+  } catch {
+    shown = String(value);
+  }
+  return new RangeError(`Control '${name}': ${shown.slice(0, 60)} is not ${expected}`);
+}
+
+/** Decimals a typed value may have beyond those of the slider's field. */
+const TYPED_EXTRA_DECIMALS = 2;
 
 export interface SliderOptions {
   label: string;
@@ -40,15 +67,21 @@ export interface SliderOptions {
   onChange?(value: number): void;
 }
 
-/** Slider with a number field beside it. Typed values are clamped to [min, max]; text that is no number is rejected. */
-export class Slider implements Resettable {
+/**
+ * Slider with a number field beside it. Typed values are clamped to [min, max], not snapped to
+ * the step (the range input shows the nearest position); text that is no number is rejected.
+ */
+export class Slider implements Control<number> {
   readonly element: HTMLElement;
+  readonly name: string;
   readonly min: number;
   readonly max: number;
   readonly step: number;
   private current: number;
   private readonly initial: number;
   private readonly decimals: number;
+  /** Decimals the field shows now: more than `decimals` only for a typed value. */
+  private shownDecimals: number;
   private readonly range: HTMLInputElement;
   private readonly number: HTMLInputElement;
 
@@ -58,7 +91,8 @@ export class Slider implements Resettable {
     this.min = min;
     this.max = max;
     this.step = step;
-    this.decimals = options.decimals ?? decimalsOf(step);
+    this.name = label;
+    this.shownDecimals = this.decimals = options.decimals ?? decimalsOf(step);
     this.current = this.initial = this.clamp(value);
     const id = uid('slider');
     this.element = el('div', 'demo-control demo-slider');
@@ -91,21 +125,31 @@ export class Slider implements Resettable {
     this.set(v);
   }
 
-  /** One step up (+1) or down (-1), rounded to the step's decimals so 0.05 steps stay exact. */
+  /** To the next position of the step grid above (+1) or below (-1): one step from a position, less from a typed value. */
   nudge(direction: 1 | -1): void {
-    const d = decimalsOf(this.step);
-    this.set(Number((this.current + direction * this.step).toFixed(d)));
+    const k = (this.current - this.min) / this.step;
+    const onGrid = Math.abs(k - Math.round(k)) < 1e-9;
+    const next = onGrid ? Math.round(k) + direction : direction > 0 ? Math.ceil(k) : Math.floor(k);
+    this.set(this.gridValue(next));
   }
 
   reset(): void {
     this.set(this.initial);
   }
 
-  private set(v: number): void {
+  /** A number, clamped (and rounded as a typed one); anything else is refused. */
+  setValue(value: unknown): void {
+    if (typeof value !== 'number' || !Number.isFinite(value)) throw refused(this.name, value, 'a number');
+    this.setTyped(value);
+  }
+
+  private set(v: number, typed = false): void {
     if (!Number.isFinite(v)) return;
     const next = this.clamp(v);
     const changed = next !== this.current;
     this.current = next;
+    const precision = this.decimals + TYPED_EXTRA_DECIMALS;
+    this.shownDecimals = typed ? Math.min(precision, Math.max(this.decimals, decimalsOf(next))) : this.decimals;
     this.show();
     if (changed) {
       this.options.onChange?.(next);
@@ -124,21 +168,30 @@ export class Slider implements Resettable {
     }
     this.number.removeAttribute('aria-invalid');
     this.number.title = '';
-    this.set(this.snap(typed));
+    this.setTyped(typed);
     this.show();
   }
 
+  /** A typed value keeps its decimals up to the field's precision: clamped, never snapped to the step. */
+  private setTyped(v: number): void {
+    this.set(Number(v.toFixed(this.decimals + TYPED_EXTRA_DECIMALS)), true);
+  }
+
   private show(clearInvalid = true): void {
-    this.range.value = String(this.current);
-    this.number.value = formatNumber(this.current, this.decimals);
+    this.range.value = String(this.snap(this.current));
+    this.number.value = formatNumber(this.current, this.shownDecimals);
     if (clearInvalid && this.number.getAttribute('aria-invalid') === 'true' && document.activeElement !== this.number) {
       this.number.removeAttribute('aria-invalid');
     }
   }
 
-  /** The nearest value on the step grid min + k·step. */
+  /** The nearest position of the range input: the step grid min + k·step. */
   private snap(v: number): number {
-    const k = Math.round((v - this.min) / this.step);
+    return this.clamp(this.gridValue(Math.round((v - this.min) / this.step)));
+  }
+
+  /** min + k·step, rounded to the step's decimals so 0.05 steps stay exact. */
+  private gridValue(k: number): number {
     return Number((this.min + k * this.step).toFixed(decimalsOf(this.step)));
   }
 
@@ -154,12 +207,14 @@ export interface ToggleOptions {
 }
 
 /** A checkbox. */
-export class Toggle implements Resettable {
+export class Toggle implements Control<boolean> {
   readonly element: HTMLElement;
+  readonly name: string;
   private readonly input: HTMLInputElement;
   private readonly initial: boolean;
 
   constructor(private readonly options: ToggleOptions, private readonly changed: () => void) {
+    this.name = options.label;
     this.initial = options.value;
     this.element = el('label', 'demo-control demo-toggle');
     this.input = el('input');
@@ -183,6 +238,12 @@ export class Toggle implements Resettable {
     this.value = this.initial;
   }
 
+  /** true or false; anything else is refused. */
+  setValue(value: unknown): void {
+    if (typeof value !== 'boolean') throw refused(this.name, value, 'true or false');
+    this.value = value;
+  }
+
   private notify(): void {
     this.options.onChange?.(this.input.checked);
     this.changed();
@@ -198,14 +259,16 @@ export interface ChoiceOptions<T extends string> {
 }
 
 /** One of several values, as a <select> (style 'select') or a radio group (style 'radio'). */
-export class Choice<T extends string> implements Resettable {
+export class Choice<T extends string> implements Control<T> {
   readonly element: HTMLElement;
+  readonly name: string;
   private current: T;
   private readonly initial: T;
   private readonly inputs: (HTMLInputElement | HTMLOptionElement)[] = [];
   private readonly select: HTMLSelectElement | null = null;
 
   constructor(private readonly options: ChoiceOptions<T>, style: 'select' | 'radio', private readonly changed: () => void) {
+    this.name = options.label;
     const values = Object.keys(options.options) as T[];
     if (!values.includes(options.value)) throw new RangeError(`Choice '${options.label}': value '${options.value}' is not an option`);
     this.current = this.initial = options.value;
@@ -253,8 +316,16 @@ export class Choice<T extends string> implements Resettable {
     this.set(this.initial);
   }
 
+  /** One of the options' values; anything else is refused. */
+  setValue(value: unknown): void {
+    if (typeof value !== 'string' || !Object.hasOwn(this.options.options, value)) {
+      throw refused(this.name, value, `one of ${Object.keys(this.options.options).join(', ')}`);
+    }
+    this.set(value as T);
+  }
+
   private set(v: T): void {
-    if (!(v in this.options.options)) throw new RangeError(`Choice '${this.options.label}': '${v}' is not an option`);
+    if (!Object.hasOwn(this.options.options, v)) throw new RangeError(`Choice '${this.options.label}': '${v}' is not an option`);
     if (this.select) this.select.value = v;
     for (const i of this.inputs) (i as HTMLInputElement).checked = i.value === v;
     if (v === this.current) return;

@@ -2,9 +2,10 @@
 // page's shared GL host. See README.md for the contract and a complete example.
 import './controls.css';
 import {
-  Choice, type ChoiceOptions, keySymbol, MatrixReadout, type MatrixOptions, PointFields, type Resettable, Slider,
+  Choice, type ChoiceOptions, type Control, keySymbol, MatrixReadout, type MatrixOptions, PointFields, Slider,
   type SliderOptions, TextReadout, type ReadoutOptions, Toggle, type ToggleOptions, uid,
 } from './controls';
+import { MatrixEditor, type MatrixEditorOptions } from './matrix-panel';
 import { type Client, type GLEventListener, host } from './host';
 import { wrapDegrees } from './pointer';
 import { ShaderError } from './shaders';
@@ -63,11 +64,11 @@ export class Demo implements Client {
   private readonly body: HTMLElement;
   private readonly stage: HTMLElement;
   private readonly message: HTMLElement;
-  private readonly controls: HTMLElement;
+  private readonly controlArea: HTMLElement;
   private readonly readouts: HTMLElement;
   private readonly status: HTMLElement;
   private readonly hint: HTMLElement;
-  private readonly resettable: Resettable[] = [];
+  private readonly controlList: Control[] = [];
   private readonly resetHooks: (() => void)[] = [];
   private readonly keyBindings = new Map<string, () => void>();
   private readonly keyHints: string[] = [];
@@ -98,7 +99,7 @@ export class Demo implements Client {
     this.message = div('demo-message');
     this.message.hidden = true;
     this.stage.append(this.canvas, this.message);
-    this.controls = div('demo-controls');
+    this.controlArea = div('demo-controls');
     this.readouts = div('demo-readouts');
     this.hint = div('demo-hint');
     this.hint.hidden = true;
@@ -106,7 +107,7 @@ export class Demo implements Client {
     this.status.id = uid('demo-status');
     this.status.setAttribute('aria-live', 'polite');
     this.canvas.setAttribute('aria-describedby', this.status.id);
-    this.body.append(this.stage, this.controls, this.hint, this.readouts, this.status);
+    this.body.append(this.stage, this.controlArea, this.hint, this.readouts, this.status);
     figure.insertBefore(this.body, figure.querySelector('figcaption'));
     figure.dataset.frames = '0';
 
@@ -162,6 +163,25 @@ export class Demo implements Client {
   }
 
   /**
+   * An editable matrix (a grid of number fields, German decimals, clamped to ±limit); read
+   * `.value` (rows) in display. It is placed in the controls area; move its `element` where the
+   * figure wants it (e.g. into a Falk scheme).
+   */
+  matrixEditor(options: MatrixEditorOptions): MatrixEditor {
+    const m = new MatrixEditor(options, () => this.redraw());
+    this.addControl(m.element, m);
+    return m;
+  }
+
+  /**
+   * Every control (slider, toggle, select, radio, matrix editor) in the order it was made: each
+   * with its unique `name`, its `value` and `setValue` for values from outside (a link).
+   */
+  controls(): readonly Control[] {
+    return [...this.controlList];
+  }
+
+  /**
    * Fields to type points in, in a disclosure below the demo (`summary` is its title), e.g. for
    * the handles of pointer.ts: `demo.pointFields('Punkte als Zahlen eingeben').add({ name: 'A', dims: 2, get, set, limit: 5, decimals: 1 })`.
    * Call `show()` after the points moved by other means.
@@ -176,7 +196,7 @@ export class Demo implements Client {
       options.onClick();
       this.redraw();
     });
-    this.controls.append(b);
+    this.controlArea.append(b);
     return b;
   }
 
@@ -325,7 +345,7 @@ export class Demo implements Client {
     if (this.options.animated) {
       this.playButton = button('', () => (this.playing = !this.playing));
       this.playButton.classList.add('demo-play');
-      this.controls.prepend(this.playButton);
+      this.controlArea.prepend(this.playButton);
       this.showPlaying();
       if (this.options.autoplay !== false && !testMode && !prefersReducedMotion()) this.playing = true;
     }
@@ -382,16 +402,17 @@ export class Demo implements Client {
     this.canvas.hidden = true;
   }
 
-  private addControl(element: HTMLElement, control: Resettable): void {
-    this.controls.append(element);
-    this.resettable.push(control);
+  private addControl(element: HTMLElement, control: Control): void {
+    if (this.controlList.some((c) => c.name === control.name)) throw new Error(`Demo: two controls are named '${control.name}'`);
+    this.controlArea.append(element);
+    this.controlList.push(control);
     this.ensureResetButton();
   }
 
   private ensureResetButton(): void {
     if (this.resetButton) return;
     this.resetButton = button('Zurücksetzen', () => {
-      for (const c of this.resettable) c.reset();
+      for (const c of this.controlList) c.reset();
       for (const h of this.resetHooks) h();
       this.redraw();
     });

@@ -1,7 +1,8 @@
-// Matrices of any size (2 x 2, m x n) as live tables and as editable grids of number fields,
-// for the figures whose matrices Demo.matrix (Mat3 / Mat4) does not cover, and a slot in the
-// figure's controls / readouts area to put them.
+// Matrices of any size (2 x 2, m x n) as live tables and as editable grids of number fields
+// (the control behind demo.matrixEditor), for the figures whose matrices Demo.matrix (Mat3 /
+// Mat4) does not cover, and a slot in the figure's controls / readouts area to put them.
 import './matrix-panel.css';
+import { type Control, refused } from './controls';
 import { formatNumber, parseNumber } from './format';
 
 /** A matrix as its rows, written as on paper: m[i][j] is the element in row i, column j (0-based). */
@@ -68,23 +69,41 @@ export class MatrixView {
   }
 }
 
-/** An editable matrix: a grid of number fields. Bad text is marked and the old value kept. */
-export class MatrixEditor {
+export interface MatrixEditorOptions {
+  /** The matrix's name, e.g. 'A': its label and the control's name. */
+  label: string;
+  /** The initial entries, as rows. */
+  value: Matrix;
+  /** Typed entries are clamped to [-limit, limit]; default 1000. */
+  limit?: number;
+  /** After every change of the entries (typed, set, reset). */
+  onChange?(value: number[][]): void;
+}
+
+/**
+ * An editable matrix: a grid of number fields, created by `demo.matrixEditor`. Typed numbers
+ * are clamped to ±limit; bad text is marked and the old value kept.
+ */
+export class MatrixEditor implements Control<number[][]> {
   readonly element: HTMLElement;
+  readonly name: string;
   private values: number[][];
   private readonly initial: number[][];
+  private readonly limit: number;
   private readonly grid: HTMLElement;
   private inputs: HTMLInputElement[][] = [];
 
-  /** @param onChange - called after every accepted edit */
-  constructor(private readonly label: string, values: Matrix, private readonly onChange: () => void) {
-    this.values = values.map((r) => [...r]);
-    this.initial = values.map((r) => [...r]);
+  /** @param changed - called after every change (the Demo redraws) */
+  constructor(private readonly options: MatrixEditorOptions, private readonly changed: () => void) {
+    this.name = options.label;
+    this.limit = options.limit ?? 1000;
+    this.initial = this.checked(options.value);
+    this.values = this.initial.map((r) => [...r]);
     this.element = el('div', 'demo-control ch-editor');
-    this.element.dataset.editor = label;
+    this.element.dataset.editor = this.name;
     this.grid = el('div', 'ch-editor-grid');
     this.grid.setAttribute('role', 'group');
-    this.element.append(el('span', 'demo-label ch-editor-name', `${label} =`), this.grid);
+    this.element.append(el('span', 'demo-label ch-editor-name', `${this.name} =`), this.grid);
     this.build();
   }
 
@@ -92,19 +111,53 @@ export class MatrixEditor {
     return this.values.map((r) => [...r]);
   }
 
-  /** Replaces all entries (size may change); the fields follow. */
+  /** Replaces all entries (the size may change: the fields follow). */
   set value(m: Matrix) {
-    this.values = m.map((r) => [...r]);
-    this.build();
+    this.set(this.checked(m));
   }
 
   reset(): void {
-    this.value = this.initial;
+    this.set(this.initial);
+  }
+
+  /** Rows of numbers of the size shown now, each clamped to ±limit; anything else is refused. */
+  setValue(value: unknown): void {
+    const rows = this.values.length, cols = this.values[0]?.length ?? 0;
+    const ok = Array.isArray(value) && value.length === rows
+      && value.every((r) => Array.isArray(r) && r.length === cols && r.every((x) => typeof x === 'number' && Number.isFinite(x)));
+    if (!ok) throw refused(this.name, value, `a ${rows} × ${cols} matrix of numbers`);
+    this.set((value as number[][]).map((r) => r.map((x) => this.clamp(x))));
   }
 
   /** The input of row i, column j (0-based), for hover effects. */
   input(i: number, j: number): HTMLInputElement | undefined {
     return this.inputs[i]?.[j];
+  }
+
+  private set(m: Matrix): void {
+    const same = m.length === this.values.length && m.every((r, i) => r.length === this.values[i]!.length && r.every((x, j) => x === this.values[i]![j]));
+    if (same) return;
+    this.values = m.map((r) => [...r]);
+    this.build();
+    this.notify();
+  }
+
+  private notify(): void {
+    this.options.onChange?.(this.value);
+    this.changed();
+  }
+
+  /** A copy of `m`, which must be rectangular with finite entries. */
+  private checked(m: Matrix): number[][] {
+    const cols = m[0]?.length ?? 0;
+    if (m.length === 0 || cols === 0 || m.some((r) => r.length !== cols || r.some((x) => !Number.isFinite(x)))) {
+      throw new RangeError(`MatrixEditor '${this.options.label}': the rows must be equally long and hold finite numbers`);
+    }
+    return m.map((r) => [...r]);
+  }
+
+  private clamp(x: number): number {
+    return Math.min(this.limit, Math.max(-this.limit, x));
   }
 
   private build(): void {
@@ -115,28 +168,31 @@ export class MatrixEditor {
       const input = el('input', 'demo-number ch-cell');
       Object.assign(input, { type: 'text', inputMode: 'decimal', autocomplete: 'off', spellcheck: false, size: 4 });
       input.value = formatNumber(x, decimalsFor(x));
-      input.setAttribute('aria-label', `${this.label} Zeile ${i + 1}, Spalte ${j + 1}`);
+      input.setAttribute('aria-label', `${this.name} Zeile ${i + 1}, Spalte ${j + 1}`);
       const commit = () => {
-        const v = parseNumber(input.value);
-        if (v === null) {
+        const typed = parseNumber(input.value);
+        const old = this.values[i]![j]!;
+        if (typed === null) {
           // Not a number: keep the old value and show it again.
           input.setAttribute('aria-invalid', 'true');
           input.title = 'Keine Zahl – der bisherige Wert bleibt.';
-          input.value = formatNumber(this.values[i]![j]!, decimalsFor(this.values[i]![j]!));
+          input.value = formatNumber(old, decimalsFor(old));
           return;
         }
         input.removeAttribute('aria-invalid');
         input.title = '';
-        if (v === this.values[i]![j]) return;
+        const v = this.clamp(typed);
+        input.value = formatNumber(v, decimalsFor(v));
+        if (v === old) return;
         this.values[i]![j] = v;
-        this.onChange();
+        this.notify();
       };
       input.addEventListener('change', commit);
       input.addEventListener('keydown', (e) => e.key === 'Enter' && commit());
       return input;
     }));
     this.grid.replaceChildren(...this.inputs.flat());
-    this.grid.setAttribute('aria-label', `Matrix ${this.label}, ${rows} Zeilen, ${cols} Spalten`);
+    this.grid.setAttribute('aria-label', `Matrix ${this.name}, ${rows} Zeilen, ${cols} Spalten`);
   }
 }
 

@@ -180,13 +180,23 @@ test('number fields: garbage is rejected and the field restored, numbers are cla
   });
   await expect(number).toHaveValue('180');              // clamped to the maximum
   await expect(number).not.toHaveAttribute('aria-invalid', 'true');
-  await number.fill('−12,4');
-  await number.press('Enter');
-  await expect(number).toHaveValue('−12');              // typed values snap to the step (1°)
+  // Typed values are only clamped, not snapped to the step (1°): the range shows the nearest position.
+  await redrawn(figure, async () => {
+    await number.fill('−12,4');
+    await number.press('Enter');
+  });
+  await expect(number).toHaveValue('−12,4');
   await expect(range).toHaveValue('-12');
+  const typed = await readMatrix(figure, 'V');
+  await redrawn(figure, async () => {                   // −12 is another value: the view turns by 0.4°
+    await number.fill('−12');
+    await number.press('Enter');
+  });
+  expect(await readMatrix(figure, 'V')).not.toEqual(typed);
   await number.fill('7.6');
   await number.press('Enter');
-  await expect(number).toHaveValue('8');
+  await expect(number).toHaveValue('7,6');
+  await expect(range).toHaveValue('8');
 });
 
 test('each canvas has an accessible name and a live description', async ({ page }) => {

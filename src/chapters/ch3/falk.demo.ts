@@ -4,7 +4,7 @@
 import './tables.css';
 import { MatrixMN, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MatrixEditor, MyShaders, note, type RGB, slot, Transform, VertexArray,
+  Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MyShaders, note, type RGB, slot, Transform, VertexArray,
 } from '../../gl';
 const { canMultiply, describe, multiply, productTerms, resize } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 type Matrix = MatrixMN.Matrix;
@@ -27,21 +27,18 @@ export function mount(figure: HTMLElement): Dispose {
     showResult();
     demo.redraw();
   };
-  const editA = new MatrixEditor('A', A0, changed);
-  const editB = new MatrixEditor('B', B0, changed);
+  const editA = demo.matrixEditor({ label: 'A', value: A0, onChange: changed });
+  const editB = demo.matrixEditor({ label: 'B', value: B0, onChange: changed });
   let C: number[][] | null = null;                              // the product, null when it is not defined
   let hot: { i: number; j: number } | null = { i: 1, j: 1 };   // the result cell under the pointer
   demo.onReset(() => {
-    editA.reset();
-    editB.reset();
     hot = { i: 1, j: 1 };
     changed();
   });
   function resizeEditors() {
-    editA.value = resize(editA.value, m.value, n.value);
-    editB.value = resize(editB.value, p.value, r.value);
     hot = null;
-    changed();
+    editA.value = resize(editA.value, m.value, n.value);   // each calls changed
+    editB.value = resize(editB.value, p.value, r.value);
   }
 
   // The scheme as a table: B top right, A bottom left, the product bottom right.

@@ -3,7 +3,7 @@
 // and BA do to the letter F.
 import { MatrixMN } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, embed2, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixEditor, MatrixView, MyShaders, note, planeView, slot, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, embed2, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, slot, Transform, VertexArray,
 } from '../../gl';
 const { equal, multiply, power, transpose } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 
@@ -14,13 +14,9 @@ export function mount(figure: HTMLElement): Dispose {
     showLaws();
     demo.redraw();
   };
-  const editA = new MatrixEditor('A', [[1, 1], [0, 1]], changed);   // a shear
-  const editB = new MatrixEditor('B', [[0, -1], [1, 0]], changed);  // a quarter turn
+  const editA = demo.matrixEditor({ label: 'A', value: [[1, 1], [0, 1]], onChange: changed });   // a shear
+  const editB = demo.matrixEditor({ label: 'B', value: [[0, -1], [1, 0]], onChange: changed });  // a quarter turn
   const n = demo.slider({ label: 'Exponent n', min: 0, max: 6, value: 2, onChange: () => showLaws() });
-  demo.onReset(() => {
-    editA.reset();
-    editB.reset();
-  });
   const editors = document.createElement('div');
   editors.className = 'ch-row';
   editors.append(editA.element, editB.element);

@@ -3,7 +3,7 @@
 // (3.8); if A is singular they do not meet in one point.
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawOutline, drawPolygon, drawSegment, fitOrtho, formatNumber, formatVector, initShaders, MAP_COLORS, MatrixEditor, MatrixView, MyShaders, note, type RGB, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawOutline, drawPolygon, drawSegment, fitOrtho, formatNumber, formatVector, initShaders, MAP_COLORS, MatrixView, MyShaders, note, type RGB, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { planeInCube, planeLineInCube, solve } from './planes';
 
@@ -23,20 +23,16 @@ export function mount(figure: HTMLElement): Dispose {
     showSolution();
     demo.redraw();
   };
-  const editA = new MatrixEditor('A', A0, changed);
-  const editb = new MatrixEditor('b', b0, changed);
+  const editA = demo.matrixEditor({ label: 'A', value: A0, onChange: changed });
+  const editb = demo.matrixEditor({ label: 'b', value: b0, onChange: changed });
   const editors = document.createElement('div');
   editors.className = 'ch-row';
   editors.append(editA.element, editb.element);
   slot(figure, 'controls').prepend(editors);
-  demo.button({ label: 'singuläres Beispiel', onClick: () => { editA.value = A_SINGULAR; editb.value = b_SINGULAR; showSolution(); } });
+  demo.button({ label: 'singuläres Beispiel', onClick: () => { editA.value = A_SINGULAR; editb.value = b_SINGULAR; } });
   const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 35, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
   const elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
   demo.dragOrbit({ azimuth: azimut, elevation });
-  demo.onReset(() => {
-    editA.reset();
-    editb.reset();
-  });
 
   const system = () => {
     const [r0, r1, r2] = editA.value as [number[], number[], number[]];
