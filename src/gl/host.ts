@@ -651,6 +651,7 @@ export function resetState(gl: WebGL2RenderingContext, width: number, height: nu
   gl.disable(gl.SAMPLE_ALPHA_TO_COVERAGE);
   gl.disable(gl.SAMPLE_COVERAGE);
   gl.disable(gl.RASTERIZER_DISCARD);
+  gl.enable(gl.DITHER);
   gl.lineWidth(1);
   gl.useProgram(null);
   gl.bindVertexArray(null);
