@@ -5,9 +5,11 @@
 // the bindings, the bytes of each buffer, the attribute pointers of each vertex array object,
 // the last value of each uniform. Misuse that a real context reports with an error code
 // (a uniform for a program that is not in use, a draw reading past the end of a buffer, ...)
-// lands in `errors`, so a test can require it to be empty.
+// lands in `errors`, so a test can require it to be empty. The fixed-function state that
+// resetState (host.ts) restores is kept in `state`, one entry per piece of state, starting at
+// WebGL's defaults (`FakeGL.defaultState()`), so a test can compare it after a reset.
 
-export type FakeKind = 'buffer' | 'vertexArray' | 'shader' | 'program';
+export type FakeKind = 'buffer' | 'vertexArray' | 'shader' | 'program' | 'texture' | 'framebuffer' | 'renderbuffer' | 'sampler' | 'query';
 
 /** A GL object handed out by create*: its kind and a serial number (1, 2, ... per fake). */
 export interface FakeObject {
@@ -85,6 +87,66 @@ export class FakeGL {
   readonly VERTEX_SHADER = 0x8b31;
   readonly COMPILE_STATUS = 0x8b81;
   readonly LINK_STATUS = 0x8b82;
+  readonly UNIFORM_BUFFER = 0x8a11;
+  readonly PIXEL_UNPACK_BUFFER = 0x88ec;
+  readonly FRAMEBUFFER = 0x8d40;
+  readonly RENDERBUFFER = 0x8d41;
+  readonly COLOR_BUFFER_BIT = 0x4000;
+  readonly DEPTH_BUFFER_BIT = 0x0100;
+  readonly STENCIL_BUFFER_BIT = 0x0400;
+  // capabilities (enable / disable)
+  readonly BLEND = 0x0be2;
+  readonly CULL_FACE = 0x0b44;
+  readonly DEPTH_TEST = 0x0b71;
+  readonly DITHER = 0x0bd0;
+  readonly POLYGON_OFFSET_FILL = 0x8037;
+  readonly RASTERIZER_DISCARD = 0x8c89;
+  readonly SAMPLE_ALPHA_TO_COVERAGE = 0x809e;
+  readonly SAMPLE_COVERAGE = 0x80a0;
+  readonly SCISSOR_TEST = 0x0c11;
+  readonly STENCIL_TEST = 0x0b90;
+  // function and operation values
+  readonly NEVER = 0x0200;
+  readonly LESS = 0x0201;
+  readonly ALWAYS = 0x0207;
+  readonly ZERO = 0;
+  readonly ONE = 1;
+  readonly SRC_ALPHA = 0x0302;
+  readonly ONE_MINUS_SRC_ALPHA = 0x0303;
+  readonly FUNC_ADD = 0x8006;
+  readonly FUNC_SUBTRACT = 0x800a;
+  readonly KEEP = 0x1e00;
+  readonly REPLACE = 0x1e01;
+  readonly INCR = 0x1e02;
+  readonly FRONT = 0x0404;
+  readonly BACK = 0x0405;
+  readonly FRONT_AND_BACK = 0x0408;
+  readonly CW = 0x0900;
+  readonly CCW = 0x0901;
+  // textures and pixel storage
+  readonly TEXTURE_2D = 0x0de1;
+  readonly TEXTURE_CUBE_MAP = 0x8513;
+  readonly TEXTURE_3D = 0x806f;
+  readonly TEXTURE_2D_ARRAY = 0x8c1a;
+  readonly TEXTURE0 = 0x84c0;
+  readonly UNPACK_FLIP_Y_WEBGL = 0x9240;
+  readonly UNPACK_PREMULTIPLY_ALPHA_WEBGL = 0x9241;
+  readonly UNPACK_ALIGNMENT = 0x0cf5;
+  readonly PACK_ALIGNMENT = 0x0d05;
+  /** Texture units modelled (WebGL 2 guarantees at least 16). */
+  static readonly TEXTURE_UNITS = 16;
+
+  /**
+   * The fixed-function state after context creation (WebGL 2 specification), keyed by what it is:
+   * 'enabled:0x0be2' for a capability, 'texture:3:0x0de1' for unit 3's TEXTURE_2D binding, ...
+   */
+  static defaultState(): Map<string, unknown> {
+    const g = new FakeGL();
+    return g.state;
+  }
+
+  /** The fixed-function state now (see defaultState). */
+  readonly state = new Map<string, unknown>();
 
   /** Every call, in order. */
   readonly calls: GLCall[] = [];
@@ -106,6 +168,32 @@ export class FakeGL {
   private vertexArray: FakeVertexArray | null = null;
   private arrayBuffer: FakeBuffer | null = null;
   private readonly uniformValues = new Map<FakeObject, Map<string, unknown[]>>();
+
+  constructor() {
+    const ones = 0xffffffff;
+    const entries: [string, unknown][] = [
+      ['framebuffer', null], ['renderbuffer', null], ['viewport', [0, 0, 300, 150]], ['scissor', [0, 0, 300, 150]],
+      ['clearColor', [0, 0, 0, 0]], ['clearDepth', 1], ['clearStencil', 0], ['colorMask', [true, true, true, true]],
+      ['depthMask', true], ['depthFunc', this.LESS], ['depthRange', [0, 1]],
+      ['blendFunc', [this.ONE, this.ZERO, this.ONE, this.ZERO]], ['blendEquation', [this.FUNC_ADD, this.FUNC_ADD]], ['blendColor', [0, 0, 0, 0]],
+      ['cullFace', this.BACK], ['frontFace', this.CCW], ['polygonOffset', [0, 0]],
+      ['stencilFunc:front', [this.ALWAYS, 0, ones]], ['stencilFunc:back', [this.ALWAYS, 0, ones]],
+      ['stencilOp:front', [this.KEEP, this.KEEP, this.KEEP]], ['stencilOp:back', [this.KEEP, this.KEEP, this.KEEP]],
+      ['stencilMask:front', ones], ['stencilMask:back', ones], ['lineWidth', 1],
+      ['program', null], ['vertexArray', null], [`buffer:${hex(this.ARRAY_BUFFER)}`, null], [`buffer:${hex(this.UNIFORM_BUFFER)}`, null],
+      [`buffer:${hex(this.PIXEL_UNPACK_BUFFER)}`, null], ['activeTexture', this.TEXTURE0],
+      [`pixelStore:${hex(this.UNPACK_FLIP_Y_WEBGL)}`, false], [`pixelStore:${hex(this.UNPACK_PREMULTIPLY_ALPHA_WEBGL)}`, false],
+      [`pixelStore:${hex(this.UNPACK_ALIGNMENT)}`, 4], [`pixelStore:${hex(this.PACK_ALIGNMENT)}`, 4],
+    ];
+    for (const cap of [this.BLEND, this.CULL_FACE, this.DEPTH_TEST, this.POLYGON_OFFSET_FILL, this.RASTERIZER_DISCARD,
+      this.SAMPLE_ALPHA_TO_COVERAGE, this.SAMPLE_COVERAGE, this.SCISSOR_TEST, this.STENCIL_TEST]) entries.push([`enabled:${hex(cap)}`, false]);
+    entries.push([`enabled:${hex(this.DITHER)}`, true]);
+    for (let unit = 0; unit < FakeGL.TEXTURE_UNITS; unit++) {
+      for (const target of this.textureTargets()) entries.push([`texture:${unit}:${hex(target)}`, null]);
+      entries.push([`sampler:${unit}`, null]);
+    }
+    for (const [k, v] of entries) this.state.set(k, v);
+  }
 
   /** This fake, typed as the context the code under test expects. */
   get gl(): WebGL2RenderingContext {
@@ -178,8 +266,12 @@ export class FakeGL {
 
   bindBuffer(target: number, buffer: WebGLBuffer | null): void {
     this.record('bindBuffer', [target, buffer]);
-    this.requireTarget('bindBuffer', target);
-    this.arrayBuffer = buffer as FakeBuffer | null;
+    if (target !== this.ARRAY_BUFFER && target !== this.UNIFORM_BUFFER && target !== this.PIXEL_UNPACK_BUFFER) {
+      return this.error(`bindBuffer: target 0x${target.toString(16)} is not modelled`);
+    }
+    this.requireKind('bindBuffer', buffer, 'buffer');
+    this.state.set(`buffer:${hex(target)}`, buffer);
+    if (target === this.ARRAY_BUFFER) this.arrayBuffer = buffer as FakeBuffer | null;
   }
 
   bufferData(target: number, sizeOrData: number | ArrayBufferView | ArrayBuffer, usage: number, srcOffset = 0, length = 0): void {
@@ -219,6 +311,7 @@ export class FakeGL {
   bindVertexArray(vertexArray: WebGLVertexArrayObject | null): void {
     this.record('bindVertexArray', [vertexArray]);
     this.vertexArray = vertexArray as FakeVertexArray | null;
+    this.state.set('vertexArray', vertexArray);
   }
 
   enableVertexAttribArray(location: number): void {
@@ -250,6 +343,7 @@ export class FakeGL {
   useProgram(program: WebGLProgram | null): void {
     this.record('useProgram', [program]);
     this.program = program as FakeProgram | null;
+    this.state.set('program', program);
   }
 
   getUniformLocation(program: WebGLProgram, name: string): WebGLUniformLocation | null {
@@ -305,8 +399,7 @@ export class FakeGL {
   }
 
   deleteShader(shader: WebGLShader | null): void {
-    this.record('deleteShader', [shader]);
-    if (shader) (shader as FakeObject).deleted = true;
+    this.remove('deleteShader', shader, 'shader');
   }
 
   createProgram(): WebGLProgram {
@@ -338,8 +431,88 @@ export class FakeGL {
   }
 
   deleteProgram(program: WebGLProgram | null): void {
-    this.record('deleteProgram', [program]);
-    if (program) (program as FakeObject).deleted = true;
+    this.remove('deleteProgram', program, 'program');
+  }
+
+  deleteBuffer(buffer: WebGLBuffer | null): void {
+    this.remove('deleteBuffer', buffer, 'buffer');
+  }
+
+  deleteVertexArray(vertexArray: WebGLVertexArrayObject | null): void {
+    this.remove('deleteVertexArray', vertexArray, 'vertexArray');
+  }
+
+  createTexture(): WebGLTexture { return this.plain('createTexture', 'texture'); }
+  deleteTexture(o: WebGLTexture | null): void { this.remove('deleteTexture', o, 'texture'); }
+  createFramebuffer(): WebGLFramebuffer { return this.plain('createFramebuffer', 'framebuffer'); }
+  deleteFramebuffer(o: WebGLFramebuffer | null): void { this.remove('deleteFramebuffer', o, 'framebuffer'); }
+  createRenderbuffer(): WebGLRenderbuffer { return this.plain('createRenderbuffer', 'renderbuffer'); }
+  deleteRenderbuffer(o: WebGLRenderbuffer | null): void { this.remove('deleteRenderbuffer', o, 'renderbuffer'); }
+  createSampler(): WebGLSampler { return this.plain('createSampler', 'sampler'); }
+  deleteSampler(o: WebGLSampler | null): void { this.remove('deleteSampler', o, 'sampler'); }
+  createQuery(): WebGLQuery { return this.plain('createQuery', 'query'); }
+  deleteQuery(o: WebGLQuery | null): void { this.remove('deleteQuery', o, 'query'); }
+
+  drawElements(...args: unknown[]): void { this.record('drawElements', args); }
+  drawArraysInstanced(...args: unknown[]): void { this.record('drawArraysInstanced', args); }
+  drawElementsInstanced(...args: unknown[]): void { this.record('drawElementsInstanced', args); }
+  drawRangeElements(...args: unknown[]): void { this.record('drawRangeElements', args); }
+  clear(mask: number): void { this.record('clear', [mask]); }
+  getExtension(name: string): unknown {
+    this.record('getExtension', [name]);
+    return name === 'WEBGL_lose_context' ? { loseContext() {}, restoreContext() {} } : null;
+  }
+
+  // the fixed-function state (see defaultState)
+  bindFramebuffer(target: number, o: WebGLFramebuffer | null): void { this.setState('bindFramebuffer', 'framebuffer', o, [target, o]); }
+  bindRenderbuffer(target: number, o: WebGLRenderbuffer | null): void { this.setState('bindRenderbuffer', 'renderbuffer', o, [target, o]); }
+  viewport(...box: number[]): void { this.setState('viewport', 'viewport', box); }
+  scissor(...box: number[]): void { this.setState('scissor', 'scissor', box); }
+  enable(cap: number): void { this.setState('enable', `enabled:${hex(cap)}`, true, [cap]); }
+  disable(cap: number): void { this.setState('disable', `enabled:${hex(cap)}`, false, [cap]); }
+  clearColor(...rgba: number[]): void { this.setState('clearColor', 'clearColor', rgba); }
+  clearDepth(d: number): void { this.setState('clearDepth', 'clearDepth', d); }
+  clearStencil(s: number): void { this.setState('clearStencil', 'clearStencil', s); }
+  colorMask(...rgba: boolean[]): void { this.setState('colorMask', 'colorMask', rgba); }
+  depthMask(on: boolean): void { this.setState('depthMask', 'depthMask', on); }
+  depthFunc(f: number): void { this.setState('depthFunc', 'depthFunc', f); }
+  depthRange(near: number, far: number): void { this.setState('depthRange', 'depthRange', [near, far]); }
+  blendFunc(src: number, dst: number): void { this.setState('blendFunc', 'blendFunc', [src, dst, src, dst]); }
+  blendFuncSeparate(...f: number[]): void { this.setState('blendFuncSeparate', 'blendFunc', f); }
+  blendEquation(e: number): void { this.setState('blendEquation', 'blendEquation', [e, e]); }
+  blendEquationSeparate(rgb: number, alpha: number): void { this.setState('blendEquationSeparate', 'blendEquation', [rgb, alpha]); }
+  blendColor(...rgba: number[]): void { this.setState('blendColor', 'blendColor', rgba); }
+  cullFace(mode: number): void { this.setState('cullFace', 'cullFace', mode); }
+  frontFace(mode: number): void { this.setState('frontFace', 'frontFace', mode); }
+  polygonOffset(factor: number, units: number): void { this.setState('polygonOffset', 'polygonOffset', [factor, units]); }
+  lineWidth(w: number): void { this.setState('lineWidth', 'lineWidth', w); }
+  stencilFunc(...f: number[]): void { this.stencil('stencilFunc', this.FRONT_AND_BACK, f); }
+  stencilFuncSeparate(face: number, ...f: number[]): void { this.stencil('stencilFunc', face, f); }
+  stencilOp(...ops: number[]): void { this.stencil('stencilOp', this.FRONT_AND_BACK, ops); }
+  stencilOpSeparate(face: number, ...ops: number[]): void { this.stencil('stencilOp', face, ops); }
+  stencilMask(mask: number): void { this.stencil('stencilMask', this.FRONT_AND_BACK, mask); }
+  stencilMaskSeparate(face: number, mask: number): void { this.stencil('stencilMask', face, mask); }
+  pixelStorei(pname: number, value: number | boolean): void { this.setState('pixelStorei', `pixelStore:${hex(pname)}`, value, [pname, value]); }
+
+  activeTexture(unit: number): void {
+    this.record('activeTexture', [unit]);
+    const index = unit - this.TEXTURE0;
+    if (index < 0 || index >= FakeGL.TEXTURE_UNITS) return this.error(`activeTexture: unit 0x${unit.toString(16)} out of range`);
+    this.state.set('activeTexture', unit);
+  }
+
+  bindTexture(target: number, texture: WebGLTexture | null): void {
+    this.record('bindTexture', [target, texture]);
+    if (!this.textureTargets().includes(target)) return this.error(`bindTexture: target 0x${target.toString(16)} is not a texture target`);
+    this.requireKind('bindTexture', texture, 'texture');
+    this.state.set(`texture:${(this.state.get('activeTexture') as number) - this.TEXTURE0}:${hex(target)}`, texture);
+  }
+
+  bindSampler(unit: number, sampler: WebGLSampler | null): void {
+    this.record('bindSampler', [unit, sampler]);
+    if (unit < 0 || unit >= FakeGL.TEXTURE_UNITS) return this.error(`bindSampler: unit ${unit} out of range`);
+    this.requireKind('bindSampler', sampler, 'sampler');
+    this.state.set(`sampler:${unit}`, sampler);
   }
 
   isContextLost(): boolean {
@@ -348,6 +521,48 @@ export class FakeGL {
   }
 
   // ---------------------------------------------------------------- internals
+
+  private textureTargets(): number[] {
+    return [this.TEXTURE_2D, this.TEXTURE_CUBE_MAP, this.TEXTURE_3D, this.TEXTURE_2D_ARRAY];
+  }
+
+  private setState(method: string, key: string, value: unknown, args: unknown[] = value as unknown[]): void {
+    this.record(method, Array.isArray(args) ? args : [args]);
+    this.state.set(key, value);
+  }
+
+  private stencil(what: 'stencilFunc' | 'stencilOp' | 'stencilMask', face: number, value: unknown): void {
+    this.record(what, [face, value]);
+    if (face !== this.BACK) this.state.set(`${what}:front`, value);
+    if (face !== this.FRONT) this.state.set(`${what}:back`, value);
+  }
+
+  /** create* of an object that only has to exist and be deleted. */
+  private plain(method: string, kind: FakeKind): FakeObject {
+    this.record(method, []);
+    return this.made({ kind, id: this.nextId++, deleted: false });
+  }
+
+  /** delete*: GL refuses (INVALID_OPERATION) an object of another kind. */
+  private remove(method: string, o: unknown, kind: FakeKind): void {
+    this.record(method, [o]);
+    if (o === null) return;
+    if (!this.requireKind(method, o, kind)) return;
+    const obj = o as FakeObject;
+    if (obj.deleted) return this.error(`${method}: ${kind} ${obj.id} was deleted before`);
+    obj.deleted = true;
+  }
+
+  /** Whether `o` is null or a live object of `kind`; records an error if not. */
+  private requireKind(method: string, o: unknown, kind: FakeKind): boolean {
+    if (o === null) return true;
+    const obj = o as FakeObject;
+    if (obj?.kind !== kind) {
+      this.error(`${method}: given a ${obj?.kind ?? typeof o} ${obj?.id ?? ''} instead of a ${kind}`.trim());
+      return false;
+    }
+    return true;
+  }
 
   private record(name: string, args: unknown[]): void {
     this.calls.push({ name, args: args.map(copyArg), program: this.program, vertexArray: this.vertexArray, arrayBuffer: this.arrayBuffer });
@@ -398,4 +613,8 @@ export class FakeGL {
     if (srcOffset < 0 || n < 0 || srcOffset + n > elements) return null;
     return new Uint8Array(view.buffer, view.byteOffset + srcOffset * elementSize, n * elementSize);
   }
+}
+
+function hex(n: number): string {
+  return `0x${n.toString(16).padStart(4, '0')}`;
 }

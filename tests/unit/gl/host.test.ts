@@ -1,0 +1,268 @@
+// @vitest-environment happy-dom
+// The shared GL host in a DOM without a browser, on the recording fake gl: resetState brings
+// back every piece of state it claims to, a disposed demo's objects are deleted each by its own
+// kind's delete, and a frame whose cut-out the browser refused neither leaves waiters hanging
+// nor stays undrawn. The browser's parts (OffscreenCanvas, observers, createImageBitmap,
+// animation frames) are stand-ins the test drives by hand.
+import { afterEach, beforeEach, describe, expect, test, vi } from 'vitest';
+import type { Client, GLEventListener } from '../../../src/gl/host';
+import { FakeGL } from './fake-gl';
+
+describe('resetState', () => {
+  /** Sets every piece of state the fake models to something other than its default. */
+  function disturb(f: FakeGL): void {
+    const gl = f.gl;
+    const obj = <T>(make: () => T) => make();
+    gl.bindFramebuffer(gl.FRAMEBUFFER, obj(() => f.createFramebuffer()));
+    gl.bindRenderbuffer(gl.RENDERBUFFER, obj(() => f.createRenderbuffer()));
+    gl.viewport(5, 6, 7, 8);
+    gl.scissor(1, 2, 3, 4);
+    for (const cap of [gl.BLEND, gl.CULL_FACE, gl.DEPTH_TEST, gl.POLYGON_OFFSET_FILL, gl.RASTERIZER_DISCARD,
+      gl.SAMPLE_ALPHA_TO_COVERAGE, gl.SAMPLE_COVERAGE, gl.SCISSOR_TEST, gl.STENCIL_TEST]) gl.enable(cap);
+    gl.disable(gl.DITHER);
+    gl.clearColor(0.1, 0.2, 0.3, 0.4);
+    gl.clearDepth(0.5);
+    gl.clearStencil(3);
+    gl.colorMask(false, true, false, true);
+    gl.depthMask(false);
+    gl.depthFunc(gl.ALWAYS);
+    gl.depthRange(0.2, 0.8);
+    gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE);
+    gl.blendEquationSeparate(gl.FUNC_SUBTRACT, gl.FUNC_ADD);
+    gl.blendColor(0.5, 0.5, 0.5, 0.5);
+    gl.cullFace(gl.FRONT);
+    gl.frontFace(gl.CW);
+    gl.polygonOffset(1, 2);
+    gl.stencilFuncSeparate(gl.FRONT, gl.NEVER, 1, 0xff);
+    gl.stencilFuncSeparate(gl.BACK, gl.LESS, 2, 0x0f);
+    gl.stencilOpSeparate(gl.FRONT, gl.REPLACE, gl.INCR, gl.ZERO);
+    gl.stencilOpSeparate(gl.BACK, gl.INCR, gl.REPLACE, gl.REPLACE);
+    gl.stencilMaskSeparate(gl.FRONT, 0x0f);
+    gl.stencilMaskSeparate(gl.BACK, 0xf0);
+    gl.lineWidth(3);
+    gl.useProgram(f.createProgram());
+    gl.bindVertexArray(f.createVertexArray());
+    for (const target of [gl.ARRAY_BUFFER, gl.UNIFORM_BUFFER, gl.PIXEL_UNPACK_BUFFER]) gl.bindBuffer(target, f.createBuffer());
+    for (let unit = 0; unit < 8; unit++) {
+      gl.activeTexture(gl.TEXTURE0 + unit);
+      for (const target of [gl.TEXTURE_2D, gl.TEXTURE_CUBE_MAP, gl.TEXTURE_3D, gl.TEXTURE_2D_ARRAY]) gl.bindTexture(target, f.createTexture());
+      gl.bindSampler(unit, f.createSampler());
+    }
+    gl.activeTexture(gl.TEXTURE0 + 5);
+    gl.pixelStorei(gl.UNPACK_FLIP_Y_WEBGL, true);
+    gl.pixelStorei(gl.UNPACK_PREMULTIPLY_ALPHA_WEBGL, true);
+    gl.pixelStorei(gl.UNPACK_ALIGNMENT, 1);
+    gl.pixelStorei(gl.PACK_ALIGNMENT, 2);
+  }
+
+  test('every piece of state it claims to reset is back at its default, the viewport is the demo\'s part', async () => {
+    const { resetState } = await import('../../../src/gl/host');
+    const f = new FakeGL();
+    const defaults = FakeGL.defaultState();
+    disturb(f);
+    // Within the eight units resetState covers, every entry differs now (else the check below proves nothing).
+    const covered = (key: string) => !/^(texture|sampler):(\d+)/.test(key) || Number(/:(\d+)/.exec(key)![1]) < 8;
+    for (const [key, value] of defaults) if (covered(key)) expect(f.state.get(key), key).not.toEqual(value);
+    resetState(f.gl, 640, 480);
+    const expected = new Map(defaults);
+    expected.set('viewport', [0, 0, 640, 480]);
+    expected.set('scissor', [0, 0, 640, 480]);
+    expected.set('clearColor', [0, 0, 0, 1]);       // opaque black: the demos' usual background
+    expect(Object.fromEntries(f.state)).toEqual(Object.fromEntries(expected));
+    expect(f.errors).toEqual([]);
+  });
+});
+
+/** The browser parts the host uses, as stand-ins. */
+class Browser {
+  frameCallbacks: FrameRequestCallback[] = [];
+  observers: { kind: 'intersection' | 'resize'; callback: (entries: unknown[]) => void; targets: Set<Element> }[] = [];
+  /** What createImageBitmap does with a cut-out (x, y, w, h given): resolve or reject. */
+  cropRefused = false;
+  crops = 0;
+  shown: { canvas: HTMLCanvasElement; width: number }[] = [];
+  readonly fakes: FakeGL[] = [];
+
+  install(): void {
+    const browser = this;
+    const bitmap = (width: number, height: number) => ({ width, height, close() {} });
+    class Offscreen extends EventTarget {
+      width: number;
+      height: number;
+      constructor(width: number, height: number) {
+        super();
+        this.width = width;
+        this.height = height;
+      }
+      getContext(kind: string) {
+        if (kind !== 'webgl2') return null;
+        const f = new FakeGL();
+        browser.fakes.push(f);
+        return f;
+      }
+      transferToImageBitmap() {
+        return bitmap(this.width, this.height);
+      }
+    }
+    class Context2D {
+      drawImage() {}
+      getImageData() {
+        return { data: [0, 0, 255, 255] };      // the probe's lower row reads blue: crops show
+      }
+    }
+    const observer = (kind: 'intersection' | 'resize') => class {
+      entry: Browser['observers'][number];
+      constructor(callback: (entries: unknown[]) => void) {
+        this.entry = { kind, callback, targets: new Set() };
+        browser.observers.push(this.entry);
+      }
+      observe(target: Element) {
+        this.entry.targets.add(target);
+      }
+      unobserve(target: Element) {
+        this.entry.targets.delete(target);
+      }
+      disconnect() {}
+    };
+    vi.stubGlobal('OffscreenCanvas', Offscreen);
+    vi.stubGlobal('CanvasRenderingContext2D', Context2D);
+    vi.stubGlobal('IntersectionObserver', observer('intersection'));
+    vi.stubGlobal('ResizeObserver', observer('resize'));
+    vi.stubGlobal('ImageData', class { constructor(readonly data: unknown, readonly width: number, readonly height: number) {} });
+    vi.stubGlobal('createImageBitmap', (_source: unknown, ...crop: number[]) => {
+      if (crop.length === 0) return Promise.resolve(bitmap(2, 2));
+      browser.crops++;
+      // The probe in choosePath cuts 2 x 1; a demo's frame is refused while cropRefused.
+      return browser.cropRefused && crop[2] !== 2 ? Promise.reject(new DOMException('refused', 'InvalidStateError')) : Promise.resolve(bitmap(crop[2]!, crop[3]!));
+    });
+    vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => browser.frameCallbacks.push(cb));
+    vi.stubGlobal('cancelAnimationFrame', () => {});
+    vi.spyOn(HTMLCanvasElement.prototype, 'getContext').mockImplementation(function (this: HTMLCanvasElement, kind: string) {
+      if (kind === 'webgl2') return new FakeGL() as unknown as RenderingContext;   // webgl2Enabled's probe
+      if (kind === 'bitmaprenderer') {
+        const canvas = this;
+        return { transferFromImageBitmap: (b: { width: number }) => browser.shown.push({ canvas, width: b.width }) } as unknown as RenderingContext;
+      }
+      return new Context2D() as unknown as RenderingContext;
+    } as typeof HTMLCanvasElement.prototype.getContext);
+  }
+
+  /** Runs the pending animation frames (and what they request next, up to `passes` rounds), letting promises settle between. */
+  async frames(passes = 1): Promise<void> {
+    for (let i = 0; i < passes; i++) {
+      const due = this.frameCallbacks;
+      this.frameCallbacks = [];
+      for (const cb of due) cb(performance.now());
+      await settle();
+    }
+  }
+
+  /** The canvas is laid out `width` device pixels wide and in view. */
+  show(canvas: HTMLCanvasElement, width: number): void {
+    for (const o of this.observers) {
+      if (!o.targets.has(canvas)) continue;
+      o.callback(o.kind === 'resize'
+        ? [{ target: canvas, contentRect: { width }, devicePixelContentBoxSize: [{ inlineSize: width }] }]
+        : [{ target: canvas, isIntersecting: true }]);
+    }
+  }
+}
+
+async function settle(): Promise<void> {
+  for (let i = 0; i < 10; i++) await Promise.resolve();
+  await new Promise((r) => setTimeout(r, 0));
+}
+
+function client(listener: GLEventListener): Client & { frames: number; failures: unknown[] } {
+  const c = {
+    canvas: document.createElement('canvas'),
+    listener,
+    aspect: 2,
+    playing: false,
+    frames: 0,
+    failures: [] as unknown[],
+    afterFrame(frames: number) {
+      c.frames = frames;
+    },
+    fail(error: unknown) {
+      c.failures.push(error);
+    },
+  };
+  document.body.append(c.canvas);
+  return c;
+}
+
+describe('the host', () => {
+  let browser: Browser;
+  let host: typeof import('../../../src/gl/host')['host'];
+
+  beforeEach(async () => {
+    vi.resetModules();
+    browser = new Browser();
+    browser.install();
+    ({ host } = await import('../../../src/gl/host'));
+    expect(host.context()).not.toBeNull();
+    await settle();                        // the path is chosen (crops show: 'offscreen+bitmap')
+    expect(host.path).toBe('offscreen+bitmap');
+  });
+
+  afterEach(() => {
+    vi.unstubAllGlobals();
+    vi.restoreAllMocks();
+    document.body.replaceChildren();
+  });
+
+  test('release: a disposed demo\'s objects are deleted, each by the delete of its own kind, once', async () => {
+    const gl = browser.fakes[0]!;
+    const kinds = ['Buffer', 'Texture', 'Program', 'VertexArray', 'Framebuffer', 'Renderbuffer', 'Sampler', 'Query'] as const;
+    let deletedByDemo: unknown = null;
+    const demo = client({
+      init(g) {
+        const calls = g as unknown as Record<string, () => unknown>;
+        for (const kind of kinds) calls[`create${kind}`]!();
+        deletedByDemo = g.createBuffer();
+        g.deleteBuffer(deletedByDemo as WebGLBuffer);   // the demo's own delete: not deleted again
+        g.createShader(g.VERTEX_SHADER);                // shaders belong to the page's cache
+      },
+      display() {},
+    });
+    host.add(demo);
+    browser.show(demo.canvas, 200);
+    await browser.frames(2);
+    expect(demo.frames).toBe(1);
+    gl.clearLog();
+    host.remove(demo);
+    const deletes = gl.calls.filter((c) => c.name.startsWith('delete'));
+    const made = gl.created.filter((o) => o.kind !== 'shader' && o !== deletedByDemo);
+    expect(deletes.map((c) => c.name).sort()).toEqual(kinds.map((k) => `delete${k}`).sort());
+    for (const c of deletes) expect(`delete${(c.args[0] as { kind: string }).kind}`.toLowerCase()).toBe(c.name.toLowerCase());
+    expect(made.every((o) => o.deleted)).toBe(true);
+    expect(gl.createdOf('shader')[0]!.deleted).toBe(false);
+    expect(gl.errors).toEqual([]);
+  });
+
+  test('a refused cut-out: the pass\'s waiters are released, and the demo draws again on the next pass', async () => {
+    // Two demos of different widths share the buffer: the smaller one's frame is cut out of it.
+    const wide = client({ init() {}, display() {} });
+    const narrow = client({ init() {}, display() {} });
+    for (const [c, w] of [[wide, 200], [narrow, 100]] as const) {
+      host.add(c);
+      browser.show(c.canvas, w);
+    }
+    browser.cropRefused = true;
+    const waited = host.nextPass();
+    let released = false;
+    void waited.then(() => (released = true));
+    await browser.frames();
+    expect(released).toBe(true);
+    expect(browser.crops).toBeGreaterThan(0);
+    expect(wide.frames).toBe(1);
+    expect(narrow.frames).toBe(0);                 // nothing shown, but not forgotten:
+    expect(browser.frameCallbacks).toHaveLength(1);  // another pass is asked for
+    browser.cropRefused = false;
+    await browser.frames();
+    expect(narrow.frames).toBe(1);
+    expect(browser.shown.filter((s) => s.canvas === narrow.canvas).map((s) => s.width)).toEqual([100]);
+    expect(narrow.failures).toEqual([]);
+  });
+});
