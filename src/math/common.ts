@@ -121,6 +121,18 @@ export function columnScales(m: ArrayLike<number>, n: number): number[] | null {
   return scales;
 }
 
+/** m with its columns scaled by `columnScales` (k null: m itself). */
+function scaledColumns(m: readonly number[], n: number): { k: number[] | null; a: number[] } {
+  const k = columnScales(m, n);
+  return { k, a: k === null ? (m as number[]) : m.map((v, i) => v * k[Math.floor(i / n)]!) };
+}
+
+/** Whether `scaledInverse` inverts m: it is not singular by `isSingular` (the DEGENERATE test). */
+export function isInvertibleMatrix(m: readonly number[], n: number, determinant: (a: number[]) => number): boolean {
+  const { a } = scaledColumns(m, n);
+  return !isSingular(a, n, determinant(a));
+}
+
 /** inverse(m) by `invert` (gl-matrix's kernel) with the column scales of `columnScales`. */
 export function scaledInverse(
   what: string,
@@ -129,8 +141,7 @@ export function scaledInverse(
   determinant: (a: number[]) => number,
   invert: (out: number[], a: number[]) => unknown,
 ): number[] {
-  const k = columnScales(m, n);
-  const a = k === null ? (m as number[]) : m.map((v, i) => v * k[Math.floor(i / n)]!);
+  const { k, a } = scaledColumns(m, n);
   // gl-matrix refuses only an exact zero determinant; isSingular also catches rounding residue.
   if (isSingular(a, n, determinant(a))) {
     throw new RangeError(`${what}: the matrix is singular (determinant 0) and has no inverse`);

@@ -1,5 +1,5 @@
 // The math library: pure functions and immutable values, no DOM, no WebGL. See README.md here.
-export { DEGENERATE, EPSILON, UNIT_TOLERANCE, approxEqual, isNegligible, toDegrees, toRadians } from './common';
+export { DEGENERATE, EPSILON, UNIT_TOLERANCE, approxEqual, isNegligible, isRoughlyUnit, toDegrees, toRadians } from './common';
 export { Vec3 } from './vec3';
 export { Vec4 } from './vec4';
 export { Mat3 } from './mat3';

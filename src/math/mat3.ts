@@ -10,6 +10,7 @@ import {
   formatEntry,
   requireFinite,
   requireFiniteResult,
+  isInvertibleMatrix,
   scaledInverse,
 } from './common';
 import { Vec3 } from './vec3';
@@ -193,6 +194,11 @@ export class Mat3 {
   /** The inverse A^-1 (3.4); a singular matrix throws. Very small or large entries do not underflow. */
   inverse(): Mat3 {
     return new Mat3(scaledInverse('Mat3.inverse', this.m, 3, mat3.determinant, mat3.invert));
+  }
+
+  /** True when `inverse()` succeeds: the matrix is not singular by the tolerance policy (DEGENERATE). */
+  isInvertible(): boolean {
+    return isInvertibleMatrix(this.m, 3, mat3.determinant);
   }
 
   /** The trace a11 + a22 + a33; for a rotation 1 + 2 cos(phi) (4.12). */

@@ -18,6 +18,7 @@ import {
   formatEntry,
   requireFinite,
   requireFiniteResult,
+  isInvertibleMatrix,
   scaledInverse,
 } from './common';
 import { Mat3 } from './mat3';
@@ -333,6 +334,11 @@ export class Mat4 {
   /** The inverse M^-1 (3.4); a singular matrix throws. Very small or large entries do not underflow. */
   inverse(): Mat4 {
     return new Mat4(scaledInverse('Mat4.inverse', this.m, 4, mat4.determinant, mat4.invert));
+  }
+
+  /** True when `inverse()` succeeds: the matrix is not singular by the tolerance policy (DEGENERATE). */
+  isInvertible(): boolean {
+    return isInvertibleMatrix(this.m, 4, mat4.determinant);
   }
 
   /** The trace, the sum of the diagonal (4.12). */
