@@ -1,7 +1,7 @@
 // The cross product (2.3): c = a x b is perpendicular to a and b, |c| = |a| |b| sin(phi) is the area
 // of their parallelogram, and a, b, c form a right-handed system (screw rule). Swapping the factors
 // gives b x a = -(a x b). Initial state: the notes' (1, -2, 3) x (3, -2, 4) = (-2, 5, 4).
-import { Vec3 } from '../../math';
+import { EPSILON, isNegligible, Vec3 } from '../../math';
 import { Demo, type Dispose, formatNumber } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
@@ -52,7 +52,7 @@ export function mount(figure: HTMLElement): Dispose {
       scene.begin(gl, frame.width, frame.height);
       scene.axes(gl, 5);
       const A = a.value, B = b.value, C = c();
-      const collinear = C.length() < 1e-9;
+      const collinear = isNegligible(C.length(), A.length() * B.length(), EPSILON);   // sin phi = 0
       scene.dashed(gl, A, A.add(B), COLORS.b);
       scene.dashed(gl, B, A.add(B), COLORS.a);
       // The turn from the first factor to the second, the shorter way (screw rule).

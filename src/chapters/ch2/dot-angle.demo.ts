@@ -1,6 +1,6 @@
 // Dot product and angle (2.2.2): a.b = |a| |b| cos(phi) (2.6), phi = arccos(a.b / (|a| |b|)) (2.9).
 // The sign of a.b tells acute (> 0), right (= 0, 2.7) and obtuse (< 0) angles apart.
-import { Vec3 } from '../../math';
+import { EPSILON, isNegligible, Vec3 } from '../../math';
 import { Demo, type Dispose, formatNumber } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
@@ -13,9 +13,11 @@ export function mount(figure: HTMLElement): Dispose {
   const dot = () => a.value.dot(b.value);
   const degenerate = () => a.value.length() === 0 || b.value.length() === 0;
   const phi = () => a.value.angle(b.value);                              // (2.9), degrees
+  // a · b = 0 up to rounding, against |a| |b|: cos phi is zero.
+  const rightAngle = (d: number) => isNegligible(d, a.value.length() * b.value.length(), EPSILON);
   const kind = () => {
     const d = dot();
-    if (Math.abs(d) < 1e-9) return 'rechter Winkel, a ⊥ b';                // (2.7)
+    if (rightAngle(d)) return 'rechter Winkel, a ⊥ b';                // (2.7)
     return d > 0 ? 'spitzer Winkel' : 'stumpfer Winkel';
   };
   demo.readout({ label: 'a', value: () => formatVec(a.value, 1, 2) });
@@ -43,7 +45,7 @@ export function mount(figure: HTMLElement): Dispose {
       const A = a.value, B = b.value;
       if (!degenerate()) {
         const d = dot();
-        const right = Math.abs(d) < 1e-9;
+        const right = rightAngle(d);
         const color = right ? COLORS.white : d > 0 ? COLORS.green : COLORS.a;
         if (right) {
           // The right-angle mark: a small square in the corner.

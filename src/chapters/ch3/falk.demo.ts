@@ -2,7 +2,7 @@
 // C = A · B where its row of A and its column of B cross, computed by (3.2). The picture shows
 // the three matrices as blocks of coloured cells (red positive, blue negative).
 import './tables.css';
-import { MatrixMN, Vec3 } from '../../math';
+import { approxEqual, MatrixMN, Vec3 } from '../../math';
 import {
   Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MyShaders, note, type RGB, slot, Transform, VertexArray,
 } from '../../gl';
@@ -149,7 +149,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.clear(gl.COLOR_BUFFER_BIT);
       const all = [...A.flat(), ...B.flat(), ...(C ? C.flat() : [])].map(Math.abs);
-      const scale = Math.max(1e-9, ...all);
+      const scale = Math.max(...all) || 1;   // all zero: grey cells
       const xRight = n.value + gap;
       drawBlock(gl, A, 0, m.value, scale, { row: C ? hot?.i : undefined });
       drawBlock(gl, B, xRight, h, scale, { col: C ? hot?.j : undefined });
@@ -176,5 +176,5 @@ function valueColor(t: number): RGB {
 }
 
 function decimals(x: number): number {
-  return Math.abs(x - Math.round(x)) < 1e-9 ? 0 : 2;
+  return approxEqual(x, Math.round(x)) ? 0 : 2;
 }

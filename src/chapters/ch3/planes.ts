@@ -1,6 +1,6 @@
 // The geometry of a 3x3 system A x = b (3.4): row i is the plane a_i · x = b_i. For the
 // picture each plane is cut to a cube around the origin; the solution is x = A^-1 b (3.8).
-import { Mat3, Vec3 } from '../../math';
+import { DEGENERATE, isNegligible, Mat3, Vec3 } from '../../math';
 
 /** The plane n · x = d as a polygon inside the cube [-h, h]^3 (corners in order), or [] if it misses the cube. */
 export function planeInCube(n: Vec3, d: number, h: number): Vec3[] {
@@ -17,7 +17,8 @@ export function planeInCube(n: Vec3, d: number, h: number): Vec3[] {
       const q = corners[b]!;
       const fp = n.dot(p) - d;
       const fq = n.dot(q) - d;
-      if (fp === 0) points.push(p);
+      // A corner on the plane up to rounding (against the size of the terms of n · p - d).
+      if (isNegligible(fp, n.length() * h * Math.sqrt(3) + Math.abs(d))) points.push(p);
       else if (fp * fq < 0) points.push(p.add(q.subtract(p).scale(fp / (fp - fq))));
     }
   }
@@ -29,18 +30,16 @@ export function planeInCube(n: Vec3, d: number, h: number): Vec3[] {
   const angle = (p: Vec3) => Math.atan2(p.subtract(c).dot(v), p.subtract(c).dot(u));
   const sorted = points.sort((p, q) => angle(p) - angle(q));
   // Drop duplicates (a plane through a corner meets three edges there).
-  return sorted.filter((p, i) => p.distance(sorted[(i + sorted.length - 1) % sorted.length]!) > 1e-9);
+  return sorted.filter((p, i) => !p.equals(sorted[(i + sorted.length - 1) % sorted.length]!));
 }
 
 export type Solution =
   | { kind: 'unique'; x: Vec3; inverse: Mat3 }
   | { kind: 'singular'; determinant: number };
 
-/** Solves A x = b by x = A^-1 b (3.8); a singular A (|det| tiny against its entries) is reported, not inverted. */
+/** Solves A x = b by x = A^-1 b (3.8); a singular A (the math's DEGENERATE test, as Mat3.inverse) is reported, not inverted. */
 export function solve(A: Mat3, b: Vec3): Solution {
-  const det = A.determinant();
-  const scale = Math.max(1e-12, ...[0, 1, 2].map((i) => Math.hypot(A.get(i, 0), A.get(i, 1), A.get(i, 2))));
-  if (Math.abs(det) <= 1e-9 * scale ** 3) return { kind: 'singular', determinant: det };
+  if (!A.isInvertible()) return { kind: 'singular', determinant: A.determinant() };
   const inverse = A.inverse();
   return { kind: 'unique', x: inverse.transform(b), inverse };
 }
@@ -49,14 +48,14 @@ export function solve(A: Mat3, b: Vec3): Solution {
 export function planeLineInCube(n1: Vec3, d1: number, n2: Vec3, d2: number, h: number): [Vec3, Vec3] | null {
   const dir = n1.cross(n2);
   const dd = dir.dot(dir);
-  if (dd < 1e-12 * n1.dot(n1) * n2.dot(n2)) return null;
+  if (isNegligible(dd, n1.dot(n1) * n2.dot(n2))) return null;   // sin² of the angle between the normals
   // The point of the line closest to the origin, a combination of n1 and n2.
   const n12 = n1.dot(n2);
   const p = n1.scale((d1 * n2.dot(n2) - d2 * n12) / dd).add(n2.scale((d2 * n1.dot(n1) - d1 * n12) / dd));
   let t0 = -Infinity;
   let t1 = Infinity;
   for (const [pc, dc] of [[p.x, dir.x], [p.y, dir.y], [p.z, dir.z]] as const) {
-    if (Math.abs(dc) < 1e-15) {
+    if (isNegligible(dc, Math.sqrt(dd), DEGENERATE)) {          // the line runs parallel to this pair of faces
       if (Math.abs(pc) > h) return null;
       continue;
     }

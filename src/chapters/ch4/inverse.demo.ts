@@ -25,7 +25,7 @@ export function mount(figure: HTMLElement): Dispose {
   const A = () => (kind.value === 'drehung' ? rotation(phi.value) : kind.value === 'streckung' ? scaling(k.value, 1) : shear(s.value));
   const inverse = (): number[][] | null => {
     const M = embed2(A());
-    return Math.abs(M.determinant()) < 1e-12 ? null : block2(M.inverse());
+    return M.isInvertible() ? block2(M.inverse()) : null;
   };
   const views = { A: new MatrixView('A', 3), inv: new MatrixView('A⁻¹', 3), t: new MatrixView('Aᵀ', 3) };
   const row = document.createElement('div');
@@ -43,7 +43,7 @@ export function mount(figure: HTMLElement): Dispose {
       views.t.set(transpose(A()));
       if (inv) {
         views.inv.set(inv);
-        const same = equal(inv, transpose(A()), 1e-9);
+        const same = equal(inv, transpose(A()));   // EPSILON, relative
         verdict.className = 'ch-note';
         verdict.textContent = kind.value === 'drehung'
           ? `A⁻¹ = R(${formatNumber(-phi.value, 0)}°) = Aᵀ: ${same ? 'stimmt, Zahl für Zahl' : 'stimmt nicht'} (4.13).`

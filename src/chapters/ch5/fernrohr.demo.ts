@@ -40,9 +40,9 @@ export function mount(figure: HTMLElement): Dispose {
 
   const pivot = () => V.inverse().transform(Vec3.ZERO);
   demo.readout({ label: 'Letzter Schritt', value: () => last });
-  demo.readout({ label: 'Fernrohr auf dem Stativ', value: () => (pivot().equals(Q, 1e-9) ? 'ja' : 'nein – es hat das Stativ verlassen') });
+  demo.readout({ label: 'Fernrohr auf dem Stativ', value: () => (pivot().equals(Q) ? 'ja' : 'nein – es hat das Stativ verlassen') });
   demo.matrix({ label: 'V', value: () => V });
-  demo.describe(() => `Fernrohr ${pivot().equals(Q, 1e-9) ? 'auf seinem Stativ' : 'neben seinem Stativ'}; ${last}`);
+  demo.describe(() => `Fernrohr ${pivot().equals(Q) ? 'auf seinem Stativ' : 'neben seinem Stativ'}; ${last}`);
 
   let vArray: VertexArray;
   let transform: Transform;

@@ -3,7 +3,7 @@
 // on the window: x' = -n x / z, y' = -n y / z (6.1). Right: the window seen from the front. Edges
 // of the cube that are parallel in space meet in a vanishing point, the image of their common
 // direction d: (-n d_x / d_z, -n d_y / d_z); edges parallel to the window stay parallel.
-import { centralProjection, Mat4, Vec3 } from '../../math';
+import { centralProjection, EPSILON, isNegligible, Mat4, Vec3 } from '../../math';
 import {
   beginView, Demo, type Dispose, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
@@ -30,7 +30,7 @@ export function mount(figure: HTMLElement): Dispose {
   // The three edge directions of the cube and their vanishing points (none if parallel to the window).
   const vanishing = () => [Vec3.E1, Vec3.E2, Vec3.E3].map((e) => {
     const d = rot().transformDirection(e);
-    return Math.abs(d.z) < 1e-9 ? null : new Vec3((-n.value * d.x) / d.z, (-n.value * d.y) / d.z, -n.value);
+    return isNegligible(d.z, d.length(), EPSILON) ? null : new Vec3((-n.value * d.x) / d.z, (-n.value * d.y) / d.z, -n.value);
   });
   const fmt = (p: Vec3 | null) => (p ? `(${formatNumber(p.x, 2)}; ${formatNumber(p.y, 2)})` : 'keiner (Kanten parallel zum Fenster)');
   demo.readout({ label: 'Fluchtpunkte F₁ / F₂ / F₃ der roten, grünen, blauen Kanten', value: () => vanishing().map(fmt).join(' / ') });

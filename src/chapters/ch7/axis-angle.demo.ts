@@ -17,7 +17,7 @@ export function mount(figure: HTMLElement): Dispose {
   const { azimut, elevation } = cameraSliders(demo, 30, 20);
 
   const axis = () => new Vec3(n1.value, n2.value, n3.value);
-  const valid = () => axis().length() > 1e-9;
+  const valid = () => axis().length() > 0;   // any direction, however short, is an axis (fromAxisAngle normalises)
   // (7.10); with the toggle the opposite quaternion -q, i.e. R(-phi, -n) written as a quaternion.
   const q = () => {
     if (!valid()) return Quaternion.identity();

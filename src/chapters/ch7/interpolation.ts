@@ -1,7 +1,7 @@
 // Interpolation of rotations (7.5): SLERP and the naive ways it is compared with. Pure math,
 // no DOM. Key orientations are given by three angles: R = Rz(gamma)·Ry(beta)·Rx(alpha)
 // (first about x, then y, then z, all about the axes of the Welt-System).
-import { Mat3, Quaternion, Vec3 } from '../../math';
+import { isNegligible, Mat3, Quaternion, Vec3 } from '../../math';
 
 export interface EulerAngles {
   readonly x: number;
@@ -31,7 +31,7 @@ export function lerp(a: Quaternion, b: Quaternion, t: number): Quaternion {
 /** Normalised linear interpolation: the chord point pushed back onto the unit sphere. */
 export function nlerp(a: Quaternion, b: Quaternion, t: number): Quaternion {
   const q = lerp(a, b, t);
-  if (q.norm() < 1e-12) throw new RangeError('nlerp: a = -b, the chord passes through 0');
+  if (isNegligible(q.norm(), Math.max(a.norm(), b.norm()))) throw new RangeError('nlerp: a = -b, the chord passes through 0');
   return q.normalize();
 }
 
@@ -74,7 +74,7 @@ export function angleBetween(q0: Quaternion, q1: Quaternion): number {
 export function planeCoordinates(q0: Quaternion, q1: Quaternion, q: Quaternion): { x: number; y: number } | null {
   const cos = q0.dot(q1);
   const sin = Math.sqrt(Math.max(0, 1 - cos * cos));
-  if (sin < 1e-6) return null;
+  if (isNegligible(sin * sin, 1)) return null;   // sin² = 1 - cos² is zero up to rounding: collinear
   const q2 = q1.add(q0.scale(-cos)).scale(1 / sin);
   return { x: q.dot(q0), y: q.dot(q2) };
 }

@@ -17,7 +17,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.button({ label: 'Beispiel 3: q = (−0,911; 0,2; 0,2; 0,3)', onClick: () => [-0.911, 0.2, 0.2, 0.3].forEach((v, i) => (qs[i]!.value = v)) });
 
   const typed = () => new Quaternion(...(qs.map((s) => s.value) as [number, number, number, number]));
-  const valid = () => typed().norm() > 1e-9;
+  const valid = () => typed().norm() > 0;    // any nonzero quaternion normalises to a rotation
   const q = () => (valid() ? typed().normalize() : Quaternion.identity());
   const x = () => new Vec3(xs[0]!.value, xs[1]!.value, xs[2]!.value);
   // (7.11) phi = 2 arccos(q0), n = q / |q|; the identity (q = (+-1, 0)) has any axis.

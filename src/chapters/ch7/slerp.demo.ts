@@ -3,7 +3,7 @@
 // path of the tip of its x-axis for t = 0, 0.05, ..., 1. Right: the plane of q0 and q1 in R^4:
 // the unit circle, the SLERP arc (7.17) with its points at even angles, the chord of the linear
 // interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
-import { Mat4, Quaternion, Vec3 } from '../../math';
+import { EPSILON, isNegligible, Mat4, Quaternion, Vec3 } from '../../math';
 import {
   Demo, type Dispose, drawVertices, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, type RGB, sideBySide, Transform, VertexArray,
 } from '../../gl';
@@ -55,7 +55,7 @@ export function mount(figure: HTMLElement): Dispose {
     const a = turned(t.value);
     const total = turned(1);
     if (a === null || total === null) return '– (R(t) ist keine Drehung)';
-    return total > 1e-9 ? `${formatShort(a, 2)}° = ${formatShort(a / total, 3)} · ${formatShort(total, 2)}°` : `${formatShort(a, 2)}°`;
+    return !isNegligible(total, 360, EPSILON) ? `${formatShort(a, 2)}° = ${formatShort(a / total, 3)} · ${formatShort(total, 2)}°` : `${formatShort(a, 2)}°`;
   } });
   demo.readout({ label: 'det R(t)', value: () => formatShort(matrixAt(method.value, t.value).determinant(), 4) });
   demo.matrix({ label: 'R(t)', size: 3, decimals: 3, value: () => matrixAt(method.value, t.value) });

@@ -32,6 +32,23 @@ describe('ch3 planes of a 3x3 system', () => {
     const A = Mat3.fromRows(1, 0, 1, 0, 1, 1, 1, 1, 2);
     expect(solve(A, new Vec3(1, 1, 3)).kind).toBe('singular');
   });
+
+  it('singular by the math\'s tolerance policy, as Mat3.inverse: scale does not matter, rounding residue counts as 0', () => {
+    // Rows 0.1, 0.2, 0.3 apart: third = 2·second - first, det is rounding residue, not exactly 0.
+    const residue = Mat3.fromRows(0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9);
+    expect(residue.determinant()).not.toBe(0);
+    expect(solve(residue, new Vec3(1, 2, 3)).kind).toBe('singular');
+    // A small entry is no singularity: diag(1, 1, 1e-10) is inverted (|det| against the column lengths is 1).
+    const flat = solve(Mat3.fromRows(1, 0, 0, 0, 1, 0, 0, 0, 1e-10), new Vec3(1, 2, 3e-10));
+    expect(flat.kind).toBe('unique');
+    if (flat.kind === 'unique') expect(flat.x).toBeCloseToVec([1, 2, 3], 1e-12);
+    // Tiny and huge but regular matrices are solved, not called singular.
+    for (const k of [1e-5, 1e5]) {
+      const s = solve(Mat3.fromRows(3, 2, 1, 2, 4, 1, 7, 2, 4).multiplyScalar(k), new Vec3(6, 9, 7).scale(k));
+      expect(s.kind).toBe('unique');
+      if (s.kind === 'unique') expect(s.x).toBeCloseToVec([1, 2, -1], 1e-9);
+    }
+  });
 });
 
 describe('ch3 line of two planes', () => {

@@ -43,7 +43,16 @@ describe('ch4 Rodrigues', () => {
     for (const phi of [0, 30, 90, 135, 180]) expect(angleFromTrace(Mat3.rotate(phi, new Vec3(1, 2, -1)))).toBeCloseTo(phi, 4);   // acos is ill-conditioned near 180°
   });
 
-  it('refuses an axis that is not a unit vector', () => {
-    expect(() => rodrigues(new Vec3(1, 0, 0), new Vec3(0, 0, 2), 10)).toThrow(RangeError);
+  it('takes the notes\' rounded axis (|a| within UNIT_TOLERANCE of 1) and normalises it', () => {
+    const printed = new Vec3(0.577, 0.577, 0.577);          // (1,1,1)/√3 to three digits: |a| = 0.99939
+    expect(Math.abs(printed.length() - 1)).toBeGreaterThan(1e-9);
+    expect(rodrigues(new Vec3(1, 0, 0), printed, 30)).toBeCloseToVec(rodrigues(new Vec3(1, 0, 0), new Vec3(1, 1, 1).normalize(), 30), 1e-15);
+    expect(rodrigues(new Vec3(2, -1, 3), new Vec3(0, 0, 1.0009), 90)).toBeCloseToVec([1, 2, 3], 1e-15);
+  });
+
+  it('refuses an axis that is clearly not a unit vector, with a message naming |a|', () => {
+    for (const axis of [new Vec3(0, 0, 2), new Vec3(0, 0.9, 0), new Vec3(0, 0, 1.0011), Vec3.ZERO]) {
+      expect(() => rodrigues(new Vec3(1, 0, 0), axis, 10)).toThrow(/rodrigues: the axis must be a unit vector \(\|a\| = 1 within 0\.001\), but \|a\| = /);
+    }
   });
 });

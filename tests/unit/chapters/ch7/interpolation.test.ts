@@ -94,3 +94,23 @@ describe('the plane of q0 and q1', () => {
   });
 });
 
+
+describe('tolerances of the interpolation (the math policy: relative, DEGENERATE)', () => {
+  it('nlerp refuses a = -b at t = 1/2 however large the quaternions, and takes a nearly opposite pair', () => {
+    const q = Quaternion.fromAxisAngle(40, new Vec3(0, 0, 1));
+    for (const k of [1, 1e-8, 1e8]) {
+      const a = q.scale(k);
+      expect(() => nlerp(a, a.scale(-1), 0.5)).toThrow(/a = -b/);
+    }
+    const near = Quaternion.fromAxisAngle(40.001, new Vec3(0, 0, 1)).scale(-1);
+    expect(nlerp(q, near, 0.5).norm()).toBeCloseTo(1, 12);
+  });
+
+  it('planeCoordinates: collinear up to rounding gives null, a small but real angle does not', () => {
+    const q = Quaternion.fromAxisAngle(30, new Vec3(1, 2, 2).normalize());
+    expect(planeCoordinates(q, q, q)).toBeNull();
+    expect(planeCoordinates(q, q.scale(-1), q)).toBeNull();
+    const apart = Quaternion.fromAxisAngle(30.01, new Vec3(1, 2, 2).normalize());
+    expect(planeCoordinates(q, apart, q)).toEqual({ x: expect.closeTo(1, 12), y: expect.closeTo(0, 12) });
+  });
+});
