@@ -2,39 +2,15 @@
 // Every demo: a strict screenshot of its canvas in test mode (the HTML labels over the canvas are
 // hidden there, so fonts do not enter the baselines), and behaviour tests of its main controls.
 import { type Locator, type Page } from '@playwright/test';
-import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, readMatrix, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, hideLabels, openDemo, openPage, parseGerman, pictureWithoutLabels, readMatrix, readout, redrawn, setSlider, sliderOf, test } from './fixtures';
 
 const DEMOS = [
   'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud', 'homogeneous',
 ];
 
-/** The canvas as PNG, without the text labels over it. */
-async function picture(page: Page, figure: Locator): Promise<Buffer> {
-  await hideLabels(page);
-  return canvasOf(figure).screenshot();
-}
-
-async function hideLabels(page: Page): Promise<void> {
-  await page.addStyleTag({ content: '.gl-labels { visibility: hidden !important; }' });
-}
-
-/** Types a value into a slider's number field and waits for the redraw. */
-async function setSlider(figure: Locator, label: string, value: string): Promise<void> {
-  const { number } = sliderOf(figure, label);
-  await redrawn(figure, async () => {
-    await number.fill(value);
-    await number.press('Enter');
-  });
-}
-
 /** The visible 3D labels over the canvas. */
 async function labelTexts(figure: Locator): Promise<string[]> {
   return figure.locator('.gl-label:not([hidden])').allTextContents();
-}
-
-/** The text of the readout `label`. */
-function readout(figure: Locator, label: string): Locator {
-  return figure.locator('.demo-text').filter({ has: figure.page().locator('.demo-label', { hasText: new RegExp(`^${label}: $`) }) }).locator('output');
 }
 
 for (const name of DEMOS) {
@@ -48,13 +24,13 @@ for (const name of DEMOS) {
 test('coordinate-systems: sliders move the Objekt-System (M) and the camera (V); the view switch shows the camera', async ({ page }) => {
   const figure = await openDemo(page, 'ch1/coordinate-systems');
   expect(await labelTexts(figure)).toEqual(expect.arrayContaining(['X', 'Y', 'Z', 'x', 'y', 'z', "x'", "y'", "z'"]));
-  const observer = await picture(page, figure);
+  const observer = await pictureWithoutLabels(figure);
 
   // M = T(1.5, 0, 0.5) · Ry(30°): the last column is the origin of the Objekt-System.
   expect((await readMatrix(figure, 'M')).map((r) => r[3])).toEqual([1.5, 0, 0.5, 1]);
   await setSlider(figure, 'Objekt: Verschiebung x', '-2');
   expect((await readMatrix(figure, 'M')).map((r) => r[3])).toEqual([-2, 0, 0.5, 1]);
-  const moved = await picture(page, figure);
+  const moved = await pictureWithoutLabels(figure);
   expect(moved.equals(observer)).toBe(false);
 
   // Arrow keys turn the camera: V changes, and so does the picture of the camera from outside.
@@ -63,27 +39,27 @@ test('coordinate-systems: sliders move the Objekt-System (M) and the camera (V);
   await redrawn(figure, () => page.keyboard.press('ArrowRight'));
   await expect(sliderOf(figure, 'Kamera: Azimut').number).toHaveValue('31');
   expect(await readMatrix(figure, 'V')).not.toEqual(V);
-  expect((await picture(page, figure)).equals(moved)).toBe(false);
+  expect((await pictureWithoutLabels(figure)).equals(moved)).toBe(false);
 
   // Through the camera: its own axes and volume are not in the picture.
   await redrawn(figure, () => figure.getByLabel('Blick der Kamera').check());
   expect(await labelTexts(figure)).not.toContain("x'");
-  expect((await picture(page, figure)).equals(moved)).toBe(false);
+  expect((await pictureWithoutLabels(figure)).equals(moved)).toBe(false);
 });
 
 test('modelview: x, X = M·x and x\' = V·X follow the point, the object and the camera', async ({ page }) => {
   const figure = await openDemo(page, 'ch1/modelview');
   // By hand: Ry(30°)·(1, 0.8, 1) = (cos30 + sin30, 0.8, cos30 − sin30), then + (1.5, 0, 0).
-  await expect(readout(figure, 'x \\(Objekt-System\\)')).toHaveText('(1,00; 0,80; 1,00; 1,00)');
-  await expect(readout(figure, 'X = M · x \\(Welt-System\\)')).toHaveText('(2,87; 0,80; 0,37; 1,00)');
-  const before = await picture(page, figure);
+  await expect(readout(figure, 'x (Objekt-System)')).toHaveText('(1,00; 0,80; 1,00; 1,00)');
+  await expect(readout(figure, 'X = M · x (Welt-System)')).toHaveText('(2,87; 0,80; 0,37; 1,00)');
+  const before = await pictureWithoutLabels(figure);
   await setSlider(figure, 'P: x', '0');
-  await expect(readout(figure, 'X = M · x \\(Welt-System\\)')).toHaveText('(2,00; 0,80; 0,87; 1,00)');
-  expect((await picture(page, figure)).equals(before)).toBe(false);
+  await expect(readout(figure, 'X = M · x (Welt-System)')).toHaveText('(2,00; 0,80; 0,87; 1,00)');
+  expect((await pictureWithoutLabels(figure)).equals(before)).toBe(false);
   // Camera on the z-axis (azimuth = elevation = 0, distance 6): x' = X − (0, 0, 6).
   await setSlider(figure, 'Kamera: Azimut', '0');
   await setSlider(figure, 'Kamera: Elevation', '0');
-  await expect(readout(figure, "x' = V · X \\(Kamera-System\\)")).toHaveText('(2,00; 0,80; −5,13; 1,00)');
+  await expect(readout(figure, "x' = V · X (Kamera-System)")).toHaveText('(2,00; 0,80; −5,13; 1,00)');
   expect(await labelTexts(figure)).toContain('P');
 });
 
@@ -92,16 +68,16 @@ test('ortho-volume: the bounds set P (6.2) and clip the camera picture; znear >=
   const P = await readMatrix(figure, 'P');
   // 2/(xright − xleft) = 0.5, −2/(zfar − znear) = −0.33, −(zfar + znear)/(zfar − znear) = −2.
   expect([P[0]![0], P[1]![1], P[2]![2], P[2]![3]]).toEqual([0.5, 0.5, -0.33, -2]);
-  const before = await picture(page, figure);
+  const before = await pictureWithoutLabels(figure);
   await setSlider(figure, 'zfar', '6');            // the far box falls out of the volume
   expect((await readMatrix(figure, 'P'))[2]![2]).toBe(-0.67);
-  const nearer = await picture(page, figure);
+  const nearer = await pictureWithoutLabels(figure);
   expect(nearer.equals(before)).toBe(false);
   await setSlider(figure, 'xright', '4');
   expect((await readMatrix(figure, 'P'))[0]![0]).toBe(0.33);
   await setSlider(figure, 'znear', '7');
   await expect(readout(figure, 'Sichtbereich')).toHaveText('leer: znear muss kleiner als zfar sein');
-  expect((await picture(page, figure)).equals(nearer)).toBe(false);
+  expect((await pictureWithoutLabels(figure)).equals(nearer)).toBe(false);
 });
 
 /** PNG of the left or right half of a canvas (two viewports side by side). */
@@ -130,13 +106,13 @@ test('azimuth-elevation: the camera position is r·(cos el sin az, sin el, cos e
   // r = 4, azimuth 40°, elevation 30°: (4·cos30·sin40, 4·sin30, 4·cos30·cos40).
   await expect(readout(figure, 'Kamera-Position')).toHaveText('(2,23; 2,00; 2,65)');
   expect(await labelTexts(figure)).toEqual(expect.arrayContaining(['Azimut', 'Elevation']));
-  const before = await picture(page, figure);
+  const before = await pictureWithoutLabels(figure);
   await canvasOf(figure).click();
   await redrawn(figure, () => page.keyboard.press('ArrowLeft'));
   await redrawn(figure, () => page.keyboard.press('ArrowUp'));
   await expect(sliderOf(figure, 'Azimut').number).toHaveValue('39');
   await expect(sliderOf(figure, 'Elevation').number).toHaveValue('31');
-  expect((await picture(page, figure)).equals(before)).toBe(false);
+  expect((await pictureWithoutLabels(figure)).equals(before)).toBe(false);
   await setSlider(figure, 'Azimut', '90');
   await setSlider(figure, 'Elevation', '0');
   await expect(readout(figure, 'Kamera-Position')).toHaveText('(4,00; 0,00; 0,00)');
@@ -154,10 +130,10 @@ test('azimuth-elevation: the camera position is r·(cos el sin az, sin el, cos e
 test('lighting: each parameter, the light position (keys, drag) and the on/off switch change the picture', async ({ page }) => {
   const figure = await openDemo(page, 'ch1/lighting');
   // Azimuth 40°, elevation 35° on the sphere of radius 4: 4·(cos35 sin40, sin35, cos35 cos40).
-  await expect(readout(figure, 'Lichtquelle \\(Welt-System\\)')).toHaveText('(2,11; 2,29; 2,51)');
-  const seen = [await picture(page, figure)];
+  await expect(readout(figure, 'Lichtquelle (Welt-System)')).toHaveText('(2,11; 2,29; 2,51)');
+  const seen = [await pictureWithoutLabels(figure)];
   const changed = async () => {
-    const now = await picture(page, figure);
+    const now = await pictureWithoutLabels(figure);
     for (const before of seen) expect(now.equals(before)).toBe(false);
     seen.push(now);
   };
@@ -199,7 +175,7 @@ test('primitives: the seven primitive types draw seven different pictures; the t
     const select = figure.locator('select');
     if ((await select.inputValue()) !== mode) await redrawn(figure, () => select.selectOption(mode));
     await expect(readout(figure, 'Grundfiguren')).toHaveText(groups);
-    const now = await picture(page, figure);
+    const now = await pictureWithoutLabels(figure);
     for (const before of pictures) expect(now.equals(before), mode).toBe(false);
     pictures.push(now);
   }
@@ -223,13 +199,13 @@ test('pipeline: the steps reveal the stages; the computed pixel is where the GPU
   const stage = (n: number) => figure.locator('.demo-text').nth(n - 1).locator('output');
   await expect(stage(1)).toHaveText('(1,000; 1,200; 0,500; 1,000)');
   await expect(stage(3)).toHaveText('…');
-  const first = await picture(page, figure);
+  const first = await pictureWithoutLabels(figure);
   await redrawn(figure, () => figure.getByRole('button', { name: 'Nächster Schritt ▶' }).click());
   await expect(stage(2)).not.toHaveText('…');
   await expect(stage(3)).toHaveText('…');
   await redrawn(figure, () => figure.getByRole('button', { name: 'Alle Schritte' }).click());
   await expect(stage(7)).toHaveText(/^Pixel \(col \d+, line \d+\) von unten links$/);
-  const all = await picture(page, figure);
+  const all = await pictureWithoutLabels(figure);
   expect(all.equals(first)).toBe(false);                   // the crosshair of step 6 appeared
 
   // NDC x, y in [-1, 1] and the viewport formula x_w = x0 + w/2 (x_n + 1), checked from the readouts.
@@ -246,7 +222,7 @@ test('pipeline: the steps reveal the stages; the computed pixel is where the GPU
 
   await setSlider(figure, 'Viewport-Breite', '50');
   await expect(stage(6)).toContainText('× ');
-  expect((await picture(page, figure)).equals(all)).toBe(false);
+  expect((await pictureWithoutLabels(figure)).equals(all)).toBe(false);
   expect(await stage(6).textContent()).not.toContain(`${w} ×`);
   await setSlider(figure, 'A: y', '3');
   await setSlider(figure, 'A: x', '3');
@@ -300,10 +276,10 @@ test('phong-gouraud: the highlight between the vertices shows with Phong and is 
   await setSlider(figure, 'Unterteilung (Sektoren)', '48');
   await expect(readout(figure, 'Vertices pro Kugel')).toHaveText('9216');   // 6 · 48 · 32
   expect(await brightPixels(page, await half(page, figure, 'right'))).toBeGreaterThan(0);
-  const before = await picture(page, figure);
+  const before = await pictureWithoutLabels(figure);
   await canvasOf(figure).click();
   await redrawn(figure, () => page.keyboard.press('ArrowLeft'));
-  expect((await picture(page, figure)).equals(before)).toBe(false);
+  expect((await pictureWithoutLabels(figure)).equals(before)).toBe(false);
 });
 
 test('homogeneous: the translation moves the point (w = 1) and leaves the normal (w = 0) as it is; with w = 1 it would move it', async ({ page }) => {
@@ -312,15 +288,15 @@ test('homogeneous: the translation moves the point (w = 1) and leaves the normal
   await expect(readout(figure, 'Punkt')).toHaveText('T · (−1,0; 0,5; 1,0; 1,0) = (−1,0 + 1,0·2,0; 0,5 + 1,0·1,0; 1,0 + 1,0·(−1,0); 1,0) = (1,0; 1,5; 0,0; 1,0)');
   await expect(readout(figure, 'Normale')).toHaveText('T · (0,6; 0,8; 0,0; 0,0) = (0,6 + 0,0·2,0; 0,8 + 0,0·1,0; 0,0 + 0,0·(−1,0); 0,0) = (0,6; 0,8; 0,0; 0,0)');
   expect(await labelTexts(figure)).toEqual(expect.arrayContaining(['P', "P'", 'n', "n'"]));
-  const before = await picture(page, figure);
+  const before = await pictureWithoutLabels(figure);
   await setSlider(figure, 'a₃', '2');
   await expect(readout(figure, 'Punkt')).toContainText('= (1,0; 1,5; 3,0; 1,0)');
   await expect(readout(figure, 'Normale')).toContainText('= (0,6; 0,8; 0,0; 0,0)');
-  const moved = await picture(page, figure);
+  const moved = await pictureWithoutLabels(figure);
   expect(moved.equals(before)).toBe(false);
   await redrawn(figure, () => figure.getByLabel('Normale fälschlich mit w = 1').check());
   await expect(readout(figure, 'Normale')).toContainText('= (2,6; 1,8; 2,0; 1,0)');
-  expect((await picture(page, figure)).equals(moved)).toBe(false);
+  expect((await pictureWithoutLabels(figure)).equals(moved)).toBe(false);
 });
 
 test('labels sit at their projected points, also when a taller demo has grown the shared drawing buffer', async ({ page }) => {

@@ -1,7 +1,7 @@
 // Chapter 2 "Vektoren": every figure's picture in test mode (strict baselines), the main control
 // of each demo, the Cheops exercise, and the page as a whole.
 import type { Locator, Page } from '@playwright/test';
-import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, picture, redrawn, setSlider, test } from './fixtures';
 
 const DEMOS = [
   'vector-algebra', 'segment-points', 'trace-points', 'dot-angle', 'cheops', 'orthogonal-decomposition',
@@ -44,20 +44,6 @@ async function at2d(figure: Locator, x: number, y: number, extent = 5): Promise<
   const box = (await canvasOf(figure).boundingBox())!;
   const unit = (2 * extent) / box.width;
   return { x: box.width / 2 + x / unit, y: box.height / 2 - y / unit };
-}
-
-/** The canvas picture, to compare before and after. */
-async function picture(figure: Locator): Promise<Buffer> {
-  return canvasOf(figure).screenshot();
-}
-
-/** Types a value into a slider's number field. */
-async function setSlider(figure: Locator, label: string, value: string): Promise<void> {
-  const { number } = sliderOf(figure, label);
-  await redrawn(figure, async () => {
-    await number.fill(value);
-    await number.press('Enter');
-  });
 }
 
 test.describe('chapter 2 demos in test mode', () => {

@@ -1,29 +1,9 @@
 // Chapter 3 "Matrix-Algebra": every demo's picture in test mode, its main control, the Falk
 // scheme's refusal of incompatible sizes, and the page as a whole.
 import { type Locator } from '@playwright/test';
-import { canvasOf, expect, expectEveryFigureMounted, frames, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
-
-/**
- * Runs `action` (which may scroll the canvas out of view, e.g. typing into a table below it), then
- * brings the canvas back into view and waits until the demo drew the change.
- */
-async function redrawnBelow(figure: Locator, action: () => Promise<unknown>): Promise<void> {
-  const before = await frames(figure);
-  await action();
-  await canvasOf(figure).scrollIntoViewIfNeeded();
-  await expect.poll(() => frames(figure)).toBeGreaterThan(before);
-}
-
+import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, readMatrix, redrawn, redrawnBelow, setSlider, test } from './fixtures';
 
 const DEMOS = ['bitmap', 'falk', 'laws', 'planes'];
-
-/** Types `value` into the number field of the slider `label` and waits for the redraw. */
-async function setSlider(figure: Locator, label: string, value: string): Promise<void> {
-  await redrawn(figure, async () => {
-    await sliderOf(figure, label).number.fill(value);
-    await sliderOf(figure, label).number.press('Enter');
-  });
-}
 
 /** Types `value` into cell (row, col) (1-based) of the matrix editor `name`. */
 async function setCell(figure: Locator, name: string, row: number, col: number, value: string): Promise<void> {

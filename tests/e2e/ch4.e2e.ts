@@ -1,28 +1,9 @@
 // Chapter 4 "Lineare Abbildungen": every demo's picture in test mode, its main control with
 // the numbers it must show, and the page as a whole.
 import { type Locator } from '@playwright/test';
-import { canvasOf, expect, expectEveryFigureMounted, frames, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
-
-/**
- * Runs `action` (which may scroll the canvas out of view, e.g. typing into a table below it), then
- * brings the canvas back into view and waits until the demo drew the change.
- */
-async function redrawnBelow(figure: Locator, action: () => Promise<unknown>): Promise<void> {
-  const before = await frames(figure);
-  await action();
-  await canvasOf(figure).scrollIntoViewIfNeeded();
-  await expect.poll(() => frames(figure)).toBeGreaterThan(before);
-}
-
+import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, readMatrix, redrawn, setSlider, sliderOf, test } from './fixtures';
 
 const DEMOS = ['basis-images', 'rotation-2d', 'axis-rotations', 'cross-projection', 'composition', 'inverse', 'rodrigues', 'row-column', 'euler', 'affine'];
-
-async function setSlider(figure: Locator, label: string, value: string): Promise<void> {
-  await redrawn(figure, async () => {
-    await sliderOf(figure, label).number.fill(value);
-    await sliderOf(figure, label).number.press('Enter');
-  });
-}
 
 /** Runs `action`, then expects a different picture. */
 async function changesPicture(figure: Locator, action: () => Promise<unknown>): Promise<void> {

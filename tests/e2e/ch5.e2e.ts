@@ -1,37 +1,14 @@
 // Chapter 5 "Koordinatentransformationen": a strict baseline of every demo's canvas in test mode
 // (the HTML labels over it hidden, so fonts stay out of the pictures), behaviour tests of the main
 // controls, and the chapter page as a whole.
-import { type Locator, type Page } from '@playwright/test';
+import { type Locator } from '@playwright/test';
 import { Mat4 } from '../../src/math';
-import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, readMatrix, redrawn, sliderOf, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, hideLabels, openDemo, openPage, pictureWithoutLabels, readMatrix, readoutStartingWith, redrawn, setSlider, test } from './fixtures';
 
 const DEMOS = ['ortsbasis', 'erde', 'absolut-relativ', 'view-matrix', 'flugzeug', 'kamera', 'fernrohr'];
 
-async function hideLabels(page: Page): Promise<void> {
-  await page.addStyleTag({ content: '.gl-labels { visibility: hidden !important; }' });
-}
-
-async function picture(page: Page, figure: Locator): Promise<Buffer> {
-  await hideLabels(page);
-  return canvasOf(figure).screenshot();
-}
-
-/** The text of the readout whose label starts with `label`. */
-function readout(figure: Locator, label: string): Locator {
-  const start = new RegExp(`^${label.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}`);
-  return figure.locator('.demo-text').filter({ has: figure.page().locator('.demo-label', { hasText: start }) }).locator('output');
-}
-
 async function click(figure: Locator, name: string): Promise<void> {
   await redrawn(figure, () => figure.getByRole('button', { name, exact: true }).click());
-}
-
-async function setSlider(figure: Locator, label: string, value: string): Promise<void> {
-  const { number } = sliderOf(figure, label);
-  await redrawn(figure, async () => {
-    await number.fill(value);
-    await number.press('Enter');
-  });
 }
 
 /** Rows of a Mat4, rounded to the readout's two decimals. */
@@ -50,18 +27,18 @@ for (const name of DEMOS) {
 test('absolut-relativ: the switch gives M = S2·S1 or M = S1·S2 for the same steps, and the picture changes', async ({ page }) => {
   const figure = await openDemo(page, 'ch5/absolut-relativ');
   const R3 = Mat4.rotateZ(90), T = Mat4.translate(2, 0, 0), R1 = Mat4.rotateX(90);
-  await expect(readout(figure, 'Schritte')).toHaveText('1. R₃(90°)   2. T(2; 0; 0)');
+  await expect(readoutStartingWith(figure, 'Schritte')).toHaveText('1. R₃(90°)   2. T(2; 0; 0)');
   // Absolute: every step from the left (5.2): M = T · R3, the origin at (2, 0, 0).
   expect(await readMatrix(figure, 'M')).toEqual(rows(T.postMultiply(R3)));
   expect(await readMatrix(figure, 'M (Geist)')).toEqual(rows(R3.postMultiply(T)));
-  const absolute = await picture(page, figure);
+  const absolute = await pictureWithoutLabels(figure);
 
   // Relative: every step from the right (5.3): M = R3 · T, the origin at (0, 2, 0).
   await redrawn(figure, () => figure.getByRole('radio', { name: /^relativ/ }).check());
   expect(await readMatrix(figure, 'M')).toEqual(rows(R3.postMultiply(T)));
   expect(await readMatrix(figure, 'M (Geist)')).toEqual(rows(T.postMultiply(R3)));
-  await expect(readout(figure, 'Lage-Matrix')).toHaveText('M = R₃(90°) · T(2; 0; 0)');
-  expect((await picture(page, figure)).equals(absolute)).toBe(false);
+  await expect(readoutStartingWith(figure, 'Lage-Matrix')).toHaveText('M = R₃(90°) · T(2; 0; 0)');
+  expect((await pictureWithoutLabels(figure)).equals(absolute)).toBe(false);
 
   // A third step: relative M = R3 · T · R1, absolute (the ghost) R1 · T · R3.
   await click(figure, 'Drehung um x');
@@ -74,33 +51,33 @@ test('absolut-relativ: the switch gives M = S2·S1 or M = S1·S2 for the same st
   expect(await readMatrix(figure, 'M')).toEqual(rows(R3.postMultiply(T)));
   await click(figure, 'Alle Schritte löschen');
   expect(await readMatrix(figure, 'M')).toEqual(rows(Mat4.identity()));
-  await expect(readout(figure, 'Schritte')).toHaveText('keine');
+  await expect(readoutStartingWith(figure, 'Schritte')).toHaveText('keine');
 });
 
 test('erde: Zürich and Astra give elevation 34.55° and azimuth 14.34° (not 14.24°); moving the place changes them', async ({ page }) => {
   const figure = await openDemo(page, 'ch5/erde');
-  await expect(readout(figure, 'Astra lokal')).toHaveText('(7771; 21613; 30410) km');
-  await expect(readout(figure, 'Azimut φ')).toHaveText('14,34°');
-  await expect(readout(figure, 'Elevation θ')).toHaveText('34,55°');
-  const zurich = await picture(page, figure);
+  await expect(readoutStartingWith(figure, 'Astra lokal')).toHaveText('(7771; 21613; 30410) km');
+  await expect(readoutStartingWith(figure, 'Azimut φ')).toHaveText('14,34°');
+  await expect(readoutStartingWith(figure, 'Elevation θ')).toHaveText('34,55°');
+  const zurich = await pictureWithoutLabels(figure);
   await setSlider(figure, 'Breite β von P (Nord)', '-60');
-  await expect(readout(figure, 'Elevation θ')).not.toHaveText('34,55°');
-  expect((await picture(page, figure)).equals(zurich)).toBe(false);
+  await expect(readoutStartingWith(figure, 'Elevation θ')).not.toHaveText('34,55°');
+  expect((await pictureWithoutLabels(figure)).equals(zurich)).toBe(false);
 });
 
 test('view-matrix: the notes\' lookAt example A(1,1,1), B(5,4,1), up = e3 gives their M and V', async ({ page }) => {
   const figure = await openDemo(page, 'ch5/view-matrix');
   expect(await readMatrix(figure, 'M (Lage der Kamera)')).toEqual([[0.6, 0, -0.8, 1], [-0.8, 0, -0.6, 1], [0, 1, 0, 1], [0, 0, 0, 1]]);
   expect(await readMatrix(figure, 'V = M⁻¹')).toEqual([[0.6, -0.8, 0, 0.2], [0, 0, 1, -1], [-0.8, -0.6, 0, 1.4], [0, 0, 0, 1]]);
-  const before = await picture(page, figure);
+  const before = await pictureWithoutLabels(figure);
   // up parallel to AB: a clear message, no NaN.
   await setSlider(figure, 'B: x', '1');
   await setSlider(figure, 'B: y', '1');
   await setSlider(figure, 'B: z', '5');
-  await expect(readout(figure, 'Hinweis')).toContainText('parallel');
+  await expect(readoutStartingWith(figure, 'Hinweis')).toContainText('parallel');
   await redrawn(figure, () => figure.getByRole('radio', { name: 'Azimut und Elevation' }).check());
   expect(await readMatrix(figure, 'V = M⁻¹')).toEqual(rows(Mat4.lookAt2(8, 30, 25)));
-  expect((await picture(page, figure)).equals(before)).toBe(false);
+  expect((await pictureWithoutLabels(figure)).equals(before)).toBe(false);
 });
 
 test('flugzeug: the same two turns give different M as relative and as absolute rotations', async ({ page }) => {
@@ -122,10 +99,10 @@ test('kamera: a relative turn multiplies V from the left, an absolute one from t
   const figure = await openDemo(page, 'ch5/kamera');
   const V0 = Mat4.lookAt2(9, 20, 15);
   const R = Mat4.rotateY(10);
-  const before = await picture(page, figure);
+  const before = await pictureWithoutLabels(figure);
   await click(figure, 'Drehen +10°');
   expect(await readMatrix(figure, 'V')).toEqual(rows(R.inverse().postMultiply(V0)));
-  expect((await picture(page, figure)).equals(before)).toBe(false);
+  expect((await pictureWithoutLabels(figure)).equals(before)).toBe(false);
   await redrawn(figure, () => figure.getByRole('button', { name: 'Zurücksetzen' }).click());
   await redrawn(figure, () => figure.getByRole('radio', { name: /^absolut/ }).check());
   await click(figure, 'Drehen +10°');
@@ -134,22 +111,22 @@ test('kamera: a relative turn multiplies V from the left, an absolute one from t
 
 test('fernrohr: panning about the stand keeps the telescope on it, panning about O does not', async ({ page }) => {
   const figure = await openDemo(page, 'ch5/fernrohr');
-  const before = await picture(page, figure);
+  const before = await pictureWithoutLabels(figure);
   await click(figure, 'Anheben +10°');
   await click(figure, 'Schwenken links +15°');
-  await expect(readout(figure, 'Fernrohr auf dem Stativ')).toHaveText('ja');
-  expect((await picture(page, figure)).equals(before)).toBe(false);
+  await expect(readoutStartingWith(figure, 'Fernrohr auf dem Stativ')).toHaveText('ja');
+  expect((await pictureWithoutLabels(figure)).equals(before)).toBe(false);
   await click(figure, 'Schwenken um O +15°');
-  await expect(readout(figure, 'Fernrohr auf dem Stativ')).toHaveText(/^nein/);
+  await expect(readoutStartingWith(figure, 'Fernrohr auf dem Stativ')).toHaveText(/^nein/);
 });
 
 test('ortsbasis: x\' = M⁻¹ x and the check M x\' = x follow the sliders', async ({ page }) => {
   const figure = await openDemo(page, 'ch5/ortsbasis');
-  await expect(readout(figure, 'Probe')).toHaveText('(1,00; 2,00; 1,50; 1,00)');
-  const before = await readout(figure, 'x′ = M⁻¹').textContent();
+  await expect(readoutStartingWith(figure, 'Probe')).toHaveText('(1,00; 2,00; 1,50; 1,00)');
+  const before = await readoutStartingWith(figure, 'x′ = M⁻¹').textContent();
   await setSlider(figure, 'A: a₁', '-1');
-  await expect(readout(figure, 'x′ = M⁻¹')).not.toHaveText(before ?? '');
-  await expect(readout(figure, 'Probe')).toHaveText('(1,00; 2,00; 1,50; 1,00)');
+  await expect(readoutStartingWith(figure, 'x′ = M⁻¹')).not.toHaveText(before ?? '');
+  await expect(readoutStartingWith(figure, 'Probe')).toHaveText('(1,00; 2,00; 1,50; 1,00)');
 });
 
 test('the chapter page: formulas typeset, every figure mounted, no console errors or foreign requests', async ({ page }) => {

@@ -1,40 +1,12 @@
 // Chapter 7 "Quaternionen": every demo's picture (strict baselines in test mode), the notes'
 // worked examples reproduced by the demos, and the page as a whole.
-import { type Locator, type Page } from '@playwright/test';
-import { canvasOf, canvasPixels, expect, openDemo as open, openPage, parseGerman, readMatrix, redrawn, sliderOf, step, test } from './fixtures';
-
-/** The text of the readout `label` of a demo. */
-/** Opens the demo in test mode with its text labels hidden, so fonts stay out of the baselines. */
-async function openDemo(page: Page, name: string): Promise<Locator> {
-  const figure = await open(page, name);
-  await page.addStyleTag({ content: '.gl-labels { visibility: hidden }' });
-  return figure;
-}
-
-function readout(figure: Locator, label: string): Locator {
-  return figure.locator('.demo-text').filter({ has: figure.page().locator('.demo-label', { hasText: new RegExp(`^${escape(label)}: $`) }) }).locator('output');
-}
-
-function escape(s: string): string {
-  return s.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
-}
+import { type Page } from '@playwright/test';
+import { canvasOf, canvasPixels, expect, openDemoWithoutLabels, openPage, parseGerman, picture, readMatrix, readout, redrawn, setSlider, sliderOf, step, test } from './fixtures';
 
 /** '(−11; 14; 24; 5)' -> [-11, 14, 24, 5]. */
 function tuple(text: string): number[] {
   const inner = /\(([^)]*)\)/.exec(text)?.[1] ?? '';
   return inner.split(';').map(parseGerman);
-}
-
-async function setSlider(figure: Locator, label: string, value: string): Promise<void> {
-  const { number } = sliderOf(figure, label);
-  await redrawn(figure, async () => {
-    await number.fill(value);
-    await number.press('Enter');
-  });
-}
-
-async function picture(figure: Locator): Promise<Buffer> {
-  return canvasOf(figure).screenshot();
 }
 
 function expectClose(actual: number[], expected: number[], eps: number): void {
@@ -44,7 +16,7 @@ function expectClose(actual: number[], expected: number[], eps: number): void {
 
 test.describe('7.1-7.3 quaternion calculator', () => {
   test('baseline and the notes\' examples (7.2), (7.8)', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/quaternion-calculator');
+    const figure = await openDemoWithoutLabels(page, 'ch7/quaternion-calculator');
     await expect(canvasOf(figure)).toHaveScreenshot('quaternion-calculator.png');
     // Preset of 7.2: a = (3, 1, 4, 5), b = (2, 3, 1, 2).
     await expect(readout(figure, 'a·b')).toHaveText('(−11; 14; 24; 5)');
@@ -61,7 +33,7 @@ test.describe('7.1-7.3 quaternion calculator', () => {
   });
 
   test('a slider changes the product and the picture; a = 0 has no inverse', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/quaternion-calculator');
+    const figure = await openDemoWithoutLabels(page, 'ch7/quaternion-calculator');
     const before = await picture(figure);
     await setSlider(figure, 'b₁', '−4');
     expect((await picture(figure)).equals(before)).toBe(false);
@@ -71,7 +43,7 @@ test.describe('7.1-7.3 quaternion calculator', () => {
   });
 
   test('the largest entries keep every arrow in the picture: the view and its depth grow with them', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/quaternion-calculator');
+    const figure = await openDemoWithoutLabels(page, 'ch7/quaternion-calculator');
     for (const label of ['a₀', 'a₁', 'a₂', 'a₃']) await setSlider(figure, label, '10');
     await expect(readout(figure, 'a·b')).toHaveText('(−40; 60; 40; 20)');   // by hand with (7.2)
     // Once the camera stood so far off that near and far clipped the whole scene: a black canvas.
@@ -81,7 +53,7 @@ test.describe('7.1-7.3 quaternion calculator', () => {
 
 test.describe('7.4 axis and angle', () => {
   test('baseline; q and -q give the same matrix and the same picture', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/axis-angle');
+    const figure = await openDemoWithoutLabels(page, 'ch7/axis-angle');
     await expect(canvasOf(figure)).toHaveScreenshot('axis-angle.png');
     // Example 1 of 7.4: 60 degrees about the x1-axis is (sqrt(3)/2, 1/2, 0, 0).
     expectClose(tuple(await readout(figure, 'Quaternion (q bzw. −q)').innerText()), [Math.sqrt(3) / 2, 0.5, 0, 0], 1e-4);
@@ -94,7 +66,7 @@ test.describe('7.4 axis and angle', () => {
   });
 
   test('the angle slider turns the body; a zero axis is reported, not NaN', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/axis-angle');
+    const figure = await openDemoWithoutLabels(page, 'ch7/axis-angle');
     const before = await picture(figure);
     await setSlider(figure, 'Drehwinkel φ', '150');
     expect((await picture(figure)).equals(before)).toBe(false);
@@ -106,7 +78,7 @@ test.describe('7.4 axis and angle', () => {
 
 test.describe('7.4 rotation by q·x·q̄ and by the matrix', () => {
   test('baseline; example 3 gives 311.29 degrees about (0.4851, 0.4851, 0.7276)', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/rotate-vector');
+    const figure = await openDemoWithoutLabels(page, 'ch7/rotate-vector');
     await expect(canvasOf(figure)).toHaveScreenshot('rotate-vector.png');
     await redrawn(figure, () => figure.getByRole('button', { name: /Beispiel 3/ }).click());
     const angle = parseGerman((await readout(figure, 'φ = 2·arccos(q₀)').innerText()).replace('°', ''));
@@ -116,7 +88,7 @@ test.describe('7.4 rotation by q·x·q̄ and by the matrix', () => {
   });
 
   test('the three ways give the same vector, for any typed quaternion', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/rotate-vector');
+    const figure = await openDemoWithoutLabels(page, 'ch7/rotate-vector');
     for (const [label, value] of [['q₀', '0,3'], ['q₁', '−0,5'], ['q₂', '0,7'], ['q₃', '0,2'], ['x₁', '1,3'], ['x₃', '−0,4']] as const) {
       await setSlider(figure, label, value);
     }
@@ -131,7 +103,7 @@ test.describe('7.4 rotation by q·x·q̄ and by the matrix', () => {
 
 test.describe('7.4 composition', () => {
   test('baseline; x 60 then z 45 is 73.72 degrees about (0.7701, 0.3190, 0.5525)', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/composition');
+    const figure = await openDemoWithoutLabels(page, 'ch7/composition');
     await expect(canvasOf(figure)).toHaveScreenshot('composition.png');
     await expect(readout(figure, 'q = q₂·q₁')).toHaveText('(0,8001; 0,4619; 0,1913; 0,3314)');
     await expect(readout(figure, 'φ = 2·arccos(q₀)')).toHaveText('73,72°');
@@ -141,7 +113,7 @@ test.describe('7.4 composition', () => {
   });
 
   test('the share slider turns the body about the resulting axis only', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/composition');
+    const figure = await openDemoWithoutLabels(page, 'ch7/composition');
     const full = await picture(figure);
     await setSlider(figure, 'Anteil der Drehung um n⃗', '40');
     expect((await picture(figure)).equals(full)).toBe(false);
@@ -152,7 +124,7 @@ test.describe('7.4 composition', () => {
 
 test.describe('7.5 SLERP', () => {
   test('baseline; at t = 0 and t = 1 SLERP hits the keys and stays unit length', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/slerp');
+    const figure = await openDemoWithoutLabels(page, 'ch7/slerp');
     await expect(canvasOf(figure)).toHaveScreenshot('slerp.png');
     await expect(figure.locator('.gl-label:not([hidden])')).toContainText(['x', 'y', 'z', 'q₀', 'q₁', 'φ']);
     const q0 = tuple(await readout(figure, 'q₀').innerText());
@@ -171,7 +143,7 @@ test.describe('7.5 SLERP', () => {
   });
 
   test('naive interpolation: the matrix method distorts (det < 1), NLERP is uneven', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/slerp');
+    const figure = await openDemoWithoutLabels(page, 'ch7/slerp');
     await setSlider(figure, 't', '0,5');
     const slerp = await picture(figure);
     await redrawn(figure, () => figure.getByRole('radio', { name: 'Matrix linear' }).check());
@@ -186,7 +158,7 @@ test.describe('7.5 SLERP', () => {
   });
 
   test('the animation moves t; collinear keys are the special case R(t) = R0', async ({ page }) => {
-    const figure = await openDemo(page, 'ch7/slerp');
+    const figure = await openDemoWithoutLabels(page, 'ch7/slerp');
     const t0 = await sliderOf(figure, 't').number.inputValue();
     await figure.getByRole('button', { name: /Abspielen/ }).click();
     await step(page, 60);

@@ -1,26 +1,7 @@
 // Chapter 8 "Ergänzungen" (fog, textures) and the references page: strict baselines in test
 // mode, behaviour of the main controls, textures surviving a context loss, and the pages.
-import { type Locator, type Page } from '@playwright/test';
-import { canvasOf, expect, openDemo as open, openPage, parseGerman, redrawn, sliderOf, test } from './fixtures';
-
-/** Opens the demo in test mode with its text labels hidden, so fonts stay out of the baselines. */
-async function openDemo(page: Page, name: string): Promise<Locator> {
-  const figure = await open(page, name);
-  await page.addStyleTag({ content: '.gl-labels { visibility: hidden }' });
-  return figure;
-}
-
-function readout(figure: Locator, label: string): Locator {
-  return figure.locator('.demo-text').filter({ has: figure.page().locator('.demo-label', { hasText: new RegExp(`^${label.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}: $`) }) }).locator('output');
-}
-
-async function setSlider(figure: Locator, label: string, value: string): Promise<void> {
-  const { number } = sliderOf(figure, label);
-  await redrawn(figure, async () => {
-    await number.fill(value);
-    await number.press('Enter');
-  });
-}
+import { type Locator } from '@playwright/test';
+import { canvasOf, expect, openDemoWithoutLabels, openPage, parseGerman, picture, readout, redrawn, setSlider, test } from './fixtures';
 
 async function choose(figure: Locator, name: string): Promise<void> {
   await redrawn(figure, () => figure.getByRole('radio', { name, exact: true }).check());
@@ -31,11 +12,9 @@ async function chooseIn(figure: Locator, group: string, name: string): Promise<v
   await redrawn(figure, () => figure.getByRole('group', { name: group }).getByRole('radio', { name, exact: true }).check());
 }
 
-const picture = (figure: Locator): Promise<Buffer> => canvasOf(figure).screenshot();
-
 test.describe('8.1 fog', () => {
   test('baseline with the notes\' d = 0.015 and fog colour (0, 0, 0.8); s = exp(-(d z)^2)', async ({ page }) => {
-    const figure = await openDemo(page, 'ch8/fog');
+    const figure = await openDemoWithoutLabels(page, 'ch8/fog');
     await expect(canvasOf(figure)).toHaveScreenshot('fog-exp.png');
     await expect(figure.locator('.gl-label:not([hidden])')).toHaveText(['50', '100', '150', 'z', 's', '1', '0,5']);
     await expect(readout(figure, 's bei z = 100')).toHaveText('0,105');   // e^-2.25
@@ -43,7 +22,7 @@ test.describe('8.1 fog', () => {
   });
 
   test('linear fog, no fog and the density give different pictures and numbers', async ({ page }) => {
-    const figure = await openDemo(page, 'ch8/fog');
+    const figure = await openDemoWithoutLabels(page, 'ch8/fog');
     const exp = await picture(figure);
     await choose(figure, 'linear');
     await expect(canvasOf(figure)).toHaveScreenshot('fog-linear.png');
@@ -61,7 +40,7 @@ test.describe('8.1 fog', () => {
 
 test.describe('8.2 textures', () => {
   test('baselines: checkerboard and picture, square and cube', async ({ page }) => {
-    const figure = await openDemo(page, 'ch8/texture');
+    const figure = await openDemoWithoutLabels(page, 'ch8/texture');
     await expect(canvasOf(figure)).toHaveScreenshot('texture-checker.png');
     await choose(figure, 'Bild haus.png');
     await expect(readout(figure, 'Textur')).toHaveText('128 × 128 Texel');
@@ -73,7 +52,7 @@ test.describe('8.2 textures', () => {
   });
 
   test('every wrap mode gives its own picture; inside [0, 1] they agree', async ({ page }) => {
-    const figure = await openDemo(page, 'ch8/texture');
+    const figure = await openDemoWithoutLabels(page, 'ch8/texture');
     await choose(figure, 'Bild haus.png');
     await redrawn(figure, () => figure.getByRole('button', { name: 'Koordinaten [−1, 2]²' }).click());
     const shots: Record<string, Buffer> = {};
@@ -92,7 +71,7 @@ test.describe('8.2 textures', () => {
   });
 
   test('zoomed in, NEAREST shows the texels and LINEAR blends them; mipmaps change the distant picture', async ({ page }) => {
-    const figure = await openDemo(page, 'ch8/texture');
+    const figure = await openDemoWithoutLabels(page, 'ch8/texture');
     await setSlider(figure, 'Zoom', '8');
     const nearest = await picture(figure);
     await expect(canvasOf(figure)).toHaveScreenshot('texture-zoom-nearest.png');
@@ -109,7 +88,7 @@ test.describe('8.2 textures', () => {
   });
 
   test('texture coordinates are editable; the two textures survive a context loss', async ({ page }) => {
-    const figure = await openDemo(page, 'ch8/texture');
+    const figure = await openDemoWithoutLabels(page, 'ch8/texture');
     const before = await picture(figure);
     await setSlider(figure, 'C: s', '1,5');
     expect((await picture(figure)).equals(before)).toBe(false);

@@ -120,6 +120,13 @@ export async function openDemo(page: Page, name: string): Promise<Locator> {
   return figure;
 }
 
+/** openDemo with the HTML text labels hidden (hideLabels), for strict screenshots of figures with labels. */
+export async function openDemoWithoutLabels(page: Page, name: string): Promise<Locator> {
+  const figure = await openDemo(page, name);
+  await hideLabels(page);
+  return figure;
+}
+
 /** The demo's canvas: the element to screenshot. */
 export function canvasOf(figure: Locator): Locator {
   return figure.locator('canvas.demo-canvas');
@@ -174,4 +181,54 @@ export async function pixelAt(figure: Locator, x?: number, y?: number): Promise<
     const d = ctx.getImageData(px ?? canvas.width >> 1, py ?? canvas.height >> 1, 1, 1).data;
     return [d[0]!, d[1]!, d[2]!, d[3]!] as [number, number, number, number];
   }, [x, y] as const);
+}
+
+/** Types `value` into the number field of the slider `label`, presses Enter and waits for the redraw. */
+export async function setSlider(figure: Locator, label: string, value: string): Promise<void> {
+  const { number } = sliderOf(figure, label);
+  await redrawn(figure, async () => {
+    await number.fill(value);
+    await number.press('Enter');
+  });
+}
+
+/**
+ * Runs `action` (which may scroll the canvas out of view, e.g. typing into a table below it), then
+ * brings the canvas back into view and waits until the demo drew the change.
+ */
+export async function redrawnBelow(figure: Locator, action: () => Promise<unknown>): Promise<void> {
+  const before = await frames(figure);
+  await action();
+  await canvasOf(figure).scrollIntoViewIfNeeded();
+  await expect.poll(() => frames(figure)).toBeGreaterThan(before);
+}
+
+/** Hides the HTML text labels over every canvas of the page, so fonts stay out of the pictures. */
+export async function hideLabels(page: Page): Promise<void> {
+  await page.addStyleTag({ content: '.gl-labels { visibility: hidden !important; }' });
+}
+
+/** The demo's canvas as it looks now (with any HTML labels over it), for before/after comparisons. */
+export function picture(figure: Locator): Promise<Buffer> {
+  return canvasOf(figure).screenshot();
+}
+
+/** The demo's canvas without the HTML labels over it (they stay hidden on the page afterwards). */
+export async function pictureWithoutLabels(figure: Locator): Promise<Buffer> {
+  await hideLabels(figure.page());
+  return picture(figure);
+}
+
+function escapeRegExp(text: string): string {
+  return text.replace(/[.*+?^${}()|[\]\\]/g, '\\$&');
+}
+
+/** The output of the text readout whose label is exactly `label` ("label: value"). */
+export function readout(figure: Locator, label: string): Locator {
+  return figure.locator('.demo-text').filter({ has: figure.page().locator('.demo-label', { hasText: new RegExp(`^${escapeRegExp(label)}: $`) }) }).locator('output');
+}
+
+/** The output of the text readout whose label starts with `start`. */
+export function readoutStartingWith(figure: Locator, start: string): Locator {
+  return figure.locator('.demo-text').filter({ has: figure.page().locator('.demo-label', { hasText: new RegExp(`^${escapeRegExp(start)}`) }) }).locator('output');
 }
