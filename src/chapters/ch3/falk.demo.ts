@@ -2,9 +2,9 @@
 // C = A · B where its row of A and its column of B cross, computed by (3.2). The picture shows
 // the three matrices as blocks of coloured cells (red positive, blue negative).
 import './tables.css';
-import { MatrixMN, Vec3 } from '../../math';
+import { approxEqual, MatrixMN, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MatrixEditor, MyShaders, note, type RGB, slot, Transform, VertexArray,
+  Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MyShaders, note, type RGB, slot, Transform, VertexArray,
 } from '../../gl';
 const { canMultiply, describe, multiply, productTerms, resize } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 type Matrix = MatrixMN.Matrix;
@@ -27,21 +27,18 @@ export function mount(figure: HTMLElement): Dispose {
     showResult();
     demo.redraw();
   };
-  const editA = new MatrixEditor('A', A0, changed);
-  const editB = new MatrixEditor('B', B0, changed);
+  const editA = demo.matrixEditor({ label: 'A', value: A0, onChange: changed });
+  const editB = demo.matrixEditor({ label: 'B', value: B0, onChange: changed });
   let C: number[][] | null = null;                              // the product, null when it is not defined
   let hot: { i: number; j: number } | null = { i: 1, j: 1 };   // the result cell under the pointer
   demo.onReset(() => {
-    editA.reset();
-    editB.reset();
     hot = { i: 1, j: 1 };
     changed();
   });
   function resizeEditors() {
-    editA.value = resize(editA.value, m.value, n.value);
-    editB.value = resize(editB.value, p.value, r.value);
     hot = null;
-    changed();
+    editA.value = resize(editA.value, m.value, n.value);   // each calls changed
+    editB.value = resize(editB.value, p.value, r.value);
   }
 
   // The scheme as a table: B top right, A bottom left, the product bottom right.
@@ -152,7 +149,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.clear(gl.COLOR_BUFFER_BIT);
       const all = [...A.flat(), ...B.flat(), ...(C ? C.flat() : [])].map(Math.abs);
-      const scale = Math.max(1e-9, ...all);
+      const scale = Math.max(...all) || 1;   // all zero: grey cells
       const xRight = n.value + gap;
       drawBlock(gl, A, 0, m.value, scale, { row: C ? hot?.i : undefined });
       drawBlock(gl, B, xRight, h, scale, { col: C ? hot?.j : undefined });
@@ -179,5 +176,5 @@ function valueColor(t: number): RGB {
 }
 
 function decimals(x: number): number {
-  return Math.abs(x - Math.round(x)) < 1e-9 ? 0 : 2;
+  return approxEqual(x, Math.round(x)) ? 0 : 2;
 }
