@@ -35,15 +35,15 @@ function initScrollableRegions(doc: Document): void {
     else if (!scrolls && el.getAttribute('tabindex') === '0') el.removeAttribute('tabindex');
   };
   const view = doc.defaultView;
-  if (view && 'ResizeObserver' in view) {
+  if (typeof ResizeObserver === 'function' && view) {
     // The box and its content: the content widens when the math font arrives, the box when the
     // window does. (Asking document.fonts.ready here would itself force a layout.)
     const regionOf = new Map<Element, Element>();
     for (const el of regions) for (const part of [el, el.firstElementChild]) if (part) regionOf.set(part, el);
-    const observer = new view.ResizeObserver((entries) => { for (const e of entries) update(regionOf.get(e.target)!); });
+    const observer = new ResizeObserver((entries) => { for (const e of entries) update(regionOf.get(e.target)!); });
     for (const part of regionOf.keys()) observer.observe(part);
   } else {
-    view?.requestAnimationFrame(() => regions.forEach(update));
+    requestAnimationFrame(() => regions.forEach(update));
   }
 }
 
