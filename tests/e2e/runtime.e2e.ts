@@ -1,7 +1,7 @@
 // The GL runtime: one shared context for many demos, state isolation, context loss, shader
 // errors, unknown demos, idle pages, disposal.
 import { type Page } from '@playwright/test';
-import { canvasOf, expect, openDemo, openPage, pixelAt, redrawn, test, waitReady } from './fixtures';
+import { canvasOf, expect, glPathParam, openDemo, openPage, pixelAt, redrawn, test, waitReady } from './fixtures';
 
 const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
 
@@ -186,4 +186,45 @@ test('toggle, select, radio group, button and reset drive a demo', async ({ page
   expect(await colour()).toEqual([0, 0, 255, 255]);
   await expect(figure.getByLabel('Rot')).not.toBeChecked();
   await expect(figure.locator('.demo-text output')).toHaveText('0 0 1');
+});
+
+/** In the page from its start: when each figure was mounted (its demo sets data-frames) and when the page first painted. */
+const recordMounts = () => {
+  const w = window as unknown as { __mounts: { index: number; t: number; away: number }[]; __firstPaint: number };
+  w.__mounts = [];
+  w.__firstPaint = NaN;
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries()) if (Number.isNaN(w.__firstPaint)) w.__firstPaint = e.startTime;
+  }).observe({ type: 'paint', buffered: true });
+  new MutationObserver((records) => {
+    const figures = [...document.querySelectorAll('figure[data-demo]')];
+    for (const r of records) {
+      if (r.oldValue !== null) continue;
+      const box = (r.target as Element).getBoundingClientRect();
+      const away = Math.max(0, box.top - innerHeight, -box.bottom); // px between the figure and the screen
+      w.__mounts.push({ index: figures.indexOf(r.target as Element), t: performance.now(), away: away / innerHeight });
+    }
+  }).observe(document, { subtree: true, attributeFilter: ['data-frames'], attributeOldValue: true });
+};
+
+test('the page paints before any figure mounts; figures near the screen mount first, then every other one', async ({ page }) => {
+  await page.addInitScript(recordMounts);
+  await openPage(page, 'kapitel/2.html');
+  const count = await page.locator('figure[data-demo]').count();
+  const first = await page.evaluate(() => {
+    const w = window as unknown as { __firstPaint: number; __mounts: { index: number; t: number }[] };
+    return { firstPaint: w.__firstPaint, mounts: w.__mounts };
+  });
+  expect(first.mounts.map((m) => m.index).sort((a, b) => a - b)).toEqual([...Array(count).keys()]);
+  expect(first.firstPaint).toBeLessThan(first.mounts[0]!.t);
+  // opened at the last section: the first figures to mount are those within a screen of it
+  const lastSection = await page.locator('.chapter-text > section').last().getAttribute('id');
+  await page.goto('about:blank'); // else only the fragment changes, and nothing loads again
+  await page.goto(`kapitel/2.html?test${glPathParam()}#${lastSection}`);
+  await waitReady(page);
+  const deep = await page.evaluate(() => (window as unknown as { __mounts: { index: number; away: number }[] }).__mounts);
+  expect(deep).toHaveLength(count);
+  expect(deep[0]!.index).toBeGreaterThan(0);
+  expect(deep[0]!.away).toBeLessThanOrEqual(1);
+  expect(deep.at(-1)!.away).toBeGreaterThan(1); // the far ones came last
 });
