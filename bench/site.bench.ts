@@ -29,7 +29,8 @@ const port = Number(process.env.BENCH_PORT ?? 4490);
 const only = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length);
 if (only && only !== 'pages' && only !== 'animation') throw new Error(`--only=${only}: expected --only=pages or --only=animation`);
 const root = `http://127.0.0.1:${port}/lehrbuch/`;
-const dist = 'dist';
+// BENCH_DIST=dir measures another build (e.g. the old one, built with vite build --outDir).
+const dist = process.env.BENCH_DIST ?? 'dist';
 
 function pages(): string[] {
   const top = readdirSync(dist).filter((f) => f.endsWith('.html') && f !== 'demos.html');
@@ -186,7 +187,7 @@ async function animatedDemos(browser: Browser): Promise<string[]> {
 
 async function main(): Promise<void> {
   if (!existsSync(join(dist, 'index.html'))) throw new Error('dist/ is missing: run `npx vite build` first (npm run bench does)');
-  const server = spawn('node', ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/'], { stdio: 'ignore' });
+  const server = spawn('node', ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/', `--dir=${dist}`], { stdio: 'ignore' });
   await new Promise((r) => setTimeout(r, 400));
   const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
   const browser = await chromium.launch({ executablePath, args: chromiumArgs });
