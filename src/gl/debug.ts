@@ -5,6 +5,8 @@ import { testMode } from './testmode';
 export interface GlDebug {
   /** Draw calls (drawArrays, drawElements, ...) since the page loaded. */
   readonly drawCalls: number;
+  /** Programs linked since the page loaded (demos share one per shader pair; again after a context loss). */
+  readonly links: number;
   /** Demo frames handed to canvases since the page loaded. */
   readonly frames: number;
   /** WebGL contexts this page created (1 when any demo drew). */
@@ -56,6 +58,7 @@ export function installDebugHook(): void {
   const ext = () => (loseExt ??= host.context()?.getExtension('WEBGL_lose_context') ?? null);
   window.__gl = {
     get drawCalls() { return host.drawCalls; },
+    get links() { return host.links; },
     get frames() { return host.framesDrawn; },
     get contexts() { return host.contextsCreated; },
     get path() { return host.path; },

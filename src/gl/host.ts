@@ -20,7 +20,7 @@
 // leak state into each other. GL objects a demo creates are recorded as its own and deleted
 // when the demo is disposed; after a context loss they are re-created by calling init again.
 import { beforeSnapshotEvent } from './print';
-import { clearShaderCache } from './shaders';
+import { clearShaderCache, isShared } from './shaders';
 import { forcedGlPath, testMode } from './testmode';
 
 /** What `display` gets each frame. */
@@ -77,6 +77,8 @@ class Slot {
   firstFrameMs: number | null = null;
   /** GL objects created while this demo's init/reshape/display ran. */
   readonly owned = new Set<object>();
+  /** The uniform values this demo set, per program and uniform: put back when another demo changed them. */
+  readonly uniforms = new Map<WebGLProgram, Map<unknown, () => void>>();
   constructor(readonly client: Client) {}
 }
 
@@ -86,6 +88,8 @@ const KINDS: [string, Kind][] = [
   ['Framebuffer', 'framebuffers'], ['Renderbuffer', 'renderbuffers'], ['Shader', 'shaders'],
   ['Sampler', 'samplers'], ['Query', 'queries'],
 ];
+const UNIFORM_SETTERS = [1, 2, 3, 4].flatMap((n) => ['f', 'i', 'ui', 'fv', 'iv', 'uiv'].map((t) => `uniform${n}${t}`))
+  .concat(['2fv', '3fv', '4fv', '2x3fv', '3x2fv', '2x4fv', '4x2fv', '3x4fv', '4x3fv'].map((t) => `uniformMatrix${t}`));
 const DRAWS = ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements'];
 
 /**
@@ -113,6 +117,8 @@ class Host {
     buffers: 0, textures: 0, programs: 0, vertexArrays: 0, framebuffers: 0, renderbuffers: 0, shaders: 0, samplers: 0, queries: 0,
   };
   drawCalls = 0;
+  /** linkProgram calls: one per shader pair of the page (programs are shared, shaders.ts). */
+  links = 0;
   framesDrawn = 0;
   /** How often the context was lost and came back (a WEBGL_lose_context call or a GPU-process crash). */
   losses = 0;
@@ -130,6 +136,10 @@ class Host {
   private nearIo: IntersectionObserver | null = null;
   private ro: ResizeObserver | null = null;
   private readonly byCanvas = new Map<Element, Slot>();
+  private inUse: WebGLProgram | null = null;
+  /** Which demo set a shared program's uniforms last. */
+  private readonly uniformsBy = new WeakMap<WebGLProgram, Slot>();
+  private readonly uniformNames = new WeakMap<WebGLUniformLocation, string>();
 
   /**
    * Size in device pixels of the demo being drawn right now (the shared drawing buffer is
@@ -216,11 +226,24 @@ class Host {
   private release(slot: Slot): void {
     if (this.gl && !this.lost) {
       for (const o of [...slot.owned]) {
+        if (isShared(o)) continue;     // the page's programs outlive the demo that linked them first
         const kind = this.objects.get(o)?.kind;
         if (kind) this.deleters.get(kind)?.(o);    // an object the host never recorded is not guessed at
       }
     }
     slot.owned.clear();
+    slot.uniforms.clear();
+  }
+
+  /** Puts back the uniform values of `c` in each shared program another demo set since. */
+  private restoreUniforms(gl: WebGL2RenderingContext, c: Slot): void {
+    for (const [program, values] of c.uniforms) {
+      if (this.uniformsBy.get(program) === c) continue;
+      gl.useProgram(program);
+      for (const set of values.values()) set();
+      this.uniformsBy.set(program, c);
+    }
+    gl.useProgram(null);
   }
 
   /** Schedules a render pass on the next animation frame. */
@@ -306,11 +329,13 @@ class Host {
         resetState(gl, c.width, c.height);
       }
       c.time += dt;
+      this.restoreUniforms(gl, c);
       // Whatever the previous demo left in the shared drawing buffer is gone.
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
       const td = performance.now();
       c.client.listener.display(gl, { time: c.time, dt, width: c.width, height: c.height });
       tDisplay = performance.now() - td;
+
     } catch (error) {
       this.owner = null;
       c.failed = true;
@@ -485,6 +510,7 @@ class Host {
     clearShaderCache(this.gl!);
     for (const c of this.slots.values()) {
       c.owned.clear();
+      c.uniforms.clear();
       c.initialized = false;
     }
   }
@@ -533,6 +559,37 @@ class Host {
         return remove(o);
       };
       this.deleters.set(kind, g[`delete${name}`] as (o: object) => void);
+    }
+    const useProgram = g.useProgram!.bind(gl);
+    g.useProgram = (p: unknown) => {
+      this.inUse = p as WebGLProgram | null;
+      return useProgram(p);
+    };
+    const getLocation = g.getUniformLocation!.bind(gl);
+    g.getUniformLocation = (p: unknown, name: unknown) => {
+      const loc = getLocation(p, name);
+      if (loc && typeof loc === 'object') this.uniformNames.set(loc, String(name));
+      return loc;
+    };
+    const linkProgram = g.linkProgram!.bind(gl);
+    g.linkProgram = (p: unknown) => {
+      this.links++;
+      return linkProgram(p);
+    };
+    for (const name of UNIFORM_SETTERS) {
+      const set = g[name]?.bind(gl);
+      if (!set) continue;
+      g[name] = (loc: unknown, ...args: unknown[]) => {
+        const owner = this.owner, program = this.inUse;
+        if (owner && program && loc && typeof loc === 'object') {
+          let values = owner.uniforms.get(program);
+          if (!values) owner.uniforms.set(program, (values = new Map()));
+          const copy = args.map((a) => (ArrayBuffer.isView(a) || Array.isArray(a) ? (a as Float32Array).slice() : a));
+          values.set(this.uniformNames.get(loc) ?? loc, () => set(loc, ...copy));
+          this.uniformsBy.set(program, owner);
+        }
+        return set(loc, ...args);
+      };
     }
     for (const name of DRAWS) {
       const draw = g[name]!.bind(gl);

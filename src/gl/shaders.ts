@@ -19,33 +19,77 @@ export class ShaderError extends Error {
   override name = 'ShaderError';
 }
 
-// Compiled shaders, shared by all demos of a page: many demos use the same sources.
-// Programs are never shared (each demo owns its uniform state). Cleared on context loss.
+// Compiled shaders and linked programs, shared by all demos of a page: most demos use the same
+// sources, and linking costs SwiftShader 20-180 ms. A shared program's uniforms are set by
+// several demos; the host puts back each demo's own values before its frame (host.ts).
+// Status is asked only on first use: the query waits for the driver, so a program linked
+// ahead (prelinkShaders) costs the main thread nothing until then. Cleared on context loss.
+interface Linked { program: WebGLProgram; vs: WebGLShader; fs: WebGLShader; checked: boolean }
 const shaderCache = new WeakMap<WebGL2RenderingContext, Map<string, WebGLShader>>();
+const programCache = new WeakMap<WebGL2RenderingContext, Map<string, Linked>>();
+const shared = new WeakSet<object>();
 
-/** Forget every cached shader of `gl` (after a context loss the objects are gone). */
+/** Forget every cached shader and program of `gl` (after a context loss the objects are gone). */
 export function clearShaderCache(gl: WebGL2RenderingContext): void {
   shaderCache.delete(gl);
+  programCache.delete(gl);
+}
+
+/** True for the page-wide shaders and programs of initShaders: no demo owns them. */
+export function isShared(o: object): boolean {
+  return shared.has(o);
+}
+
+/** Programs linked so far on `gl`, one per shader pair (test mode counts them). */
+export function linkedPrograms(gl: WebGL2RenderingContext): number {
+  return programCache.get(gl)?.size ?? 0;
 }
 
 /**
- * Compiles both shaders and links them into a new program, like the notes' MyShaders.initShaders.
- * @returns the program; the caller owns it (the demo host deletes it when the demo is disposed).
+ * Compiles and links the pair without waiting for the result, so a later initShaders finds it
+ * ready. @returns the program, to ask for COMPLETION_STATUS_KHR.
+ */
+export function prelinkShaders(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): WebGLProgram {
+  return link(gl, vertexSource, fragmentSource).program;
+}
+
+/**
+ * Compiles both shaders and links them into a program, like the notes' MyShaders.initShaders.
+ * @returns the page's program of this shader pair (the same object for the same sources).
  * @throws ShaderError with the driver's log and the numbered source around the failing line.
  */
 export function initShaders(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): WebGLProgram {
+  const linked = link(gl, vertexSource, fragmentSource);
+  if (!linked.checked && !gl.isContextLost()) {
+    if (!gl.getProgramParameter(linked.program, gl.LINK_STATUS)) {
+      const log = (gl.getProgramInfoLog(linked.program) ?? '').trim();
+      programCache.get(gl)?.delete(`${vertexSource}\0${fragmentSource}`);
+      gl.deleteProgram(linked.program);
+      checkCompiled(gl, linked.vs, gl.VERTEX_SHADER, vertexSource);
+      checkCompiled(gl, linked.fs, gl.FRAGMENT_SHADER, fragmentSource);
+      throw new ShaderError(`Programm lässt sich nicht linken:\n${log}`);
+    }
+    linked.checked = true;
+  }
+  return linked.program;
+}
+
+function link(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): Linked {
+  let cache = programCache.get(gl);
+  if (!cache) programCache.set(gl, (cache = new Map()));
+  const key = `${vertexSource}\0${fragmentSource}`;
+  const cached = cache.get(key);
+  if (cached) return cached;
   const vs = compile(gl, gl.VERTEX_SHADER, vertexSource);
   const fs = compile(gl, gl.FRAGMENT_SHADER, fragmentSource);
   const program = gl.createProgram();
   gl.attachShader(program, vs);
   gl.attachShader(program, fs);
   gl.linkProgram(program);
-  if (!gl.getProgramParameter(program, gl.LINK_STATUS) && !gl.isContextLost()) {
-    const log = gl.getProgramInfoLog(program) ?? '';
-    gl.deleteProgram(program);
-    throw new ShaderError(`Programm lässt sich nicht linken:\n${log.trim()}`);
-  }
-  return program;
+  shared.add(program);
+  const linked = { program, vs, fs, checked: false };
+  cache.set(key, linked);
+  return linked;
 }
 
 function compile(gl: WebGL2RenderingContext, type: GLenum, source: string): WebGLShader {
@@ -59,14 +103,19 @@ function compile(gl: WebGL2RenderingContext, type: GLenum, source: string): WebG
   if (!shader) throw new ShaderError('createShader fehlgeschlagen (Kontext verloren?)');
   gl.shaderSource(shader, source);
   gl.compileShader(shader);
-  if (!gl.getShaderParameter(shader, gl.COMPILE_STATUS) && !gl.isContextLost()) {
-    const log = (gl.getShaderInfoLog(shader) ?? '').trim();
-    gl.deleteShader(shader);
-    const kind = type === gl.VERTEX_SHADER ? 'Vertex-Shader' : 'Fragment-Shader';
-    throw new ShaderError(`${kind}: Übersetzung fehlgeschlagen\n${log}\n\n${excerpt(source, log)}`);
-  }
+  shared.add(shader);
   cache.set(key, shader);
   return shader;
+}
+
+/** Throws the compiler's message for a shader that did not compile (and forgets it). */
+function checkCompiled(gl: WebGL2RenderingContext, shader: WebGLShader, type: GLenum, source: string): void {
+  if (gl.getShaderParameter(shader, gl.COMPILE_STATUS)) return;
+  const log = (gl.getShaderInfoLog(shader) ?? '').trim();
+  shaderCache.get(gl)?.delete(`${type}\n${source}`);
+  gl.deleteShader(shader);
+  const kind = type === gl.VERTEX_SHADER ? 'Vertex-Shader' : 'Fragment-Shader';
+  throw new ShaderError(`${kind}: Übersetzung fehlgeschlagen\n${log}\n\n${excerpt(source, log)}`);
 }
 
 /**

@@ -1,5 +1,5 @@
 // The notes' four programs (1.8): strict screenshots and their behaviour.
-import { canvasOf, expect, openDemo, pixelAt, readMatrix, redrawn, sliderOf, step, test } from './fixtures';
+import { canvasOf, expect, openDemo, openPage, pixelAt, readMatrix, redrawn, sliderOf, step, test } from './fixtures';
 
 const PROGRAMS = ['my-first-gl', 'my-first-2d', 'rotating-triangle', 'my-first-3d'];
 
@@ -199,4 +199,26 @@ test('each canvas has an accessible name and a live description', async ({ page 
   await canvas.focus();
   await page.keyboard.press('ArrowRight');
   await expect(status).toHaveText('Dreieck mit rotem Lichtstrahl, Azimut 31°, Elevation 10°');
+});
+
+test('two demos of one shader pair share its program, each with its own uniforms', async ({ page }) => {
+  await page.setViewportSize({ width: 1200, height: 2400 });
+  await openPage(page, 'demos.html?demo=ch1/rotating-triangle,ch1/my-first-3d');
+  const triangle = page.locator('figure[data-demo="ch1/rotating-triangle"]');
+  const cube = page.locator('figure[data-demo="ch1/my-first-3d"]');
+  expect(await page.evaluate(() => window.__gl!.links)).toBe(1);
+  const type = (figure: typeof cube, label: string, value: string) => redrawn(figure, async () => {
+    const field = sliderOf(figure, label).number;
+    await field.fill(value);
+    await field.press('Enter');
+  });
+  const turnCamera = async () => {
+    await type(cube, 'Azimut', '40');
+    await type(cube, 'Azimut', '30');
+    return canvasOf(cube).screenshot();
+  };
+  const before = await turnCamera();
+  // The triangle sets M to a rotation by 90°; my-first-3d never sets M (it stays I from init).
+  await type(triangle, 'Drehwinkel φ', '90');
+  expect((await turnCamera()).equals(before)).toBe(true);
 });

@@ -124,7 +124,7 @@ test('an animation stops drawing off-screen and resumes on-screen', async ({ pag
   await expect.poll(frames, { timeout: 30_000 }).toBeGreaterThan(off + 3);
 });
 
-// Each mount links a new program, which takes SwiftShader 5-500 ms on a busy machine: 30 rounds.
+// 30 rounds of mounting and disposing; the two shader pairs are linked once for the page.
 test('disposing demos deletes their GL objects (30 mounts)', async ({ page }) => {
   test.setTimeout(180_000);
   await openPage(page, 'demos.html?demo=ch1/my-first-gl');
@@ -138,18 +138,22 @@ test('disposing demos deletes their GL objects (30 mounts)', async ({ page }) =>
     }
     return window.__gl!.resources();
   });
-  // Compiled shaders are cached by source (one per distinct source), everything else is gone.
-  expect({ ...after, shaders: 0 }).toEqual({ ...baseline, shaders: 0 });
+  // Compiled shaders and linked programs are the page's (one per distinct source and pair), everything else is gone.
+  expect({ ...after, shaders: 0, programs: 0 }).toEqual({ ...baseline, shaders: 0, programs: 0 });
   expect(after.shaders).toBeLessThanOrEqual(4);
+  expect(after.programs).toBe(2);
+  expect(await page.evaluate(() => window.__gl!.links)).toBe(2);
   expect(await page.evaluate(() => window.__gl!.frames)).toBeGreaterThan(30);
 });
 
-test('figures are not remounted and every demo gets its own program', async ({ page }) => {
+test('figures are not remounted and the demos share one program per shader pair', async ({ page }) => {
   await page.setViewportSize({ width: 1200, height: 3400 });
   await openPage(page, `demos.html?demo=${FOUR}`);
   await waitReady(page);
   const r = await page.evaluate(() => window.__gl!.resources());
-  expect(r.programs).toBe(3);        // my-first-gl draws nothing; the other three own one program each
+  // my-first-gl draws nothing; my-first-2d links pair 0, rotating-triangle and my-first-3d share pair 1.
+  expect(r.programs).toBe(2);
+  expect(await page.evaluate(() => window.__gl!.links)).toBe(2);
   expect(r.vertexArrays).toBe(3);
   expect(await page.locator('.demo-body').count()).toBe(4);
 });
