@@ -22,6 +22,11 @@ export interface GlDebug {
   glError(): number;
   /** Live GL objects by kind. */
   resources(): Record<string, number>;
+  /**
+   * Draw playing and dragged demos as outside test mode: in motion, without multisampling, and
+   * multisampled again once at rest (host.ts). Off by default, so test pictures are still ones.
+   */
+  motion(on: boolean): void;
   /** Advance every playing animation by n frames of 1/60 s; resolves after they drew. */
   step(n: number): Promise<void>;
   /** Resolves after the next render pass. */
@@ -31,7 +36,7 @@ export interface GlDebug {
   /** Restores it; resolves after the first pass that redrew the demos. */
   restoreContext(): Promise<void>;
   /** Timing: first frame after becoming visible, per demo, and CPU ms per frame. */
-  stats(): { demos: { demo: string; frames: number; firstFrameMs: number | null }[]; frameMs: { total: number; init: number; display: number }[] };
+  stats(): { demos: { demo: string; frames: number; firstFrameMs: number | null; moving: boolean }[]; frameMs: { total: number; init: number; display: number }[] };
 }
 
 declare global {
@@ -67,6 +72,10 @@ export function installDebugHook(): void {
     get restores() { return host.restores; },
     glError: () => host.context()?.getError() ?? 0,
     resources: () => ({ ...host.counts }),
+    motion(on) {
+      host.motion = on;
+      host.request();
+    },
     step: (n) => host.step(n),
     nextPass: () => host.nextPass(),
     async loseContext() {
@@ -87,6 +96,7 @@ export function installDebugHook(): void {
         demo: s.canvas.closest<HTMLElement>('figure')?.dataset.demo ?? '',
         frames: s.frames,
         firstFrameMs: s.firstFrameMs,
+        moving: s.moving,
       })),
       frameMs: [...host.frameMs],
     }),

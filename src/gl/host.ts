@@ -19,6 +19,7 @@
 // Before each demo's frame the host resets the GL state (see resetState), so demos cannot
 // leak state into each other. GL objects a demo creates are recorded as its own and deleted
 // when the demo is disposed; after a context loss they are re-created by calling init again.
+import { Multisample } from './multisample';
 import { beforeSnapshotEvent } from './print';
 import { clearShaderCache, isShared } from './shaders';
 import { forcedGlPath, testMode } from './testmode';
@@ -75,6 +76,9 @@ class Slot {
   frames = 0;
   visibleSince: number | null = null;
   firstFrameMs: number | null = null;
+  /** The last frame was drawn in motion, without multisampling: a still one follows at rest. */
+  rough = false;
+  lastDrawn = -Infinity;   // pass time of the last frame
   /** GL objects created while this demo's init/reshape/display ran. */
   readonly owned = new Set<object>();
   /** The uniform values this demo set, per program and uniform: put back when another demo changed them. */
@@ -90,6 +94,11 @@ const KINDS: [string, Kind][] = [
 ];
 const UNIFORM_SETTERS = [1, 2, 3, 4].flatMap((n) => ['f', 'i', 'ui', 'fv', 'iv', 'uiv'].map((t) => `uniform${n}${t}`))
   .concat(['2fv', '3fv', '4fv', '2x3fv', '3x2fv', '2x4fv', '4x2fv', '3x4fv', '4x3fv'].map((t) => `uniformMatrix${t}`));
+/**
+ * A demo drawn again within this many ms is in motion (dragged, a slider pulled); its still frame
+ * follows after as long a rest. SwiftShader takes 30-60 ms a frame on a slow machine.
+ */
+const REST_MS = 150;
 const DRAWS = ['drawArrays', 'drawElements', 'drawArraysInstanced', 'drawElementsInstanced', 'drawRangeElements'];
 
 /**
@@ -136,6 +145,10 @@ class Host {
   private nearIo: IntersectionObserver | null = null;
   private ro: ResizeObserver | null = null;
   private readonly byCanvas = new Map<Element, Slot>();
+  /** Where still frames are drawn; undefined until the first, null when the context cannot multisample. */
+  private multisample: Multisample | null | undefined = undefined;
+  /** Test mode: draw playing and dragged demos as in motion, as outside test mode (__gl.motion). */
+  motion = false;
   private inUse: WebGLProgram | null = null;
   /** Which demo set a shared program's uniforms last. */
   private readonly uniformsBy = new WeakMap<WebGLProgram, Slot>();
@@ -218,8 +231,8 @@ class Host {
   }
 
   /** Per demo: frames drawn and ms from becoming visible to the first frame (test mode, bench). */
-  stats(): { canvas: HTMLCanvasElement; frames: number; firstFrameMs: number | null }[] {
-    return [...this.slots.values()].map((s) => ({ canvas: s.client.canvas, frames: s.frames, firstFrameMs: s.firstFrameMs }));
+  stats(): { canvas: HTMLCanvasElement; frames: number; firstFrameMs: number | null; moving: boolean }[] {
+    return [...this.slots.values()].map((s) => ({ canvas: s.client.canvas, frames: s.frames, firstFrameMs: s.firstFrameMs, moving: s.rough }));
   }
 
   /** Deletes every GL object the demo created. */
@@ -271,15 +284,17 @@ class Host {
       // The browser has not answered yet how frames may reach the figures: ask again after it did.
       void this.pathChosen?.then(() => this.request());
     } else if (gl && !this.lost) {
+      const wanted = (c: Slot) => c.dirty || c.pendingSteps > 0 || (c.client.playing && !testMode);
+      const atRest = (c: Slot) => c.rough && !wanted(c) && now - c.lastDrawn >= REST_MS;
       const todo = [...this.slots.values()].filter((c) => c.visible && !c.failed && c.width > 0 && c.height > 0
-        && (c.dirty || c.pendingSteps > 0 || (c.client.playing && !testMode)));
+        && (wanted(c) || atRest(c)));
       const streak = todo.length === 1 && todo[0] === this.drawnAlone;
       if (todo.length > 0) this.drawnAlone = todo.length === 1 ? todo[0]! : null;
       for (const c of todo) {
-        const frame = this.render(gl, c, now, streak);
+        const frame = this.render(gl, c, now, streak, !(wanted(c) && this.inMotion(c, now)));
         if (frame) landed.push(frame);
       }
-      if ([...this.slots.values()].some((c) => c.visible && c.client.playing && !c.failed && !testMode)) this.request();
+      if ([...this.slots.values()].some((c) => c.visible && !c.failed && ((c.client.playing && !testMode) || c.rough))) this.request();
       // Linking shaders is the slow part of a first frame (SwiftShader: 5-100 ms): demos about
       // to scroll into view run init ahead of time, one per animation frame.
       const ahead = [...this.slots.values()].find((c) => c.near && !c.visible && !c.initialized && !c.failed && c.width > 0);
@@ -296,8 +311,16 @@ class Host {
     });
   }
 
-  /** Draws one frame of `c`; resolves when the frame is on the demo's canvas. */
-  private render(gl: WebGL2RenderingContext, c: Slot, now: number, exactSize: boolean): Promise<void> | null {
+  /** Playing, or drawn a moment ago (dragged): then its frames may be drawn without multisampling. */
+  private inMotion(c: Slot, now: number): boolean {
+    return (!testMode || this.motion) && (c.client.playing || now - c.lastDrawn < REST_MS);
+  }
+
+  /**
+   * Draws one frame of `c`; resolves when the frame is on the demo's canvas. A `still` frame is
+   * multisampled (see multisample.ts).
+   */
+  private render(gl: WebGL2RenderingContext, c: Slot, now: number, exactSize: boolean, still: boolean): Promise<void> | null {
     const t0 = performance.now();
     const canvas = this.canvas!;
     this.sizeBufferFor(c, exactSize);
@@ -330,12 +353,16 @@ class Host {
       }
       c.time += dt;
       this.restoreUniforms(gl, c);
+      const samples = still ? this.stillBuffer(gl) : null;
+      samples?.bind(gl);
       // Whatever the previous demo left in the shared drawing buffer is gone.
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);
       const td = performance.now();
       c.client.listener.display(gl, { time: c.time, dt, width: c.width, height: c.height });
       tDisplay = performance.now() - td;
-
+      samples?.resolve(gl, c.width, c.height);
+      c.rough = !still;
+      c.lastDrawn = now;
     } catch (error) {
       this.owner = null;
       c.failed = true;
@@ -418,7 +445,7 @@ class Host {
     const gl = this.gl;
     if (!gl || this.lost || !this.path) return;
     for (const c of this.slots.values()) {
-      if (!c.failed && c.width > 0 && c.height > 0 && (c.frames === 0 || c.dirty)) void this.render(gl, c, performance.now(), true);
+      if (!c.failed && c.width > 0 && c.height > 0 && (c.frames === 0 || c.dirty || c.rough)) void this.render(gl, c, performance.now(), true, true);
     }
   }
 
@@ -436,6 +463,20 @@ class Host {
       canvas.width = Math.max(canvas.width, c.width);
       canvas.height = Math.max(canvas.height, c.height);
     }
+  }
+
+  /**
+   * The multisampled buffer of still frames, as large as the largest demo of the page: growing
+   * it costs SwiftShader 100-300 ms, so it grows once, to every size laid out so far.
+   */
+  private stillBuffer(gl: WebGL2RenderingContext): Multisample | null {
+    const owner = this.owner;
+    this.owner = null;           // the page's, not the demo's
+    this.multisample ??= Multisample.create(gl);
+    const slots = [...this.slots.values()];
+    this.multisample?.grow(gl, Math.max(...slots.map((s) => s.width)), Math.max(...slots.map((s) => s.height)));
+    this.owner = owner;
+    return this.multisample;
   }
 
   private initAhead(gl: WebGL2RenderingContext, c: Slot): void {
@@ -508,6 +549,7 @@ class Host {
     this.objects.clear();
     for (const k of Object.keys(this.counts) as Kind[]) this.counts[k] = 0;
     clearShaderCache(this.gl!);
+    this.multisample = undefined;
     for (const c of this.slots.values()) {
       c.owned.clear();
       c.uniforms.clear();
@@ -617,7 +659,8 @@ function webgl2Enabled(): boolean {
  * Safari before 17, or `onElement`) on a <canvas> that never enters the document.
  */
 function createSharedContext(onElement: boolean): { canvas: OffscreenCanvas | HTMLCanvasElement; gl: WebGL2RenderingContext } | null {
-  const attributes: WebGLContextAttributes = { alpha: false, antialias: true, preserveDrawingBuffer: false };
+  // No antialiasing: still frames are multisampled by the host itself (multisample.ts).
+  const attributes: WebGLContextAttributes = { alpha: false, antialias: false, preserveDrawingBuffer: false };
   if (!onElement && typeof OffscreenCanvas === 'function') {
     const canvas = new OffscreenCanvas(1, 1);
     let gl: WebGL2RenderingContext | null = null;

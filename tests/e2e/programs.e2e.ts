@@ -222,3 +222,60 @@ test('two demos of one shader pair share its program, each with its own uniforms
   await type(triangle, 'Drehwinkel φ', '90');
   expect((await turnCamera()).equals(before)).toBe(true);
 });
+
+test('rotating-triangle: frames in motion are drawn without multisampling, the frame at rest with it, as before', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/rotating-triangle');
+  const moving = () => page.evaluate(() => window.__gl!.stats().demos[0]!.moving);
+  // Read in the same task as the frame landed, before the frame at rest can replace it.
+  const picture = (steps: number) => page.evaluate(async (n) => {
+    if (n > 0) await window.__gl!.step(n);
+    const shown = document.querySelector<HTMLCanvasElement>('figure canvas.demo-canvas')!;
+    const copy = document.createElement('canvas');
+    copy.width = shown.width;
+    copy.height = shown.height;
+    copy.getContext('2d')!.drawImage(shown, 0, 0);
+    return { moving: window.__gl!.stats().demos[0]!.moving, png: copy.toDataURL() };
+  }, steps);
+  const phi = sliderOf(figure, 'Drehwinkel φ').number;
+  const setPhi = (value: string) => redrawn(figure, async () => {
+    await phi.fill(value);
+    await phi.press('Enter');
+  });
+  await setPhi('30');
+  const still30 = await picture(0);
+  expect(still30.moving).toBe(false);
+  await setPhi('0');
+
+  await page.evaluate(() => window.__gl!.motion(true));     // as outside test mode
+  await figure.locator('.demo-play').click();
+  const rough30 = await picture(30);
+  expect(rough30.moving).toBe(true);
+  expect(rough30.png).not.toEqual(still30.png);            // the same triangle at 30°, its edges unsmoothed
+  await expect.poll(moving).toBe(false);                   // at rest: drawn again, multisampled
+  expect((await picture(0)).png).toEqual(still30.png);
+  await figure.locator('.demo-play').click();              // paused
+  await expect.poll(moving).toBe(false);
+  expect((await picture(0)).png).toEqual(still30.png);
+});
+
+test('my-first-3d: while dragged it draws in motion, at rest multisampled again', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/my-first-3d');
+  await page.evaluate(() => {
+    window.__gl!.motion(true);
+    const w = window as unknown as { sawMoving: boolean };
+    w.sawMoving = false;
+    const look = () => {
+      w.sawMoving ||= window.__gl!.stats().demos[0]!.moving;
+      requestAnimationFrame(look);
+    };
+    look();
+  });
+  const box = (await canvasOf(figure).boundingBox())!;
+  await page.mouse.move(box.x + 200, box.y + 200);
+  await page.mouse.down();
+  for (let i = 1; i <= 10; i++) await page.mouse.move(box.x + 200 + 4 * i, box.y + 200 + 2 * i);
+  await page.mouse.up();
+  await expect(sliderOf(figure, 'Azimut').number).toHaveValue('10');
+  expect(await page.evaluate(() => (window as unknown as { sawMoving: boolean }).sawMoving)).toBe(true);
+  await expect.poll(() => page.evaluate(() => window.__gl!.stats().demos[0]!.moving)).toBe(false);
+});

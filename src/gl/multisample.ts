@@ -1,0 +1,101 @@
+// The shared context is created without antialiasing. Still frames are drawn into this
+// multisampled framebuffer and resolved into the drawing buffer, so they look as an
+// antialiased context draws them; frames of a figure in motion go straight into the drawing
+// buffer: SwiftShader spends most of an animation frame on four samples per pixel and their
+// resolve.
+
+/** Samples per pixel of still frames: what Chromium, Firefox and WebKit give an antialiased context. */
+const SAMPLES = 4;
+
+export class Multisample {
+  private readonly fbo: WebGLFramebuffer;
+  private readonly color: WebGLRenderbuffer;
+  private readonly depth: WebGLRenderbuffer;
+  private readonly samples: number;
+  private width = 0;
+  private height = 0;
+  /**
+   * A multisampled blit needs the formats of both framebuffers to be identical; where the
+   * drawing buffer's is not RGBA8 (found by the first resolve), frames are resolved into this
+   * texture first and copied on from there.
+   */
+  private via: { fbo: WebGLFramebuffer; texture: WebGLTexture; width: number; height: number } | null = null;
+  private directWorks: boolean | null = null;
+
+  /** null when the context offers no multisampling for renderbuffers. */
+  static create(gl: WebGL2RenderingContext): Multisample | null {
+    const max = gl.getInternalformatParameter(gl.RENDERBUFFER, gl.RGBA8, gl.SAMPLES) as Int32Array | null;
+    const samples = Math.min(SAMPLES, max?.[0] ?? 0);
+    return samples > 1 ? new Multisample(gl, samples) : null;
+  }
+
+  private constructor(gl: WebGL2RenderingContext, samples: number) {
+    this.samples = samples;
+    this.fbo = gl.createFramebuffer();
+    this.color = gl.createRenderbuffer();
+    this.depth = gl.createRenderbuffer();
+  }
+
+  /** Makes the buffer at least width x height (growing costs SwiftShader tens of ms: done early, once per size). */
+  grow(gl: WebGL2RenderingContext, width: number, height: number): void {
+    if (width <= this.width && height <= this.height) return;
+    this.width = Math.max(this.width, width);
+    this.height = Math.max(this.height, height);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, this.color);
+    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.RGBA8, this.width, this.height);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, this.depth);
+    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.DEPTH_COMPONENT24, this.width, this.height);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, null);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, this.color);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, this.depth);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  }
+
+  /** The frame about to be drawn goes into the multisampled buffer. */
+  bind(gl: WebGL2RenderingContext): void {
+    gl.bindFramebuffer(gl.FRAMEBUFFER, this.fbo);
+  }
+
+  /** Resolves the lower left width x height pixels into the drawing buffer. */
+  resolve(gl: WebGL2RenderingContext, width: number, height: number): void {
+    gl.disable(gl.SCISSOR_TEST);
+    gl.disable(gl.RASTERIZER_DISCARD);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fbo);
+    if (this.directWorks !== false) {
+      gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+      gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+      if (this.directWorks === null) this.directWorks = gl.getError() === gl.NO_ERROR;
+      if (this.directWorks) {
+        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+        return;
+      }
+    }
+    const via = this.resolveTarget(gl);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fbo);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, via.fbo);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, via.fbo);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+  }
+
+  private resolveTarget(gl: WebGL2RenderingContext): { fbo: WebGLFramebuffer; texture: WebGLTexture } {
+    if (!this.via || this.via.width < this.width || this.via.height < this.height) {
+      if (this.via) {
+        gl.deleteFramebuffer(this.via.fbo);
+        gl.deleteTexture(this.via.texture);
+      }
+      const texture = gl.createTexture();
+      gl.bindTexture(gl.TEXTURE_2D, texture);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, this.width, this.height);
+      gl.bindTexture(gl.TEXTURE_2D, null);
+      const fbo = gl.createFramebuffer();
+      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+      gl.framebufferTexture2D(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.TEXTURE_2D, texture, 0);
+      this.via = { fbo, texture, width: this.width, height: this.height };
+    }
+    return this.via;
+  }
+}
