@@ -8,7 +8,8 @@
 // - animated demos: each alone in the gallery, in normal mode (time runs, autoplay on); the
 //   intervals between frames the demo actually drew (its data-frames counter, sampled every
 //   animation frame) over ~3 s, median and p95; and the CPU ms the runtime spends per frame
-//   (test mode, 120 single steps). Budget: p95 frame within 16.7 ms.
+//   (test mode with __gl.motion on, 120 single steps). Budget: p95 frame within 16.7 ms; issue 13's
+//   targets: p95 20 ms for the rotating triangle, 25 ms for SLERP.
 // - idle: every page in normal mode with the reader doing nothing for 3 s after load and after
 //   scrolling to the end; GL draw calls per second, counted by wrapping
 //   WebGL2RenderingContext.drawArrays/drawElements before any page script runs. Budget: 0 with
@@ -39,6 +40,9 @@ function pages(): string[] {
     : [];
   return [...top.sort(), ...chapters.sort((a, b) => a.localeCompare(b, 'de', { numeric: true }))];
 }
+
+/** Issue 13's targets for the p95 frame interval (ms) of these animations. */
+const ANIMATION_TARGETS: Record<string, number> = { 'ch1/rotating-triangle': 20, 'ch7/slerp': 25 };
 
 const median = (xs: number[]) => quantile(xs, 0.5);
 function quantile(xs: number[], q: number): number {
@@ -144,6 +148,8 @@ async function animation(browser: Browser, demo: string) {
   const tpage = await browser.newPage({ viewport: { width: 1200, height: 900 } });
   await tpage.goto(`${root}demos.html?demo=${encodeURIComponent(demo)}&test`);
   await tpage.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  // Frames in motion, as while playing outside test mode (a build before __gl.motion draws them still).
+  await tpage.evaluate(() => window.__gl!.motion?.(true));
   await tpage.locator('.demo-play').first().click();
   const cpu = await tpage.evaluate(async () => {
     const ms: number[] = [];
@@ -206,19 +212,23 @@ async function main(): Promise<void> {
     if (only !== 'animation') {
       table('First frame after scrolling into view (budget 100 ms)', ['demo', 'page', 'ms', 'budget'], firstRows);
       const ff = firstRows.map((r) => Number(r[2])).filter(Number.isFinite);
-      console.log(`all ${ff.length} figures: median ${fmt(median(ff))} ms, p95 ${fmt(quantile(ff, 0.95))} ms, max ${fmt(Math.max(...ff))} ms`);
+      const p95 = quantile(ff, 0.95), max = Math.max(...ff);
+      console.log(`all ${ff.length} figures: median ${fmt(median(ff))} ms, p95 ${fmt(p95)} ms, max ${fmt(max)} ms`
+        + ` (target p95 <= 100 ms: ${p95 <= 100 ? 'met' : 'MISS'}, max <= 150 ms: ${max <= 150 ? 'met' : 'MISS'})`);
       table('Pages: idle GL draw calls per second, JavaScript loaded (gzip)', ['page', 'figures', 'draws at load', 'idle draws/s (reduced motion)', 'idle draws/s (default)', 'JS kB', 'budget 80', 'CSS+fonts kB'], pageRows);
     }
     if (only === 'pages') return;
 
     const raf = await rafBaseline(browser);
-    const animRows: (string | number)[][] = [['(browser rAF, no demo)', raf.length, fmt(median(raf)), fmt(quantile(raf, 0.95)), '', '', '']];
+    const animRows: (string | number)[][] = [['(browser rAF, no demo)', raf.length, fmt(median(raf)), fmt(quantile(raf, 0.95)), '', '', '', '', '']];
     for (const demo of await animatedDemos(browser)) {
       const { intervals, cpu } = await animation(browser, demo);
       const p95 = quantile(intervals, 0.95);
-      animRows.push([demo, intervals.length, fmt(median(intervals)), fmt(p95), p95 <= 16.7 ? 'ok' : 'MISS', fmt(median(cpu), 2), fmt(quantile(cpu, 0.95), 2)]);
+      const target = ANIMATION_TARGETS[demo];
+      animRows.push([demo, intervals.length, fmt(median(intervals)), fmt(p95), p95 <= 16.7 ? 'ok' : 'MISS',
+        target ? `p95 <= ${target}` : '', target ? (p95 <= target ? 'met' : 'MISS') : '', fmt(median(cpu), 2), fmt(quantile(cpu, 0.95), 2)]);
     }
-    table('Animated demos: frame interval over 3 s (budget p95 16.7 ms) and runtime CPU per frame', ['demo', 'frames', 'median ms', 'p95 ms', 'budget', 'CPU median ms', 'CPU p95 ms'], animRows);
+    table('Animated demos: frame interval over 3 s (budget p95 16.7 ms, targets of issue 13) and runtime CPU per frame', ['demo', 'frames', 'median ms', 'p95 ms', 'budget', 'target ms', 'met', 'CPU median ms', 'CPU p95 ms'], animRows);
   } finally {
     await browser.close();
     server.kill();
