@@ -19,6 +19,9 @@
 // Before each demo's frame the host resets the GL state (see resetState), so demos cannot
 // leak state into each other. GL objects a demo creates are recorded as its own and deleted
 // when the demo is disposed; after a context loss they are re-created by calling init again.
+// Programs are the page's (one per shader pair, shaders.ts): the uniform values each demo sets
+// are recorded and put back before its frame (restoreUniforms). A still frame is drawn
+// multisampled, a frame in motion (playing, dragged) without (multisample.ts, inMotion).
 import { Multisample } from './multisample';
 import { beforeSnapshotEvent } from './print';
 import { clearShaderCache, isShared } from './shaders';
@@ -450,9 +453,9 @@ class Host {
   }
 
   /**
-   * Makes the shared drawing buffer exactly as large as `c`, or at least as large. Growing a
-   * multisampled buffer costs SwiftShader 100-300 ms (bench/site.bench.ts), which is why demos
-   * about to come into view get it ahead of their first frame (initAhead).
+   * Makes the shared drawing buffer exactly as large as `c`, or at least as large. It has no
+   * multisampling (that is the host's own buffer, stillBuffer, which only grows), so resizing it
+   * does not reallocate multisampled storage.
    */
   private sizeBufferFor(c: Slot, exactly: boolean): void {
     const canvas = this.canvas!;
