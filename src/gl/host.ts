@@ -340,6 +340,7 @@ class Host {
     let tInit = 0;
     let tDisplay = 0;
     try {
+      const samples = still ? this.stillBuffer(gl) : null;
       resetState(gl, c.width, c.height);
       if (!c.initialized) {
         const ti = performance.now();
@@ -356,7 +357,6 @@ class Host {
       }
       c.time += dt;
       this.restoreUniforms(gl, c);
-      const samples = still ? this.stillBuffer(gl) : null;
       samples?.bind(gl);
       // Whatever the previous demo left in the shared drawing buffer is gone.
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT | gl.STENCIL_BUFFER_BIT);

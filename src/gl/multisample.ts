@@ -12,37 +12,47 @@ export class Multisample {
   private readonly color: WebGLRenderbuffer;
   private readonly depth: WebGLRenderbuffer;
   private readonly samples: number;
+  private readonly format: GLenum;
   private width = 0;
   private height = 0;
   /**
-   * A multisampled blit needs the formats of both framebuffers to be identical; where the
-   * drawing buffer's is not RGBA8 (found by the first resolve), frames are resolved into this
-   * texture first and copied on from there.
+   * A multisampled blit needs the formats of both framebuffers to be identical (Chromium: RGB8
+   * for a context without alpha); where the drawing buffer's differs (a trial blit tells),
+   * frames are resolved into this texture first and copied on from there.
    */
   private via: { fbo: WebGLFramebuffer; texture: WebGLTexture; width: number; height: number } | null = null;
-  private directWorks: boolean | null = null;
+  private readonly direct: boolean;
 
   /** null when the context offers no multisampling for renderbuffers. */
   static create(gl: WebGL2RenderingContext): Multisample | null {
-    const max = gl.getInternalformatParameter(gl.RENDERBUFFER, gl.RGBA8, gl.SAMPLES) as Int32Array | null;
+    const format = gl.getContextAttributes()?.alpha ? gl.RGBA8 : gl.RGB8;
+    const max = gl.getInternalformatParameter(gl.RENDERBUFFER, format, gl.SAMPLES) as Int32Array | null;
     const samples = Math.min(SAMPLES, max?.[0] ?? 0);
-    return samples > 1 ? new Multisample(gl, samples) : null;
+    return samples > 1 ? new Multisample(gl, samples, format) : null;
   }
 
-  private constructor(gl: WebGL2RenderingContext, samples: number) {
+  private constructor(gl: WebGL2RenderingContext, samples: number, format: GLenum) {
     this.samples = samples;
+    this.format = format;
     this.fbo = gl.createFramebuffer();
     this.color = gl.createRenderbuffer();
     this.depth = gl.createRenderbuffer();
+    // Asked once, before any demo drew on this context: an error of a demo's is not taken for ours.
+    this.grow(gl, 1, 1);
+    gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fbo);
+    gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
+    gl.blitFramebuffer(0, 0, 1, 1, 0, 0, 1, 1, gl.COLOR_BUFFER_BIT, gl.NEAREST);
+    this.direct = gl.getError() === gl.NO_ERROR;
+    gl.bindFramebuffer(gl.FRAMEBUFFER, null);
   }
 
-  /** Makes the buffer at least width x height (growing costs SwiftShader tens of ms: done early, once per size). */
+  /** Makes the buffer at least width x height (each growth reallocates it: the host asks once for the largest demo). */
   grow(gl: WebGL2RenderingContext, width: number, height: number): void {
     if (width <= this.width && height <= this.height) return;
     this.width = Math.max(this.width, width);
     this.height = Math.max(this.height, height);
     gl.bindRenderbuffer(gl.RENDERBUFFER, this.color);
-    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.RGBA8, this.width, this.height);
+    gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, this.format, this.width, this.height);
     gl.bindRenderbuffer(gl.RENDERBUFFER, this.depth);
     gl.renderbufferStorageMultisample(gl.RENDERBUFFER, this.samples, gl.DEPTH_COMPONENT24, this.width, this.height);
     gl.bindRenderbuffer(gl.RENDERBUFFER, null);
@@ -62,14 +72,11 @@ export class Multisample {
     gl.disable(gl.SCISSOR_TEST);
     gl.disable(gl.RASTERIZER_DISCARD);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fbo);
-    if (this.directWorks !== false) {
+    if (this.direct) {
       gl.bindFramebuffer(gl.DRAW_FRAMEBUFFER, null);
       gl.blitFramebuffer(0, 0, width, height, 0, 0, width, height, gl.COLOR_BUFFER_BIT, gl.NEAREST);
-      if (this.directWorks === null) this.directWorks = gl.getError() === gl.NO_ERROR;
-      if (this.directWorks) {
-        gl.bindFramebuffer(gl.FRAMEBUFFER, null);
-        return;
-      }
+      gl.bindFramebuffer(gl.FRAMEBUFFER, null);
+      return;
     }
     const via = this.resolveTarget(gl);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fbo);
@@ -89,7 +96,7 @@ export class Multisample {
       }
       const texture = gl.createTexture();
       gl.bindTexture(gl.TEXTURE_2D, texture);
-      gl.texStorage2D(gl.TEXTURE_2D, 1, gl.RGBA8, this.width, this.height);
+      gl.texStorage2D(gl.TEXTURE_2D, 1, this.format, this.width, this.height);
       gl.bindTexture(gl.TEXTURE_2D, null);
       const fbo = gl.createFramebuffer();
       gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
