@@ -22,8 +22,8 @@ export class ShaderError extends Error {
 // Compiled shaders and linked programs, shared by all demos of a page: most demos use the same
 // sources, and linking costs SwiftShader 20-180 ms. A shared program's uniforms are set by
 // several demos; the host puts back each demo's own values before its frame (host.ts).
-// Status is asked only on first use: the query waits for the driver, so a program linked
-// ahead (prelinkShaders) costs the main thread nothing until then. Cleared on context loss.
+// Compile and link status are asked once, after linking (a failed link names the shader that
+// did not compile): each query waits for the driver. Cleared on context loss.
 interface Linked { program: WebGLProgram; vs: WebGLShader; fs: WebGLShader; checked: boolean }
 const shaderCache = new WeakMap<WebGL2RenderingContext, Map<string, WebGLShader>>();
 const programCache = new WeakMap<WebGL2RenderingContext, Map<string, Linked>>();
@@ -43,14 +43,6 @@ export function isShared(o: object): boolean {
 /** Programs linked so far on `gl`, one per shader pair (test mode counts them). */
 export function linkedPrograms(gl: WebGL2RenderingContext): number {
   return programCache.get(gl)?.size ?? 0;
-}
-
-/**
- * Compiles and links the pair without waiting for the result, so a later initShaders finds it
- * ready. @returns the program, to ask for COMPLETION_STATUS_KHR.
- */
-export function prelinkShaders(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): WebGLProgram {
-  return link(gl, vertexSource, fragmentSource).program;
 }
 
 /**
