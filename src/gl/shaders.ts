@@ -40,11 +40,6 @@ export function isShared(o: object): boolean {
   return shared.has(o);
 }
 
-/** Programs linked so far on `gl`, one per shader pair (test mode counts them). */
-export function linkedPrograms(gl: WebGL2RenderingContext): number {
-  return programCache.get(gl)?.size ?? 0;
-}
-
 /**
  * Compiles both shaders and links them into a program, like the notes' MyShaders.initShaders.
  * @returns the page's program of this shader pair (the same object for the same sources).
