@@ -10,6 +10,7 @@ import { existsSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium, type Browser } from '@playwright/test';
 import { chromiumArgs } from '../playwright.config';
+import { fmt, frameIntervals, median, quantile, showEveryFigure } from './common';
 
 const dirs = process.argv.slice(2).filter((a) => !a.startsWith('--'));
 const rounds = Number(process.argv.find((a) => a.startsWith('--rounds='))?.slice(9) ?? 3);
@@ -17,46 +18,14 @@ const only = process.argv.find((a) => a.startsWith('--only='))?.slice(7);
 const port = Number(process.env.BENCH_PORT ?? 4490);
 if (dirs.length !== 2) throw new Error('usage: compare.bench.ts <old dist> <new dist> [--rounds=3] [--only=pages|animation]');
 
-const quantile = (xs: number[], q: number) => {
-  const s = [...xs].sort((a, b) => a - b);
-  return s.length ? s[Math.min(s.length - 1, Math.floor(q * s.length))]! : NaN;
-};
-const median = (xs: number[]) => quantile(xs, 0.5);
-const fmt = (x: number) => (Number.isFinite(x) ? x.toFixed(1) : '–');
-
 async function firstFrames(browser: Browser, root: string, path: string): Promise<Map<string, number>> {
   const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
   await page.goto(`${root}${path}?test`);
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
-  const figures = page.locator('figure[data-demo]');
-  for (let i = 0; i < await figures.count(); i++) {
-    await figures.nth(i).scrollIntoViewIfNeeded();
-    await page.waitForFunction((el) => Number(el!.getAttribute('data-frames')) > 0 || el!.hasAttribute('data-error'), await figures.nth(i).elementHandle(), { timeout: 20_000 });
-  }
+  await showEveryFigure(page);
   const stats = await page.evaluate(() => window.__gl!.stats().demos);
   await page.close();
   return new Map(stats.map((s) => [`${s.demo} (${path})`, s.firstFrameMs ?? NaN]));
-}
-
-async function intervals(browser: Browser, root: string, demo: string): Promise<number[]> {
-  const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
-  await page.goto(`${root}demos.html?demo=${encodeURIComponent(demo)}`);
-  await page.waitForFunction(() => Number(document.querySelector('figure[data-demo]')?.getAttribute('data-frames')) > 0);
-  const out = await page.evaluate<number[]>(`new Promise((resolve) => {
-    const figure = document.querySelector('figure[data-demo]');
-    const out = [];
-    let last = Number(figure.getAttribute('data-frames'));
-    let lastT = performance.now();
-    const t0 = lastT;
-    function tick(t) {
-      const n = Number(figure.getAttribute('data-frames'));
-      if (n !== last) { out.push(t - lastT); last = n; lastT = t; }
-      if (t - t0 < 3000) requestAnimationFrame(tick); else resolve(out);
-    }
-    requestAnimationFrame(tick);
-  })`);
-  await page.close();
-  return out.slice(2);
 }
 
 async function main(): Promise<void> {
@@ -97,7 +66,7 @@ async function main(): Promise<void> {
       console.log('\nAnimation frame interval over 3 s, ms (all rounds pooled)');
       for (const [demo, target] of [['ch1/rotating-triangle', 20], ['ch7/slerp', 25]] as const) {
         const all: number[][] = [[], []];
-        for (let r = 0; r < rounds; r++) for (const b of r % 2 ? [1, 0] : [0, 1]) all[b]!.push(...await intervals(browser, roots[b]!, demo));
+        for (let r = 0; r < rounds; r++) for (const b of r % 2 ? [1, 0] : [0, 1]) all[b]!.push(...await frameIntervals(browser, roots[b]!, demo));
         for (const [b, label] of ['old', 'new'].entries()) {
           const p95 = quantile(all[b]!, 0.95);
           console.log(`${demo} ${label}: ${all[b]!.length} frames, median ${fmt(median(all[b]!))}, p95 ${fmt(p95)} (target p95 <= ${target}: ${p95 <= target ? 'met' : 'MISS'})`);

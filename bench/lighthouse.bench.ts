@@ -6,7 +6,7 @@
 import { spawn } from 'node:child_process';
 import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
-import { fmt, pages, table, verdict } from './report';
+import { fmt, pages, table, verdict } from './common';
 
 const port = Number(process.env.BENCH_PORT ?? 4495);
 const only = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length);

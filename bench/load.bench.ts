@@ -11,7 +11,7 @@ import { readFileSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { chromium, type Browser } from '@playwright/test';
 import { chromiumArgs } from '../playwright.config';
-import { fmt, median, pages, table, verdict } from './report';
+import { fmt, median, pages, table, verdict } from './common';
 
 const LOADS = Number(process.env.BENCH_LOADS ?? 5);
 const target = { fcp: 600, dcl: 900, longTask: 200, htmlKb: 400 };

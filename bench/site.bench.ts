@@ -20,11 +20,12 @@
 // - JavaScript per page: every script the page loaded while all its figures were shown,
 //   gzipped; CSS and fonts (mostly KaTeX) counted apart. Budget: JS under 80 kB gzip.
 import { spawn } from 'node:child_process';
-import { readdirSync, readFileSync, existsSync } from 'node:fs';
+import { readFileSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { chromium, type Browser, type Page } from '@playwright/test';
 import { chromiumArgs } from '../playwright.config';
+import { fmt, frameIntervals, median, pages, quantile, showEveryFigure, table } from './common';
 
 const port = Number(process.env.BENCH_PORT ?? 4490);
 const only = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length);
@@ -33,34 +34,8 @@ const root = `http://127.0.0.1:${port}/lehrbuch/`;
 // BENCH_DIST=dir measures another build (e.g. the old one, built with vite build --outDir).
 const dist = process.env.BENCH_DIST ?? 'dist';
 
-function pages(): string[] {
-  const top = readdirSync(dist).filter((f) => f.endsWith('.html') && f !== 'demos.html');
-  const chapters = existsSync(join(dist, 'kapitel'))
-    ? readdirSync(join(dist, 'kapitel')).filter((f) => f.endsWith('.html')).map((f) => `kapitel/${f}`)
-    : [];
-  return [...top.sort(), ...chapters.sort((a, b) => a.localeCompare(b, 'de', { numeric: true }))];
-}
-
 /** Issue 13's targets for the p95 frame interval (ms) of these animations. */
 const ANIMATION_TARGETS: Record<string, number> = { 'ch1/rotating-triangle': 20, 'ch7/slerp': 25 };
-
-const median = (xs: number[]) => quantile(xs, 0.5);
-function quantile(xs: number[], q: number): number {
-  if (xs.length === 0) return NaN;
-  const s = [...xs].sort((a, b) => a - b);
-  return s[Math.min(s.length - 1, Math.floor(q * s.length))]!;
-}
-const fmt = (x: number | null | undefined, digits = 1) => (x === null || x === undefined || Number.isNaN(x) ? '–' : x.toFixed(digits));
-
-function table(title: string, head: string[], rows: (string | number)[][]): void {
-  const cells = [head, ...rows.map((r) => r.map(String))];
-  const widths = head.map((_, i) => Math.max(...cells.map((r) => r[i]!.length)));
-  console.log(`\n${title}`);
-  for (const [k, r] of cells.entries()) {
-    console.log(r.map((c, i) => (i === 0 ? c.padEnd(widths[i]!) : c.padStart(widths[i]!))).join('  '));
-    if (k === 0) console.log(widths.map((w) => '-'.repeat(w)).join('  '));
-  }
-}
 
 /** Counts GL draw calls of every context in the page, installed before any page script. */
 const countDraws = () => {
@@ -88,12 +63,7 @@ async function firstFrames(browser: Browser, path: string) {
   });
   await page.goto(`${root}${path}?test`);
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
-  const figures = await page.locator('figure[data-demo]').count();
-  for (let i = 0; i < figures; i++) {
-    const figure = page.locator('figure[data-demo]').nth(i);
-    await figure.scrollIntoViewIfNeeded();
-    await page.waitForFunction((el) => Number(el!.getAttribute('data-frames')) > 0 || el!.hasAttribute('data-error'), await figure.elementHandle(), { timeout: 20_000 });
-  }
+  await showEveryFigure(page);
   const stats = await page.evaluate(() => window.__gl!.stats().demos);
   await page.waitForLoadState('networkidle');
   await page.close();
@@ -126,24 +96,7 @@ async function idleDraws(browser: Browser, path: string, reducedMotion: boolean)
 
 async function animation(browser: Browser, demo: string) {
   // Normal mode: intervals between the frames the demo drew, sampled every animation frame.
-  const page: Page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
-  await page.goto(`${root}demos.html?demo=${encodeURIComponent(demo)}`);
-  await page.waitForFunction(() => Number(document.querySelector('figure[data-demo]')?.getAttribute('data-frames')) > 0);
-  // A string, not a function: tsx would wrap named closures in a helper the page does not have.
-  const intervals = await page.evaluate<number[]>(`new Promise((resolve) => {
-    const figure = document.querySelector('figure[data-demo]');
-    const out = [];
-    let last = Number(figure.getAttribute('data-frames'));
-    let lastT = performance.now();
-    const t0 = lastT;
-    function tick(t) {
-      const n = Number(figure.getAttribute('data-frames'));
-      if (n !== last) { out.push(t - lastT); last = n; lastT = t; }
-      if (t - t0 < 3000) requestAnimationFrame(tick); else resolve(out);
-    }
-    requestAnimationFrame(tick);
-  })`);
-  await page.close();
+  const intervals = await frameIntervals(browser, root, demo);
   // Test mode: the runtime's own CPU ms per frame, 120 single steps.
   const tpage = await browser.newPage({ viewport: { width: 1200, height: 900 } });
   await tpage.goto(`${root}demos.html?demo=${encodeURIComponent(demo)}&test`);
@@ -161,7 +114,7 @@ async function animation(browser: Browser, demo: string) {
     return ms;
   });
   await tpage.close();
-  return { intervals: intervals.slice(2), cpu };
+  return { intervals, cpu };
 }
 
 /** Intervals of requestAnimationFrame on a page without demos: what the browser itself delivers here. */
