@@ -24,8 +24,8 @@ export function initSiteUi(doc: Document = document): void {
 
 /**
  * Wide formulas, tables and code scroll sideways on narrow screens; make those reachable by
- * keyboard. Checked when the browser has laid them out (ResizeObserver), never by forcing a layout
- * of the whole page before its first paint.
+ * keyboard. Measured when the browser has laid them out (ResizeObserver), in the next animation
+ * frame: never by forcing a layout of the whole page before its first paint.
  */
 function initScrollableRegions(doc: Document): void {
   const regions = [...doc.querySelectorAll<HTMLElement>('main .equation, main table, main pre')];
@@ -34,17 +34,22 @@ function initScrollableRegions(doc: Document): void {
     if (scrolls && !el.hasAttribute('tabindex')) el.setAttribute('tabindex', '0');
     else if (!scrolls && el.getAttribute('tabindex') === '0') el.removeAttribute('tabindex');
   };
-  const view = doc.defaultView;
-  if (typeof ResizeObserver === 'function' && view) {
-    // The box and its content: the content widens when the math font arrives, the box when the
-    // window does. (Asking document.fonts.ready here would itself force a layout.)
-    const regionOf = new Map<Element, Element>();
-    for (const el of regions) for (const part of [el, el.firstElementChild]) if (part) regionOf.set(part, el);
-    const observer = new ResizeObserver((entries) => { for (const e of entries) update(regionOf.get(e.target)!); });
-    for (const part of regionOf.keys()) observer.observe(part);
-  } else {
+  if (typeof ResizeObserver !== 'function') {
     requestAnimationFrame(() => regions.forEach(update));
+    return;
   }
+  // The box and its content: the box changes with the window, the content (a formula as wide as
+  // it is, math.css) when the math font arrives. (Asking document.fonts.ready here would itself
+  // force a layout.)
+  const regionOf = new Map<Element, Element>();
+  for (const el of regions) for (const part of [el, el.firstElementChild]) if (part) regionOf.set(part, el);
+  const changed = new Set<Element>();
+  const observer = new ResizeObserver((entries) => {
+    // measured in the next frame, not in the callback, which must not cause more layout
+    if (changed.size === 0) requestAnimationFrame(() => { changed.forEach(update); changed.clear(); });
+    for (const e of entries) changed.add(regionOf.get(e.target)!);
+  });
+  for (const part of regionOf.keys()) observer.observe(part);
 }
 
 function storedTheme(): Theme {
