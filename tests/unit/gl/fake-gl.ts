@@ -458,6 +458,15 @@ export class FakeGL {
   drawElementsInstanced(...args: unknown[]): void { this.record('drawElementsInstanced', args); }
   drawRangeElements(...args: unknown[]): void { this.record('drawRangeElements', args); }
   clear(mask: number): void { this.record('clear', [mask]); }
+  getContextAttributes(): WebGLContextAttributes {
+    this.record('getContextAttributes', []);
+    return { alpha: false, antialias: false, depth: true, stencil: false, premultipliedAlpha: true, preserveDrawingBuffer: false };
+  }
+  /** No multisampled renderbuffers here: the host draws every frame straight into the drawing buffer. */
+  getInternalformatParameter(...args: unknown[]): Int32Array {
+    this.record('getInternalformatParameter', args);
+    return new Int32Array(0);
+  }
   getExtension(name: string): unknown {
     this.record('getExtension', [name]);
     return name === 'WEBGL_lose_context' ? { loseContext() {}, restoreContext() {} } : null;
