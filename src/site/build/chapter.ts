@@ -193,7 +193,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     if (labels.has(eq.id)) throw new SiteBuildError(file, undefined, `id "${eq.id}" used twice`);
     labels.set(eq.id, `(${eq.tag})`);
   }
-  const html = math.html.replace(/\u0000code(\d+)\u0000/g, (_, i: string) => codeBlocks[Number(i)]!);
+  const html = headingLevels(math.html.replace(/\u0000code(\d+)\u0000/g, (_, i: string) => codeBlocks[Number(i)]!));
   // ids written by hand in the text (tables, boxes) may be linked as well
   for (const idm of html.matchAll(/<[a-z][^>]*?\sid="([^"]+)"/g)) {
     const id = idm[1]!;
@@ -202,4 +202,22 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   const tocHtml = (entries: TocEntry[]): TocEntry[] =>
     entries.map((e) => ({ ...e, titleHtml: renderMath(e.titleHtml, file).html, children: tocHtml(e.children) }));
   return { html, toc: tocHtml(toc), terms, figures, equations: math.equations, omitted, labels };
+}
+
+/**
+ * A free subheading (<h4>) directly in an n.m section, with no n.m.k heading before it, is an
+ * <h3> for the outline (headings go down one level at a time, WCAG 1.3.1) and keeps the look of
+ * an <h4> (class "sub").
+ */
+export function headingLevels(html: string): string {
+  let section = 2;
+  return html.replace(/<(\/?)h([2-4])\b([^>]*)>/g, (tag, close: string, level: string, rest: string) => {
+    const n = Number(level);
+    if (n < 4) {
+      if (!close) section = n;
+      return tag;
+    }
+    if (section !== 2) return tag;
+    return close ? '</h3>' : `<h3 class="sub"${rest}>`;
+  });
 }

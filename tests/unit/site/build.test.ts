@@ -198,3 +198,11 @@ describe('inline math and punctuation', () => {
     expect(html).toBe('<p>also <math><mrow><mi>z</mi><mo>+</mo></mrow><mrow><msub><mi>a</mi><mn>3</mn></msub><mtext>.</mtext></mrow></math> Weiter <math><mi>x</mi></math> und</p>');
   });
 });
+
+describe('heading levels', () => {
+  it('sets a free subheading directly under an n.m heading one level down, and leaves one under n.m.k alone', async () => {
+    const { headingLevels } = await import('../../../src/site/build/chapter.ts');
+    const html = '<h2>A</h2><h4 id="x">B</h4><h3>C</h3><h4>D</h4><h2>E</h2><h4>F</h4>';
+    expect(headingLevels(html)).toBe('<h2>A</h2><h3 class="sub" id="x">B</h3><h3>C</h3><h4>D</h4><h2>E</h2><h3 class="sub">F</h3>');
+  });
+});
