@@ -23,7 +23,7 @@ import { spawn } from 'node:child_process';
 import { readFileSync, existsSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
-import { chromium, type Browser, type Page } from '@playwright/test';
+import { chromium, type Browser } from '@playwright/test';
 import { chromiumArgs } from '../playwright.config';
 import { fmt, frameIntervals, median, pages, quantile, showEveryFigure, table } from './common';
 
