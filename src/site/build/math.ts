@@ -34,7 +34,7 @@ const skipRe = /<!--[\s\S]*?-->|<(pre|code|script|style)\b[\s\S]*?<\/\1\s*>|<[A-
 
 /**
  * Typeset every formula of an HTML fragment. A literal dollar sign is written `\$` (outside a
- * formula; inside a formula `\$` is KaTeX's own dollar). A broken formula throws, naming the
+ * formula; inside a formula `\$` is Temml's own dollar). A broken formula throws, naming the
  * file, the line and the formula.
  */
 export function renderMath(html: string, file: string): MathResult {
