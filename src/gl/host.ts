@@ -387,6 +387,7 @@ class Host {
       // An OffscreenCanvas leaves as a bitmap (after a GPU-process crash Chromium reads an
       // OffscreenCanvas itself as empty); a <canvas> is read as it is.
       const source = canvas instanceof HTMLCanvasElement ? canvas : canvas.transferToImageBitmap();
+      fitCanvas(c.client.canvas, width, height);
       target.drawImage(source, 0, top, width, height, 0, 0, width, height);
       if (source instanceof ImageBitmap) source.close();
       this.shown(c);
@@ -428,6 +429,7 @@ class Host {
       }
       return;
     }
+    fitCanvas(c.client.canvas, width, height);
     target.transferFromImageBitmap(bitmap);
     this.shown(c);
   }
@@ -534,10 +536,10 @@ class Host {
       // snap to different pixel counts at different places on the page.
       const h = Math.max(1, Math.round(w / c.client.aspect));
       if (w === c.width && h === c.height) continue;
+      // The canvas keeps its picture (stretched) until the frame at the new size replaces it:
+      // setting its size now would blank it until then (fitCanvas).
       c.width = w;
       c.height = h;
-      c.client.canvas.width = w;
-      c.client.canvas.height = h;
       c.needsReshape = true;
       c.dirty = true;
     }
@@ -644,6 +646,12 @@ class Host {
       };
     }
   }
+}
+
+/** Gives a demo's canvas the size of the frame it receives now (setting a size clears a canvas). */
+function fitCanvas(canvas: HTMLCanvasElement, width: number, height: number): void {
+  if (canvas.width !== width) canvas.width = width;
+  if (canvas.height !== height) canvas.height = height;
 }
 
 /**

@@ -69,6 +69,14 @@ export class Multisample {
 
   /** Resolves the lower left width x height pixels into the drawing buffer. */
   resolve(gl: WebGL2RenderingContext, width: number, height: number): void {
+    this.blit(gl, width, height);
+    // Without it Chromium 156 + SwiftShader now and then took the first resolved frame of a new
+    // context away (transferToImageBitmap) before the blit had landed: a black picture, on a
+    // busy machine in 24 of 60 fresh page loads, with the flush in none of 60.
+    gl.flush();
+  }
+
+  private blit(gl: WebGL2RenderingContext, width: number, height: number): void {
     gl.disable(gl.SCISSOR_TEST);
     gl.disable(gl.RASTERIZER_DISCARD);
     gl.bindFramebuffer(gl.READ_FRAMEBUFFER, this.fbo);
