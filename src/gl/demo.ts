@@ -109,6 +109,7 @@ export class Demo implements Client {
     this.canvas.setAttribute('aria-describedby', this.status.id);
     this.body.append(this.stage, this.controlArea, this.hint, this.readouts, this.status);
     figure.insertBefore(this.body, figure.querySelector('figcaption'));
+    removePlaceholder(figure);
     figure.dataset.frames = '0';
 
     this.canvas.addEventListener('keydown', (e) => {
@@ -428,7 +429,13 @@ export function showFigureError(figure: HTMLElement, text: string): void {
   message.append(paragraph(text));
   box.append(message);
   figure.insertBefore(box, figure.querySelector('figcaption'));
+  removePlaceholder(figure);
   figure.dataset.error = text;
+}
+
+/** The place the page kept for the picture until the demo mounted (src/site/build/chapter.ts). */
+function removePlaceholder(figure: HTMLElement): void {
+  figure.querySelector(':scope > .demo-placeholder')?.remove();
 }
 
 /** The caption as a reader sees it: formulas (MathML) by their glyphs. */

@@ -232,3 +232,33 @@ test('the page paints before any figure mounts; figures near the screen mount fi
   expect(deep[0]!.away).toBeLessThanOrEqual(1);
   expect(deep.at(-1)!.away).toBeGreaterThan(1); // the far ones came last
 });
+
+/** A CSS aspect-ratio as the browser gives it back ("1.33333 / 1") as a number. */
+const ratio = (css: string): number => css.split('/').map(Number).reduce((a, b) => a / b);
+
+// The page keeps each picture's place (build: src/site/build/aspect.ts) so the text does not jump
+// when the demo mounts: the place kept is exactly as wide and high as the demo's picture.
+test('every figure\'s picture has its place kept before the demo mounts, at the demo\'s aspect', async ({ page }) => {
+  test.setTimeout(120_000);
+  for (let n = 1; n <= 8; n++) {
+    await openPage(page, `kapitel/${n}.html`);
+    const kept = await page.evaluate(async () => {
+      const html = await (await fetch(location.href)).text();
+      const doc = new DOMParser().parseFromString(html, 'text/html');
+      return [...doc.querySelectorAll<HTMLElement>('figure[data-demo]')].map((f) => ({
+        id: f.id,
+        aspect: f.querySelector<HTMLElement>(':scope > .demo-placeholder .demo-canvas')?.style.aspectRatio ?? '',
+      }));
+    });
+    const live = await page.locator('figure[data-demo]').evaluateAll((fs) => fs.map((f) => ({
+      id: f.id,
+      aspect: f.querySelector<HTMLCanvasElement>('canvas.demo-canvas')!.style.aspectRatio,
+      placeholders: f.querySelectorAll('.demo-placeholder').length,
+    })));
+    expect(kept.map((k) => k.id)).toEqual(live.map((l) => l.id));
+    for (const [i, k] of kept.entries()) {
+      expect(ratio(k.aspect), `kapitel/${n} ${k.id}`).toBeCloseTo(ratio(live[i]!.aspect), 5);
+      expect(live[i]!.placeholders, `${k.id}: the place kept is given back`).toBe(0);
+    }
+  }
+});

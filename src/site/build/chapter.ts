@@ -49,6 +49,8 @@ export interface ChapterOptions {
   readonly chapterNumber: number;
   /** Source of a demo module by name ('ch1/my-first-3d'), or undefined if the file does not exist. */
   readonly demoSource: (demo: string) => string | undefined;
+  /** Width : height of the demo's picture where its source tells (aspect.ts); its place is kept free until it mounts. */
+  readonly demoAspect?: (demo: string) => number | undefined;
   /** A figure whose demo does not exist: leave it out (build), show a warning (dev), or fail (strict build). */
   readonly missingDemo: 'omit' | 'placeholder' | 'error';
   readonly warn: (message: string) => void;
@@ -180,8 +182,12 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     const label = `Abbildung ${n}.${figures.length + 1}`;
     figures.push({ id, demo, label });
     labels.set(id, label);
+    const aspect = code === undefined ? undefined : opts.demoAspect?.(demo);
+    // The picture's place, black as the demo's stage, until the demo replaces it (demo.ts).
+    const placeholder = aspect === undefined ? ''
+      : `<div class="demo-body demo-placeholder" aria-hidden="true"><div class="demo-stage"><div class="demo-canvas" style="aspect-ratio: ${+aspect.toFixed(6)}"></div></div></div>`;
     const body = inner.replace(/<figcaption\b([^>]*)>/, (_, capAttrs: string) =>
-      `<figcaption${capAttrs}><a class="fig-nr" href="#${id}">${label}</a> `);
+      `${placeholder}<figcaption${capAttrs}><a class="fig-nr" href="#${id}">${label}</a> `);
     codeBlocks.push(code === undefined
       ? `<p class="dev-warning" role="alert">Entwicklungshinweis: ${demoFile} fehlt noch. Diese Abbildung erscheint nicht im Build.</p>`
       : `<details class="code"><summary>Code</summary><p class="code-file">${demoFile}</p><pre><code class="language-ts">${highlightTs(code.trimEnd())}</code></pre></details>`);

@@ -3,6 +3,7 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { posix, resolve } from 'node:path';
 import { chapters, type ChapterInfo } from '../pages.ts';
+import { demoAspect, numericConstant } from './aspect.ts';
 import { processChapter, type ChapterResult } from './chapter.ts';
 import { escapeHtml, formatAttributes, parseAttributes, SiteBuildError, slugify } from './html.ts';
 
@@ -60,14 +61,29 @@ export function loadSite(opts: SiteOptions): Site {
       chapterNumber: info.number,
       missingDemo: opts.missingDemo,
       warn: opts.warn,
-      demoSource: (demo) => {
-        const path = resolve(root, `src/chapters/${demo}.demo.ts`);
-        return existsSync(path) ? readFileSync(path, 'utf8') : undefined;
+      demoSource: (demo) => demoFile(root, demo),
+      demoAspect: (demo) => {
+        const source = demoFile(root, demo);
+        return source === undefined ? undefined : demoAspect(source, (name) => chapterConstant(root, demo, source, name));
       },
     });
     loaded.push({ info, textFile, result });
   }
   return { root, chapters: loaded, glossary: collectGlossary(loaded), fileExists };
+}
+
+function demoFile(root: string, demo: string): string | undefined {
+  const path = resolve(root, `src/chapters/${demo}.demo.ts`);
+  return existsSync(path) ? readFileSync(path, 'utf8') : undefined;
+}
+
+/** A numeric constant of the demo's file or of a module of its chapter it imports from. */
+function chapterConstant(root: string, demo: string, source: string, name: string): number | undefined {
+  const own = numericConstant(source, name);
+  if (own !== undefined) return own;
+  const from = new RegExp(`import\\s*\\{[^}]*\\b${name}\\b[^}]*\\}\\s*from\\s*'\\./([\\w-]+)'`).exec(source)?.[1];
+  const path = from && resolve(root, `src/chapters/${demo.split('/')[0]}/${from}.ts`);
+  return path && existsSync(path) ? numericConstant(readFileSync(path, 'utf8'), name) : undefined;
 }
 
 const collator = new Intl.Collator('de', { sensitivity: 'base', numeric: true });
