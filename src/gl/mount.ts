@@ -1,11 +1,13 @@
 // mountFigures: every <figure data-demo="chapter/name"> on the page gets its demo.
 import { type DemoModule, type Dispose, showFigureError } from './demo';
 import { host } from './host';
+import { gpuWarmedUp } from './warmup';
 
 /**
- * Mounts the demo of every `figure[data-demo]` under `root`. The page paints first; then the
- * figures near the screen mount, then the others, one per task in idle time, so that neither the
- * first paint nor the reader's input waits for figures far down the page. A figure the reader
+ * Mounts the demo of every `figure[data-demo]` under `root`. The page paints first, while a
+ * worker sets up the page's GPU link (warmup.ts); then the figures near the screen mount, then
+ * the others, one per task in idle time, so that neither the first paint nor the reader's input
+ * waits for figures far down the page. A figure the reader
  * scrolls to is mounted next. A demo draws only once it scrolls into view. An unknown name or a
  * module that fails to load shows a visible message in its figure.
  * @returns disposes every demo mounted by this call
@@ -55,8 +57,9 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
     : null;
   let scheduled = false;
   let painted = false;
+  let warm = false;
   const pump = (): void => {
-    if (!painted || (observer && !located) || scheduled || disposed || waiting.length === 0) return;
+    if (!painted || !warm || (observer && !located) || scheduled || disposed || waiting.length === 0) return;
     const i = waiting.findIndex((f) => near.has(f) || !observer);
     scheduled = true;
     const next = (): void => {
@@ -76,6 +79,12 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
     painted = true;
     pump();
   });
+  if (waiting.length > 0) {
+    void gpuWarmedUp().then(() => {
+      warm = true;
+      pump();
+    });
+  }
   host.checkReady();
   return () => {
     disposed = true;

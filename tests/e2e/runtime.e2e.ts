@@ -262,3 +262,35 @@ test('every figure\'s picture has its place kept before the demo mounts, at the 
     }
   }
 });
+
+// warmup.ts: a worker creates the page's first WebGL context, so the page's own costs the main
+// thread 10-50 ms instead of 0.3-1 s. Where there is no worker, or it does not load, the figures
+// mount without it.
+test.describe('the GPU link set up in a worker', () => {
+  const open = async (page: Page) => {
+    await page.goto(`kapitel/1.html?test${glPathParam()}#fig-coordinate-systems`);
+    await waitReady(page);
+  };
+  const drawn = (page: Page) => expect(page.locator('#fig-coordinate-systems')).toHaveAttribute('data-frames', /^[1-9]/);
+
+  test('is asked for before the figures mount', async ({ page }) => {
+    const workers: string[] = [];
+    page.on('worker', (w) => workers.push(w.url()));
+    await open(page);
+    await drawn(page);
+    expect(workers).toEqual([expect.stringMatching(/\/lehrbuch\/assets\/warmup\.worker-[\w-]+\.js$/)]);
+    expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);
+  });
+
+  test('a browser without workers draws the figures all the same', async ({ page }) => {
+    await page.addInitScript(() => { delete (window as { Worker?: unknown }).Worker; });
+    await open(page);
+    await drawn(page);
+  });
+
+  test('a worker that does not load holds nothing up', async ({ page }) => {
+    await page.route(/warmup\.worker-[\w-]+\.js$/, (route) => route.abort());
+    await open(page);
+    await drawn(page);
+  });
+});
