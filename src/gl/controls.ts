@@ -5,6 +5,7 @@
 // authors use `demo.slider(...)` etc., not these classes directly.
 import { Vec3 } from '../math';
 import { decimalsOf, formatNumber, parseNumber } from './format';
+import { decode, encode, type LinkPart, slug } from './link';
 
 let nextId = 0;
 /** A page-unique id for label/for pairs. */
@@ -359,7 +360,8 @@ export class PointFields {
   readonly element: HTMLDetailsElement;
   private readonly rows: { show(): void }[] = [];
 
-  constructor(summary: string, private readonly parent: HTMLElement) {
+  /** @param linkPart - receives each point as a part of the figure's link (demo.ts) */
+  constructor(summary: string, private readonly parent: HTMLElement, private readonly linkPart: (part: LinkPart) => void = () => {}) {
     this.element = el('details', 'demo-points');
     this.element.append(el('summary', undefined, summary));
   }
@@ -407,6 +409,25 @@ export class PointFields {
     this.rows.push(shown);
     this.element.append(row);
     shown.show();
+    // In a link the point is written to two decimals more than its fields show.
+    const coordinates = () => {
+      const p = options.get();
+      return [p.x, p.y, p.z].slice(0, options.dims).map((c) => +c.toFixed(options.decimals + 2));
+    };
+    const initial = encode(coordinates())!;
+    this.linkPart({
+      key: `punkt-${slug(options.name)}`,
+      initial,
+      save: () => encode(coordinates()) ?? initial,
+      load: (text) => {
+        const c = decode(text, coordinates()) as number[] | undefined;
+        if (!c) return false;
+        const clamped = c.map((x) => Math.min(options.limit, Math.max(-options.limit, x)));
+        options.set(new Vec3(clamped[0]!, clamped[1]!, clamped[2] ?? options.get().z));
+        shown.show();
+        return clamped.every((x, i) => x === c[i]);
+      },
+    });
     return shown;
   }
 

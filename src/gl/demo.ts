@@ -7,6 +7,7 @@ import {
 } from './controls';
 import { MatrixEditor, type MatrixEditorOptions } from './matrix-panel';
 import { type Client, type GLEventListener, host } from './host';
+import { applyLink, decode, encode, type LinkPart, linkParams, queryString, slug } from './link';
 import { wrapDegrees } from './pointer';
 import { ShaderError } from './shaders';
 import { prefersReducedMotion, testMode } from './testmode';
@@ -33,6 +34,16 @@ export interface DemoOptions {
 export interface ButtonOptions {
   label: string;
   onClick(): void;
+}
+
+/** What a demo keeps of its own beyond its controls (a step list, a quaternion), for figure links. */
+export interface StateOptions {
+  /** German, like a control's label; slugged in the link. */
+  name: string;
+  /** The state now as short text (link.ts writes it escaped). */
+  save(): string;
+  /** Takes a saved text; false when it cannot (the figure then says the link was not wholly taken). */
+  load(text: string): boolean;
 }
 
 export interface DragOrbitOptions {
@@ -69,6 +80,8 @@ export class Demo implements Client {
   private readonly status: HTMLElement;
   private readonly hint: HTMLElement;
   private readonly controlList: Control[] = [];
+  private readonly linkParts: LinkPart[] = [];
+  private linkLine: HTMLElement | null = null;
   private readonly resetHooks: (() => void)[] = [];
   private readonly keyBindings = new Map<string, () => void>();
   private readonly keyHints: string[] = [];
@@ -188,7 +201,17 @@ export class Demo implements Client {
    * Call `show()` after the points moved by other means.
    */
   pointFields(summary: string): PointFields {
-    return new PointFields(summary, this.body);
+    return new PointFields(summary, this.body, (part) => this.addLinkPart(part));
+  }
+
+  /**
+   * State of the demo's own that a figure link carries, beyond its controls and point fields
+   * (those are carried without this): e.g. the steps of a rotation sequence. `save()` is asked
+   * now for the initial state; call before `start`.
+   */
+  state(options: StateOptions): void {
+    const initial = options.save();
+    this.addLinkPart({ key: slug(options.name), initial, save: () => options.save(), load: (text) => options.load(text) });
   }
 
   /** A button; the demo redraws after onClick. */
@@ -350,6 +373,9 @@ export class Demo implements Client {
       this.showPlaying();
       if (this.options.autoplay !== false && !testMode && !prefersReducedMotion()) this.playing = true;
     }
+    if (this.options.animated) this.addAnimationLinkParts();
+    this.restoreFromLink();
+    this.addLinkButton();
     if (!host.context()) {
       this.showMessage(NO_WEBGL_MESSAGE, 'demo-nowebgl');
       // Nothing to control: only the message stays, as tall as its text.
@@ -408,6 +434,104 @@ export class Demo implements Client {
     this.controlArea.append(element);
     this.controlList.push(control);
     this.ensureResetButton();
+    const initial = encode(control.value);
+    if (initial === undefined) return;       // a kind links do not carry
+    this.addLinkPart({
+      key: slug(control.name),
+      initial,
+      save: () => encode(control.value) ?? initial,
+      load: (text) => {
+        const value = decode(text, control.value);
+        if (value === undefined) return false;
+        control.setValue(value);
+        return encode(control.value) === encode(value);   // false when it was clamped
+      },
+    });
+  }
+
+  private addLinkPart(part: LinkPart): void {
+    if (this.linkParts.some((p) => p.key === part.key)) throw new Error(`Demo: two parts of the figure link are named '${part.key}'`);
+    this.linkParts.push(part);
+  }
+
+  /** Playing or not and the animation clock, in the link of an animated figure. */
+  private addAnimationLinkParts(): void {
+    const playing = encode(this.isPlaying)!;
+    this.addLinkPart({
+      key: 'laeuft', initial: playing, save: () => encode(this.isPlaying)!,
+      load: (text) => {
+        const on = decode(text, true);
+        if (typeof on !== 'boolean') return false;
+        this.playing = on && !prefersReducedMotion();     // a link does not override the reader's wish
+        return true;
+      },
+    });
+    let pendingTime: number | null = null;      // set once the host knows the demo
+    this.addLinkPart({
+      key: 'zeit', initial: '0', save: () => encode(+(pendingTime ?? host.time(this)).toFixed(2))!,
+      load: (text) => {
+        const t = decode(text, 0);
+        if (typeof t !== 'number' || t < 0 || t > 1e6) return false;
+        pendingTime = t;
+        queueMicrotask(() => {
+          host.setTime(this, t);
+          pendingTime = null;
+        });
+        return true;
+      },
+    });
+  }
+
+  /** Takes this figure's state from the page address (figure links, link.ts), before its first frame. */
+  private restoreFromLink(): void {
+    const id = this.figure.id;
+    if (!id || !location.search.includes(`${id}.`)) return;
+    const { refused } = applyLink(id, location.search, this.linkParts);
+    if (refused > 0) this.showLinkLine('Teile des Links wurden nicht übernommen.');
+  }
+
+  /** "Link kopieren": the page address with this figure's state and anchor, to the clipboard. */
+  private addLinkButton(): void {
+    const id = this.figure.id;
+    if (!id) return;
+    const copy = button('Link kopieren', () => {
+      const link = this.link();
+      const clipboard = navigator.clipboard as Clipboard | undefined;
+      const shown = () => this.showLinkLine('Link zum Kopieren:', link);
+      if (!clipboard?.writeText) {
+        shown();
+        return;
+      }
+      clipboard.writeText(link).then(() => this.showLinkLine('Link kopiert.'), shown);
+    });
+    copy.classList.add('demo-copy-link');
+    this.actions().append(copy);
+  }
+
+  /** The address of this figure in its current state (other parameters of the page kept, other figures' states not). */
+  link(): string {
+    const id = this.figure.id;
+    const kept: [string, string][] = [...new URLSearchParams(location.search)].filter(([name]) => !name.includes('.'));
+    return `${location.origin}${location.pathname}${queryString([...kept, ...linkParams(id, this.linkParts)])}#${id}`;
+  }
+
+  /** One quiet line about the figure's link; with `link`, a field holding it, selected. */
+  private showLinkLine(text: string, link?: string): void {
+    if (!this.linkLine) {
+      this.linkLine = div('demo-link-line');
+      this.linkLine.setAttribute('role', 'status');
+      this.body.insertBefore(this.linkLine, this.hint);
+    }
+    const line = this.linkLine;
+    line.replaceChildren(text);
+    if (link !== undefined) {
+      const field = document.createElement('input');
+      Object.assign(field, { type: 'text', readOnly: true, value: link, className: 'demo-link-field' });
+      field.setAttribute('aria-label', 'Link zu dieser Abbildung');
+      line.append(' ', field);
+      field.focus();
+      field.select();
+    }
   }
 
   private ensureResetButton(): void {
@@ -418,7 +542,17 @@ export class Demo implements Client {
       this.redraw();
     });
     this.resetButton.classList.add('demo-reset');
-    this.body.insertBefore(this.resetButton, this.hint);
+    this.actions().prepend(this.resetButton);
+  }
+
+  /** The row of "Zurücksetzen" and "Link kopieren". */
+  private actions(): HTMLElement {
+    let row = this.body.querySelector<HTMLElement>(':scope > .demo-actions');
+    if (!row) {
+      row = div('demo-actions');
+      this.body.insertBefore(row, this.hint);
+    }
+    return row;
   }
 }
 

@@ -227,6 +227,20 @@ class Host {
     this.request();
   }
 
+  /** The demo's animation clock in seconds (0 before it is registered). */
+  time(client: Client): number {
+    return this.slots.get(client)?.time ?? 0;
+  }
+
+  /** Sets the demo's animation clock (from a figure link); it draws again. */
+  setTime(client: Client, seconds: number): void {
+    const slot = this.slots.get(client);
+    if (!slot) return;
+    slot.time = seconds;
+    slot.lastTick = null;
+    this.redraw(client);
+  }
+
   /** The demo started or stopped playing: its clock goes on from where it stood, without a jump. */
   playingChanged(client: Client): void {
     const slot = this.slots.get(client);

@@ -1,0 +1,185 @@
+// Figure links (src/gl/link.ts): on every page, every figure with its controls changed is copied
+// as a link ("Link kopieren") and opened in a fresh page: the same values, the same picture, the
+// other figures at their start. Garbage links, the clipboard refused, no history entries.
+import { type Locator, type Page } from '@playwright/test';
+import { canvasOf, expect, glPathParam, openPage, test, waitReady } from './fixtures';
+
+/** navigator.clipboard.writeText records what it was given (the real one may be refused headless). */
+const recordClipboard = () => {
+  const w = window as unknown as { __copied: string[] };
+  w.__copied = [];
+  Object.defineProperty(navigator, 'clipboard', {
+    value: { writeText: (text: string) => (w.__copied.push(text), Promise.resolve()) },
+    configurable: true,
+  });
+};
+
+/** Moves every control of the figure away from its start: sliders, toggles, selects, radios, matrix cells. */
+async function changeEveryControl(figure: Locator): Promise<number> {
+  return figure.evaluate((f) => {
+    const fire = (el: Element, ...types: string[]) => { for (const t of types) el.dispatchEvent(new Event(t, { bubbles: true })); };
+    let changed = 0;
+    for (const range of f.querySelectorAll<HTMLInputElement>('.demo-slider input[type=range]')) {
+      const min = Number(range.min), max = Number(range.max), step = Number(range.step) || 1;
+      const v = min + Math.round(((max - min) * 0.37) / step) * step;
+      range.value = String(v === Number(range.value) ? min : v);
+      fire(range, 'input', 'change');
+      changed++;
+    }
+    for (const box of f.querySelectorAll<HTMLInputElement>('.demo-toggle input[type=checkbox]')) {
+      box.click();
+      changed++;
+    }
+    for (const select of f.querySelectorAll<HTMLSelectElement>('.demo-select select')) {
+      select.selectedIndex = (select.selectedIndex + 1) % select.options.length;
+      fire(select, 'input', 'change');
+      changed++;
+    }
+    const groups = new Set([...f.querySelectorAll<HTMLInputElement>('.demo-body input[type=radio]')].map((r) => r.name));
+    for (const name of groups) {
+      const radios = [...f.querySelectorAll<HTMLInputElement>(`input[type=radio][name="${name}"]`)];
+      radios.find((r) => !r.checked && !r.disabled)?.click();
+      changed++;
+    }
+    const cell = f.querySelector<HTMLInputElement>('.ch-editor input.ch-cell');
+    if (cell) {
+      cell.value = '0,5';
+      fire(cell, 'input', 'change');
+      changed++;
+    }
+    return changed;
+  });
+}
+
+/** The values every control of the figure shows. */
+function controlValues(figure: Locator): Promise<string[]> {
+  return figure.locator('.demo-controls input, .demo-controls select').evaluateAll((els) => els.map((e) => {
+    const input = e as HTMLInputElement;
+    return input.type === 'checkbox' || input.type === 'radio' ? String(input.checked) : input.value;
+  }));
+}
+
+/** The canvas's pixels as drawn (the HTML labels over it aside): size and a hash, or all of them. */
+async function pixels(figure: Locator, all = false): Promise<{ size: string; hash: number; rgba: Buffer }> {
+  const { size, hash, base64 } = await canvasOf(figure).evaluate((canvas: HTMLCanvasElement, all: boolean) => {
+    const copy = document.createElement('canvas');
+    copy.width = canvas.width;
+    copy.height = canvas.height;
+    const ctx = copy.getContext('2d')!;
+    ctx.drawImage(canvas, 0, 0);
+    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
+    let hash = 0;
+    for (let i = 0; i < data.length; i++) hash = (Math.imul(hash, 31) + data[i]!) | 0;
+    let text = '';
+    for (let i = 0; all && i < data.length; i += 0x8000) text += String.fromCharCode(...data.subarray(i, i + 0x8000));
+    return { size: `${copy.width}x${copy.height}`, hash, base64: btoa(text) };
+  }, all);
+  return { size, hash, rgba: Buffer.from(base64, 'base64') };
+}
+
+/**
+ * The same picture: a figure's first frame and a later frame of the same state may round a few
+ * channels the other way (by 1 of 255: SwiftShader, as with the chromium-element path), nothing more.
+ */
+async function expectSamePicture(first: Locator, second: Locator, what: string): Promise<void> {
+  let [a, b] = [await pixels(first), await pixels(second)];
+  expect(b.size, what).toBe(a.size);
+  if (a.hash === b.hash) return;
+  [a, b] = [await pixels(first, true), await pixels(second, true)];
+  let off = 0;
+  let most = 0;
+  for (let i = 0; i < a.rgba.length; i++) {
+    const d = Math.abs(a.rgba[i]! - b.rgba[i]!);
+    if (d) off++;
+    if (d > most) most = d;
+  }
+  expect(most, `${what}: the largest difference of a channel`).toBeLessThanOrEqual(1);
+  expect(off / a.rgba.length, `${what}: channels off by 1`).toBeLessThan(0.05);
+}
+
+async function drawn(figure: Locator): Promise<void> {
+  await figure.scrollIntoViewIfNeeded();
+  await figure.page().mouse.move(0, 0);      // beside the text column: no point of a figure is hovered
+  await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+  await figure.page().evaluate(() => window.__gl!.nextPass());
+}
+
+async function figureIds(page: Page): Promise<string[]> {
+  return page.locator('figure[data-demo]').evaluateAll((fs) => fs.map((f) => f.id));
+}
+
+for (let n = 1; n <= 8; n++) {
+  test(`kapitel/${n}: every figure, its controls changed, comes back from its link with the same values and picture`, async ({ page, context }) => {
+    test.setTimeout(300_000);
+    await context.addInitScript(recordClipboard);
+    await openPage(page, `kapitel/${n}.html`);
+    const ids = await figureIds(page);
+    expect(ids.length).toBeGreaterThan(0);
+    const other = await context.newPage();
+    for (const id of ids) {
+      const figure = page.locator(`#${id}`);
+      await drawn(figure);
+      await changeEveryControl(figure);
+      await drawn(figure);
+      const values = await controlValues(figure);
+      await figure.getByRole('button', { name: 'Link kopieren' }).click();
+      await expect(figure.locator('.demo-link-line')).toHaveText('Link kopiert.');
+      const link = await page.evaluate(() => (window as unknown as { __copied: string[] }).__copied.at(-1)!);
+      expect(link, 'the figure\'s anchor, only its own state').toMatch(new RegExp(`/kapitel/${n}\\.html\\?test(&${id}\\.[\\w-]+=[^&#]+)*#${id}$`));
+
+      await other.goto(link.replace('?test', `?test${glPathParam()}`));   // the figure, not the whole page, must be ready
+      const restored = other.locator(`#${id}`);
+      await drawn(restored);
+      expect(await controlValues(restored), id).toEqual(values);
+      await expectSamePicture(figure, restored, `${id}: the same picture`);
+      await expect(restored.locator('.demo-link-line')).toHaveCount(0);
+    }
+    await other.close();
+  });
+}
+
+test('a link with garbage, unknown names and values out of range takes what it can and says so quietly', async ({ page }) => {
+  const id = 'fig-my-first-2d';
+  await page.goto(`kapitel/1.html?test${glPathParam()}&${id}.seitenlaenge-s=99&${id}.unbekannt=1&${id}.seitenlaenge-s=abc&fig-gibt-es-nicht.x=1&%E0%A4%A#${id}`);
+  await waitReady(page);
+  const figure = page.locator(`#${id}`);
+  await drawn(figure);
+  await expect(figure.locator('.demo-slider input.demo-number').first()).toHaveValue('2,00');    // clamped to the slider's end
+  await expect(figure.locator('.demo-link-line')).toHaveText('Teile des Links wurden nicht übernommen.');
+  await expect(figure.locator('.demo-link-line')).toHaveAttribute('role', 'status');
+  // the other figures are at their start and say nothing
+  await expect(page.locator('.demo-link-line')).toHaveCount(1);
+});
+
+test('the clipboard refused: the link is shown selected in a field; copying changes neither the address nor the history', async ({ page }) => {
+  await page.addInitScript(() => {
+    Object.defineProperty(navigator, 'clipboard', { value: { writeText: () => Promise.reject(new DOMException('no', 'NotAllowedError')) }, configurable: true });
+  });
+  await openPage(page, 'kapitel/1.html');
+  const figure = page.locator('#fig-my-first-2d');
+  await drawn(figure);
+  const address = page.url();
+  const entries = await page.evaluate(() => history.length);
+  await figure.locator('.demo-slider input[type=range]').first().fill('1.5');
+  await figure.getByRole('button', { name: 'Link kopieren' }).click();
+  const field = figure.getByRole('textbox', { name: 'Link zu dieser Abbildung' });
+  await expect(field).toBeFocused();
+  await expect(field).toHaveValue(/\/kapitel\/1\.html\?test(&glpath=[^&]+)?&fig-my-first-2d\.seitenlaenge-s=1\.5#fig-my-first-2d$/);
+  expect(await field.evaluate((f: HTMLInputElement) => [f.selectionStart, f.selectionEnd, f.value.length])).toEqual([0, expect.any(Number), expect.any(Number)]);
+  expect(page.url()).toBe(address);
+  expect(await page.evaluate(() => history.length)).toBe(entries);
+});
+
+test('several figures in one link, each restored before its first frame', async ({ page }) => {
+  // A frame with the start state would show as a second frame: the first is the restored one.
+  await page.goto(`kapitel/1.html?test${glPathParam()}&fig-my-first-2d.seitenlaenge-s=0.5&fig-my-first-gl.rot=0.2#fig-my-first-gl`);
+  await waitReady(page);
+  for (const id of ['fig-my-first-gl', 'fig-my-first-2d']) {
+    const figure = page.locator(`#${id}`);
+    await figure.scrollIntoViewIfNeeded();
+    await expect(figure).toHaveAttribute('data-frames', '1');
+  }
+  await expect(page.locator('#fig-my-first-2d .demo-slider input.demo-number').first()).toHaveValue('0,50');
+  await expect(page.locator('.demo-link-line')).toHaveCount(0);
+  expect(await canvasOf(page.locator('#fig-my-first-gl')).count()).toBe(1);
+});
