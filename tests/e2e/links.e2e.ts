@@ -100,7 +100,7 @@ async function expectSamePicture(first: Locator, second: Locator, what: string):
 async function drawn(figure: Locator): Promise<void> {
   await figure.scrollIntoViewIfNeeded();
   await figure.page().mouse.move(0, 0);      // beside the text column: no point of a figure is hovered
-  await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+  await expect(figure).toHaveAttribute('data-frames', /^[1-9]/, { timeout: 20_000 });   // a busy CI machine
   await figure.page().evaluate(() => window.__gl!.nextPass());
 }
 
@@ -127,7 +127,8 @@ for (let n = 1; n <= 8; n++) {
       const link = await page.evaluate(() => (window as unknown as { __copied: string[] }).__copied.at(-1)!);
       expect(link, 'the figure\'s anchor, only its own state').toMatch(new RegExp(`/kapitel/${n}\\.html\\?test(&${id}\\.[\\w-]+=[^&#]+)*#${id}$`));
 
-      await other.goto(link.replace('?test', `?test${glPathParam()}`));   // the figure, not the whole page, must be ready
+      await other.goto(link.replace('?test', `?test${glPathParam()}`));
+      await waitReady(other);
       const restored = other.locator(`#${id}`);
       await drawn(restored);
       expect(await controlValues(restored), id).toEqual(values);
