@@ -128,6 +128,7 @@ export class Demo implements Client {
     figure.insertBefore(this.body, figure.querySelector('figcaption'));
     removePlaceholder(figure);
     figure.dataset.frames = '0';
+    demoOf.set(figure, this);
 
     this.canvas.addEventListener('keydown', (e) => {
       const action = this.keyBindings.get(e.key);
@@ -522,6 +523,11 @@ export class Demo implements Client {
     this.actions().append(copy);
   }
 
+  /** Every part of the figure's link with its current text (figureState). */
+  linkState(): ReadonlyMap<string, string> {
+    return new Map(this.linkParts.map((p) => [p.key, p.save()]));
+  }
+
   /** The address of this figure in its current state (other parameters of the page kept, other figures' states not). */
   link(): string {
     const id = this.figure.id;
@@ -571,6 +577,17 @@ export class Demo implements Client {
 }
 
 /** Shows an error in a figure that has no demo (unknown name, module failed to load). */
+const demoOf = new WeakMap<HTMLElement, Demo>();
+
+/**
+ * The state of the figure's demo as its link carries it, every part (also those at their initial
+ * value): link key -> link text. null until the figure has mounted its demo.
+ * Exercises read a figure's answer from it (exercise-view.ts).
+ */
+export function figureState(figure: HTMLElement): ReadonlyMap<string, string> | null {
+  return demoOf.get(figure)?.linkState() ?? null;
+}
+
 export function showFigureError(figure: HTMLElement, text: string): void {
   const box = div('demo-body');
   const message = div('demo-message demo-error');

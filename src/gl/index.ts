@@ -3,6 +3,9 @@ import { installDebugHook } from './debug';
 
 export { Demo, type DemoModule, type DemoOptions, type Dispose, NO_WEBGL_MESSAGE } from './demo';
 export { mountFigures } from './mount';
+export { type ExerciseModule, mountExercises } from './exercise-view';
+export * from './exercise';
+export { figureState } from './demo';
 export type { Frame, GLEventListener } from './host';
 export { resetState } from './host';
 export { ATTRIB, MyShaders, ShaderError, initShaders } from './shaders';

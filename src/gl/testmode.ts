@@ -47,7 +47,10 @@ export function recordPageErrors(): void {
   addEventListener('error', (e) => {
     const target = e.target as Element | null;
     // A resource that failed to load (img, script, link) reports on its element, not as a script error.
-    if (target && target !== (window as unknown) && 'tagName' in target) errors.push(`failed to load: <${target.tagName.toLowerCase()}>`);
+    if (target && target !== (window as unknown) && 'tagName' in target) {
+      const address = target.getAttribute('href') ?? target.getAttribute('src') ?? '';
+      errors.push(`failed to load: <${target.tagName.toLowerCase()}> ${address}`.trimEnd());
+    }
     else errors.push(`uncaught: ${e.message}`);
   }, true);
   addEventListener('unhandledrejection', (e) => errors.push(`unhandled rejection: ${text([e.reason])}`));

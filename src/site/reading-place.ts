@@ -70,14 +70,14 @@ export function initReadingPlace(doc: Document): void {
   }
   if (storedNames().length === 0) return;
   remembered.hidden = false;
-  const button = remembered.querySelector<HTMLButtonElement>('button')!;
+  const button = remembered.querySelector<HTMLButtonElement>('button.forget-all')!;
   const status = remembered.querySelector<HTMLElement>('[role="status"]')!;
   button.addEventListener('click', () => {
     forgetAll(doc.defaultView ?? window);
     offer.hidden = true;
     offer.replaceChildren();
     button.disabled = true;
-    status.textContent = 'Gelöscht: Farbschema und Leseposition sind wieder wie beim ersten Besuch.';
+    status.textContent = 'Gelöscht: Farbschema, Leseposition und gelöste Aufgaben sind wieder wie beim ersten Besuch.';
   });
   doc.defaultView?.addEventListener(forgetEvent, () => { offer.hidden = true; });
 }

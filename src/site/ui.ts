@@ -1,8 +1,9 @@
-// Browser side of the page shell: colour-scheme toggle, table-of-contents highlight, and print
-// snapshots of the live figures. Everything else on the page was built at build time.
+// Browser side of the page shell: colour-scheme toggle, table-of-contents highlight, the reading
+// place and exercise progress, and print snapshots of the live figures. Everything else on the page was built at build time.
 import './math.css';
 import './site.css';
 import { beforeSnapshotEvent } from '../gl/print';
+import { initProgress } from './progress';
 import { initReadingPlace, rememberSection } from './reading-place';
 import { forgetEvent, readStored, writeStored } from './storage';
 
@@ -20,6 +21,7 @@ export function initSiteUi(doc: Document = document): void {
   initTheme(doc);
   initTocHighlight(doc, (link) => rememberSection(doc, link));
   initReadingPlace(doc);
+  initProgress(doc);
   initTocCollapse(doc);
   initPrintSnapshots(doc);
   initScrollableRegions(doc);

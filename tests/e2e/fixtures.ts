@@ -108,7 +108,8 @@ export function glPathParam(): string {
 
 /** Opens a site page (e.g. 'kapitel/1.html') in test mode and waits until its visible demos drew. */
 export async function openPage(page: Page, path: string): Promise<void> {
-  await page.goto(path + (path.includes('?') ? '&test' : '?test') + glPathParam());
+  const [address = '', hash] = path.split('#');
+  await page.goto(address + (address.includes('?') ? '&test' : '?test') + glPathParam() + (hash === undefined ? '' : `#${hash}`));
   await waitReady(page);
 }
 

@@ -31,11 +31,23 @@ export interface FigureInfo {
   readonly label: string;
 }
 
+export interface ExerciseInfo {
+  /** The aside's id, e.g. 'aufgabe-cheops'. */
+  readonly id: string;
+  /** Its exercise, e.g. 'ch2/cheops' (src/chapters/ch2/exercises.ts). */
+  readonly name: string;
+  /** 'Aufgabe 2.1'. */
+  readonly label: string;
+  /** The innermost section it stands in, e.g. '2.2.2'. */
+  readonly sectionNr: string | undefined;
+}
+
 export interface ChapterResult {
   readonly html: string;
   readonly toc: TocEntry[];
   readonly terms: TermUse[];
   readonly figures: FigureInfo[];
+  readonly exercises: ExerciseInfo[];
   readonly equations: Equation[];
   /** Figures left out because their demo module does not exist yet (production build). */
   readonly omitted: { id: string; demo: string }[];
@@ -67,6 +79,7 @@ const tokenRe = new RegExp(
     `<dfn\\b${attrs}>([\\s\\S]*?)<\\/dfn\\s*>`,
     `<figure\\b${attrs}>([\\s\\S]*?)<\\/figure\\s*>`,
     `<h1\\b`,
+    `<aside\\b${attrs}>`,
   ].join('|'),
   'g',
 );
@@ -85,6 +98,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   const toc: TocEntry[] = [];
   const terms: TermUse[] = [];
   const figures: FigureInfo[] = [];
+  const exercises: ExerciseInfo[] = [];
   const omitted: { id: string; demo: string }[] = [];
   const codeBlocks: string[] = [];
   const labels = new Map<string, string>();
@@ -134,6 +148,8 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
       out += term(at, parseAttributes(m[7] ?? ''), m[8] ?? '');
     } else if (text.startsWith('<figure')) {
       out += figure(at, m[9] ?? '', m[10] ?? '');
+    } else if (m[11] !== undefined) {
+      out += exercise(at, m[11]);
     } else {
       fail(at, '<h1> is reserved for the chapter title (pages.ts); sections start with <h2>');
     }
@@ -155,6 +171,23 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     a.set('id', id);
     a.set('data-term', name);
     return `<dfn${formatAttributes(a)}>${inner}</dfn>`;
+  }
+
+  /** An exercise's aside gets its number as a heading line linking to it ("Aufgabe 2.1"). */
+  function exercise(at: number, attrText: string): string {
+    const a = parseAttributes(attrText);
+    const name = a.get('data-exercise');
+    if (name === undefined) return `<aside${attrText}>`;
+    const id = a.get('id') ?? fail(at, `exercise ${name} without id`);
+    if (!(a.get('class') ?? '').split(/\s+/).includes('aufgabe')) fail(at, `exercise ${name} must be an <aside class="aufgabe">`);
+    if (!new RegExp(`^ch${n}/[a-z0-9-]+$`).test(name)) fail(at, `data-exercise="${name}" must look like ch${n}/diagonal-inverse`);
+    if (!/^aufgabe-[a-z0-9-]+$/.test(id)) fail(at, `exercise id "${id}" must look like aufgabe-diagonal-inverse`);
+    if (labels.has(id)) fail(at, `id "${id}" used twice`);
+    if (exercises.some((e) => e.name === name)) fail(at, `exercise ${name} placed twice`);
+    const label = `Aufgabe ${n}.${exercises.length + 1}`;
+    exercises.push({ id, name, label, sectionNr: stack[stack.length - 1]?.nr });
+    labels.set(id, label);
+    return `<aside${formatAttributes(a)}><p class="aufgabe-head"><a class="aufgabe-nr" href="#${id}">${label}</a></p>`;
   }
 
   function figure(at: number, attrText: string, inner: string): string {
@@ -207,7 +240,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   }
   const tocHtml = (entries: TocEntry[]): TocEntry[] =>
     entries.map((e) => ({ ...e, titleHtml: renderMath(e.titleHtml, file).html, children: tocHtml(e.children) }));
-  return { html, toc: tocHtml(toc), terms, figures, equations: math.equations, omitted, labels };
+  return { html, toc: tocHtml(toc), terms, figures, exercises, equations: math.equations, omitted, labels };
 }
 
 /**

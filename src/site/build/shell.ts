@@ -3,7 +3,7 @@
 import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { chapterById, chapters, extraPages, siteTitle, type ChapterInfo } from '../pages.ts';
-import type { TocEntry } from './chapter.ts';
+import type { ExerciseInfo, TocEntry } from './chapter.ts';
 import { escapeHtml, parseAttributes, SiteBuildError } from './html.ts';
 import { renderMath } from './math.ts';
 import { letterOf, resolveLinks, type Site } from './site.ts';
@@ -161,7 +161,7 @@ function chapterPage(info: ChapterInfo, shell: Shell, page: string, site: Site, 
   const nextLink = next
     ? `<a class="next" rel="next" href="${href(next.info.file)}"><span class="dir">Weiter</span> ${next.info.number} ${escapeHtml(next.info.title)}</a>`
     : `<a class="next" rel="next" href="${href('glossar.html')}"><span class="dir">Weiter</span> Glossar</a>`;
-  const toc = `<nav class="toc" aria-labelledby="toc-title"><details class="toc-details" open><summary id="toc-title">Inhalt</summary>${tocList(ch.result.toc)}</details></nav>`;
+  const toc = `<nav class="toc" aria-labelledby="toc-title"><details class="toc-details" open><summary id="toc-title">Inhalt</summary>${tocList(ch.result.toc, ch.result.exercises)}</details></nav>`;
   return document({
     title: `${info.number} ${info.title} – ${siteTitle}`,
     description: info.summary,
@@ -179,10 +179,15 @@ ${content}
   });
 }
 
-function tocList(entries: TocEntry[]): string {
+/** The TOC; a section's link names the exercises in it (data-exercises), which progress.ts marks once solved. */
+function tocList(entries: TocEntry[], exercises: readonly ExerciseInfo[]): string {
   if (entries.length === 0) return '';
   return `<ol>${entries
-    .map((e) => `<li><a href="#${e.id}"><span class="secnr">${e.nr}</span> ${stripLinks(e.titleHtml)}</a>${tocList(e.children)}</li>`)
+    .map((e) => {
+      const names = exercises.filter((x) => x.sectionNr === e.nr).map((x) => x.name);
+      const data = names.length > 0 ? ` data-exercises="${names.join(' ')}"` : '';
+      return `<li><a href="#${e.id}"${data}><span class="secnr">${e.nr}</span> ${stripLinks(e.titleHtml)}</a>${tocList(e.children, exercises)}</li>`;
+    })
     .join('')}</ol>`;
 }
 
@@ -193,10 +198,14 @@ function stripLinks(html: string): string {
 
 function startMain(site: Site, href: (t: string) => string): string {
   const items = chapters.map((info) => {
-    const ready = site.chapters.some((c) => c.info.id === info.id);
+    const chapter = site.chapters.find((c) => c.info.id === info.id);
     const head = `<span class="nr">${info.number}</span> <span class="title">${escapeHtml(info.title)}</span>`;
-    return ready
-      ? `<li><a href="${href(info.file)}">${head}</a><p>${escapeHtml(info.summary)}</p></li>`
+    const exercises = chapter?.result.exercises ?? [];
+    // the count of exercises; progress.ts adds how many of them the reader has solved
+    const progress = exercises.length === 0 ? ''
+      : ` <span class="chapter-progress" data-exercises="${exercises.map((x) => x.name).join(' ')}">${exercises.length} Aufgaben</span>`;
+    return chapter
+      ? `<li><a href="${href(info.file)}">${head}</a>${progress}<p>${escapeHtml(info.summary)}</p></li>`
       : `<li class="pending"><span class="pending-head">${head} <span class="badge">in Vorbereitung</span></span><p>${escapeHtml(info.summary)}</p></li>`;
   });
   return `<h1>${escapeHtml(siteTitle)}</h1>
@@ -211,8 +220,8 @@ ${items.join('\n')}
 <p>Die Fachbegriffe aller Kapitel stehen mit kurzer Erklärung im <a href="${href('glossar.html')}">Glossar</a>, die Quellen unter <a href="${href('literatur.html')}">Literatur</a>.</p>
 <section class="remembered" aria-labelledby="h-remembered" hidden>
 <h2 id="h-remembered">Auf diesem Gerät gespeichert</h2>
-<p>Ihr Browser merkt sich das gewählte Farbschema und die Stelle, an der Sie zuletzt gelesen haben. Nichts davon verlässt dieses Gerät.</p>
-<p><button type="button" class="demo-button">Alles vergessen</button> <span role="status"></span></p>
+<p>Ihr Browser merkt sich das gewählte Farbschema, die Stelle, an der Sie zuletzt gelesen haben, und welche Aufgaben Sie gelöst haben. Nichts davon verlässt dieses Gerät.</p>
+<p><button type="button" class="demo-button forget-all">Alles vergessen</button> <button type="button" class="demo-button reset-exercises" hidden>Nur die gelösten Aufgaben zurücksetzen</button> <span role="status"></span></p>
 </section>`;
 }
 

@@ -203,3 +203,48 @@ export function linkLine({ id }: { id: string }): { text: string | null; field: 
   const line = f.querySelector<HTMLElement>('.demo-link-line');
   return { text: line?.textContent ?? null, field: line?.querySelector('input')?.value ?? null };
 }
+
+/** Waits until `count` exercises of the page have their forms (exercise-view.ts). */
+export async function exercisesReady({ count }: { count: number }): Promise<number> {
+  const t0 = performance.now();
+  let n = 0;
+  while ((n = document.querySelectorAll('aside[data-exercise-ready]').length) < count && performance.now() - t0 < 20_000) {
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  return n;
+}
+
+/** Types `texts` into the answer fields of exercise `name` as a reader would (value, then an input event). */
+export function fillExercise({ name, texts }: { name: string; texts: string[] }): number {
+  const fields = document.querySelectorAll<HTMLInputElement>(`aside[data-exercise="${name}"] input.exercise-field`);
+  texts.forEach((text, i) => {
+    const f = fields[i];
+    if (!f) return;
+    f.value = text;
+    f.dispatchEvent(new Event('input', { bubbles: true }));
+  });
+  return fields.length;
+}
+
+/** The verdict shown on exercise `name` (data-status of its feedback) once there is one, and its text. */
+export async function exerciseVerdict({ name }: { name: string }): Promise<{ status: string | null; text: string }> {
+  const feedback = document.querySelector<HTMLElement>(`aside[data-exercise="${name}"] .exercise-feedback`);
+  const t0 = performance.now();
+  while (!feedback?.dataset.status && performance.now() - t0 < 5_000) await new Promise((r) => setTimeout(r, 50));
+  return { status: feedback?.dataset.status ?? null, text: feedback?.textContent ?? '' };
+}
+
+/** Forgets the verdict of exercise `name`, so the next one can be waited for. */
+export function clearVerdict({ name }: { name: string }): void {
+  const feedback = document.querySelector<HTMLElement>(`aside[data-exercise="${name}"] .exercise-feedback`);
+  if (feedback) delete feedback.dataset.status;
+}
+
+/** Scrolls figure `id` into view and waits for its first frame; true once it drew. */
+export async function figureDrawn({ id }: { id: string }): Promise<boolean> {
+  const figure = document.getElementById(id);
+  figure?.scrollIntoView({ block: 'center' });
+  const t0 = performance.now();
+  while (Number(figure?.dataset.frames ?? 0) < 1 && performance.now() - t0 < 20_000) await new Promise((r) => setTimeout(r, 50));
+  return Number(figure?.dataset.frames ?? 0) >= 1;
+}

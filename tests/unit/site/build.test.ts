@@ -125,6 +125,22 @@ $$X = Mx \\tag{1.1}$$
     expect(() => processChapter(src, opts())).toThrow(/^text\.html:6: cannot typeset/);
   });
 
+  it('numbers exercises, labels them for links and refuses a misplaced one', () => {
+    const src = '<section id="s-1-2" data-nr="1.2"><h2>T</h2>\n<aside class="aufgabe" id="aufgabe-a" data-exercise="ch1/a"><p>x</p></aside>\n<aside class="merke"><p>m</p></aside>\n<aside class="aufgabe" id="aufgabe-b" data-exercise="ch1/b"><p>y</p></aside>\n</section>';
+    const r = processChapter(src, opts());
+    expect(r.exercises).toEqual([
+      { id: 'aufgabe-a', name: 'ch1/a', label: 'Aufgabe 1.1', sectionNr: '1.2' },
+      { id: 'aufgabe-b', name: 'ch1/b', label: 'Aufgabe 1.2', sectionNr: '1.2' },
+    ]);
+    expect(r.html).toContain('<aside class="aufgabe" id="aufgabe-b" data-exercise="ch1/b"><p class="aufgabe-head"><a class="aufgabe-nr" href="#aufgabe-b">Aufgabe 1.2</a></p><p>y</p>');
+    expect(r.html).toContain('<aside class="merke"><p>m</p>');
+    expect(r.labels.get('aufgabe-a')).toBe('Aufgabe 1.1');
+    expect(() => processChapter('<aside class="aufgabe" id="aufgabe-a" data-exercise="ch2/a"></aside>', opts())).toThrow(/must look like ch1\//);
+    expect(() => processChapter('<aside class="aufgabe" id="a" data-exercise="ch1/a"></aside>', opts())).toThrow(/aufgabe-/);
+    expect(() => processChapter('<aside class="merke" id="aufgabe-a" data-exercise="ch1/a"></aside>', opts())).toThrow(/aside class="aufgabe"/);
+    expect(() => processChapter('<aside class="aufgabe" id="aufgabe-a" data-exercise="ch1/a"></aside><aside class="aufgabe" id="aufgabe-b" data-exercise="ch1/a"></aside>', opts())).toThrow(/placed twice/);
+  });
+
   it('fails on a missing demo in a strict build, naming the figure', () => {
     expect(() => processChapter(text, opts({ missingDemo: 'error' }))).toThrow(/text\.html:9: figure fig-b: src\/chapters\/ch1\/missing\.demo\.ts does not exist/);
   });
