@@ -1,5 +1,5 @@
 // Chapter 2 "Vektoren": every figure's picture in test mode (strict baselines), the main control
-// of each demo, the Cheops exercise, and the page as a whole.
+// of each demo, the Cheops exercise with its figure, and the page as a whole.
 import type { Locator, Page } from '@playwright/test';
 import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, picture, redrawn, setSlider, test } from './fixtures';
 
@@ -118,24 +118,29 @@ test.describe('chapter 2 demos: behaviour', () => {
     expect(Buffer.compare(acute, await picture(figure))).not.toBe(0);
   });
 
-  test('cheops: 63.5 is accepted, a wrong angle and text are refused', async ({ page }) => {
-    const figure = await openDemo(page, 'ch2/cheops');
-    const input = figure.getByLabel('Ihr Winkel φ in Grad');
-    const feedback = figure.locator('.ch2-feedback');
-    const check = figure.getByRole('button', { name: 'Prüfen' });
-    await input.fill('60');
+  test('cheops: the exercise refuses a wrong angle with its hint, takes 63,5, and the figure then shows the construction', async ({ page }) => {
+    await openPage(page, 'kapitel/2.html#aufgabe-cheops');
+    const aside = page.locator('#aufgabe-cheops');
+    const input = aside.getByLabel('φ =');
+    const feedback = aside.locator('.exercise-feedback');
+    const check = aside.getByRole('button', { name: 'Prüfen' });
+    const figure = page.locator('#fig-cheops');
+    await input.fill('116,5');
     await check.click();
     await expect(feedback).toHaveAttribute('data-status', 'wrong');
-    await expect(input).toHaveAttribute('aria-invalid', 'true');
-    expect(await readout(figure, 'SA, SB')).toBe('erscheint nach der richtigen Antwort');
+    await expect(feedback).toContainText('Nebenwinkel');
     await input.fill('sechzig');
     await check.click();
     await expect(feedback).toHaveAttribute('data-status', 'invalid');
+    await expect(input).toHaveAttribute('aria-invalid', 'true');
+    await figure.scrollIntoViewIfNeeded();
+    await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/);
+    expect(await readout(figure, 'SA, SB')).toBe('erscheint nach der richtigen Antwort');
     const unsolved = await picture(figure);
     await input.fill('63,5');
     await redrawn(figure, () => input.press('Enter'));
     await expect(feedback).toHaveAttribute('data-status', 'right');
-    await expect(feedback).toContainText('63,50°');
+    await expect(aside.locator('.exercise-solution')).toContainText('φ = 63,5°');
     expect(await readout(figure, 'SA, SB')).toBe('(115; −146; 115), (115; −146; −115)');
     expect(await readout(figure, 'φ = arccos(SA·SB / (|SA| |SB|))')).toBe('arccos(21316 / 47766) = 63,50°');
     expect(Buffer.compare(unsolved, await picture(figure))).not.toBe(0);

@@ -1,8 +1,8 @@
-// The Cheops exercise (2.2.2): the reader types the apex angle phi of a side face; once it is
-// right, the figure shows the construction: A, B, S, the vectors SA and SB and phi by (2.9).
+// The Cheops exercise (2.2.2): the pyramid whose apex angle phi the reader finds (exercises.ts);
+// once solved, the figure shows the construction: A, B, S, the vectors SA and SB and phi by (2.9).
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
-import { apexAngle, CHEOPS, checkAnswer, pyramid } from './cheops';
+import { Demo, type Dispose, exerciseSolvedEvent, formatNumber } from '../../gl';
+import { CHEOPS, pyramid } from './cheops';
 import { COLORS, formatVec, Scene } from './scene';
 
 const SCALE = 0.01;   // metres -> drawing units
@@ -12,58 +12,14 @@ export function mount(figure: HTMLElement): Dispose {
   const scene = new Scene(demo, { mode: '3d', extent: 2, center: new Vec3(0, 0.6, 0), azimuth: 30, elevation: 15 });
   const { S, A, B } = pyramid(CHEOPS.h, CHEOPS.a);
   const SA = A.subtract(S), SB = B.subtract(S);
-  let solved = false;
 
-  // The answer form, below the picture.
-  const form = document.createElement('form');
-  form.className = 'ch2-answer';
-  form.noValidate = true;
-  const label = document.createElement('label');
-  label.textContent = 'Ihr Winkel φ in Grad: ';
-  const input = document.createElement('input');
-  Object.assign(input, { type: 'text', inputMode: 'decimal', autocomplete: 'off', size: 8 });
-  input.className = 'demo-number';
-  label.append(input);
-  const check = document.createElement('button');
-  check.type = 'submit';
-  check.className = 'demo-button';
-  check.textContent = 'Prüfen';
-  const feedback = document.createElement('p');
-  feedback.className = 'ch2-feedback';
-  feedback.setAttribute('aria-live', 'polite');
-  form.append(label, ' ', check, feedback);
-  figure.insertBefore(form, figure.querySelector('figcaption'));
-  form.addEventListener('submit', (e) => {
-    e.preventDefault();
-    const verdict = checkAnswer(input.value);
-    input.removeAttribute('aria-invalid');
-    switch (verdict.status) {
-      case 'empty':
-        feedback.textContent = 'Bitte geben Sie zuerst einen Winkel ein.';
-        break;
-      case 'invalid':
-        input.setAttribute('aria-invalid', 'true');
-        feedback.textContent = `«${verdict.text}» ist keine Zahl. Schreiben Sie den Winkel in Grad, zum Beispiel 45,2.`;
-        break;
-      case 'wrong':
-        input.setAttribute('aria-invalid', 'true');
-        feedback.textContent = `${formatNumber(verdict.value, 2)}° stimmt noch nicht. Tipp: Legen Sie den Nullpunkt in die Mitte der Grundfläche; dann ist S = (0, h, 0), und A, B liegen bei (±a/2, 0, ±a/2).`;
-        break;
-      case 'right':
-        solved = true;
-        feedback.textContent = `Richtig: φ = ${formatNumber(apexAngle(CHEOPS.h, CHEOPS.a), 2)}°. Die Abbildung zeigt jetzt die Rechnung.`;
-        break;
-    }
-    feedback.dataset.status = verdict.status;
+  // Solved in the exercise above the figure (exercises.ts): the figure shows the construction.
+  let solved = figure.dataset.exerciseSolved === 'true';
+  const onSolved = (): void => {
+    solved = true;
     demo.redraw();
-  });
-  demo.onReset(() => {
-    solved = false;
-    input.value = '';
-    input.removeAttribute('aria-invalid');
-    feedback.textContent = '';
-    delete feedback.dataset.status;
-  });
+  };
+  figure.addEventListener(exerciseSolvedEvent, onSolved);
 
   const hidden = 'erscheint nach der richtigen Antwort';
   demo.readout({ label: 'S, A, B (m)', value: () => (solved ? `${formatVec(S, 0)}, ${formatVec(A, 0)}, ${formatVec(B, 0)}` : hidden) });
@@ -76,7 +32,7 @@ export function mount(figure: HTMLElement): Dispose {
     ? `Cheops-Pyramide mit Spitze S, Ecken A und B, Vektoren SA und SB und dem Winkel φ = ${formatNumber(SA.angle(SB), 1)}°`
     : `Cheops-Pyramide, Höhe ${CHEOPS.h} m, Kantenlänge ${CHEOPS.a} m; der Winkel an der Spitze ist gesucht`));
 
-  return demo.start({
+  const stop = demo.start({
     init(gl) {
       scene.init(gl);
     },
@@ -119,4 +75,8 @@ export function mount(figure: HTMLElement): Dispose {
       scene.label(gl, top.add(SA.normalize().add(SB.normalize()).normalize().scale(0.6)), `φ = ${formatNumber(SA.angle(SB), 1)}°`, COLORS.c);
     },
   });
+  return () => {
+    figure.removeEventListener(exerciseSolvedEvent, onSolved);
+    stop();
+  };
 }

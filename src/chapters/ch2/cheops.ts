@@ -1,13 +1,9 @@
 // The Cheops exercise of 2.2.2: the angle at the apex S of a side face of a square pyramid,
 // between the edges SA and SB to two neighbouring corners of the base (2.9).
-import { parseNumber } from '../../gl';
 import { Vec3 } from '../../math';
 
 /** Height and base edge of the Cheops pyramid in metres (2.2.2). */
 export const CHEOPS = { h: 146, a: 230 } as const;
-
-/** Answers within this many degrees of the exact angle count as right (63.5 is the notes' rounded result). */
-export const TOLERANCE_DEG = 0.3;
 
 /**
  * Apex S and two neighbouring base corners A, B of a square pyramid with height h and base edge a,
@@ -22,20 +18,4 @@ export function pyramid(h: number, a: number): { S: Vec3; A: Vec3; B: Vec3 } {
 export function apexAngle(h: number, a: number): number {
   const { S, A, B } = pyramid(h, a);
   return A.subtract(S).angle(B.subtract(S));
-}
-
-export type Verdict =
-  | { status: 'empty' }
-  | { status: 'invalid'; text: string }
-  | { status: 'wrong'; value: number }
-  | { status: 'right'; value: number };
-
-/** Checks what the reader typed ("63,5", "63.5°", ...) against the exact apex angle of the Cheops pyramid. */
-export function checkAnswer(typed: string): Verdict {
-  const text = typed.trim().replace(/\s*(°|grad)$/i, '');
-  if (text === '') return { status: 'empty' };
-  const value = parseNumber(text);
-  if (value === null) return { status: 'invalid', text: typed };
-  const exact = apexAngle(CHEOPS.h, CHEOPS.a);
-  return Math.abs(value - exact) <= TOLERANCE_DEG ? { status: 'right', value } : { status: 'wrong', value };
 }

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { apexAngle, checkAnswer, CHEOPS, pyramid } from '../../../../src/chapters/ch2/cheops';
+import { apexAngle, CHEOPS, pyramid } from '../../../../src/chapters/ch2/cheops';
 
 describe('Cheops pyramid (2.2.2)', () => {
   it('has the apex angle 63.5 degrees of the notes', () => {
@@ -14,19 +14,6 @@ describe('Cheops pyramid (2.2.2)', () => {
     expect(A.distance(B)).toBeCloseTo(230, 12);
     expect(S.y).toBe(146);
     expect(A.y).toBe(0);
-  });
-
-  it('accepts 63.5 in the usual spellings', () => {
-    for (const typed of ['63.5', '63,5', ' 63,5° ', '63.49', '63.4', '63.6']) expect(checkAnswer(typed).status, typed).toBe('right');
-  });
-
-  it('refuses wrong angles', () => {
-    for (const typed of ['60', '63', '64', '116.5', '-63.5', '26.5']) expect(checkAnswer(typed).status, typed).toBe('wrong');
-  });
-
-  it('tells text that is no number apart from a wrong number', () => {
-    expect(checkAnswer('sechzig')).toEqual({ status: 'invalid', text: 'sechzig' });
-    expect(checkAnswer('   ')).toEqual({ status: 'empty' });
   });
 
   it('rejects a pyramid without height', () => {

@@ -1,0 +1,45 @@
+// Chapter 6's exercises against the text and the figures they use: every exercise has its aside in
+// text.html, the asides print the numbers the exercises compute with (exercises.ts `given`), and
+// the clipping figure starts where the answers file says, with the keys the figure exercise reads.
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
+import { describe, expect, it } from 'vitest';
+import { exercises, given } from '../../../src/chapters/ch6/exercises';
+import { controls } from './demo-controls';
+import { answers } from '../../exercises/ch6.answers';
+
+const ROOT = resolve(__dirname, '../../..');
+const text = readFileSync(resolve(ROOT, 'src/chapters/ch6/text.html'), 'utf8');
+const source = (demo: string) => readFileSync(resolve(ROOT, `src/chapters/ch6/${demo}.demo.ts`), 'utf8');
+
+/** The sliders' link keys in a demo's source with their initial values as link text. */
+describe('chapter 6 exercises in the text', () => {
+  it('the asides print the numbers the exercises compute with', () => {
+    const { pm, frustum: fr, ndcX, plate, tiefe, viewport: vp, corner, stereo: st } = given;
+    expect(text).toContain(`$\\ell = ${pm.l}$, $r = ${pm.r}$, $b = ${pm.b}$, $t = ${pm.t}$, $n = ${pm.n}$ und $f = ${pm.f}$`);
+    expect(text).toContain(`$\\ell = ${fr.l}$, $r = ${fr.r}$, $b = ${fr.b}$, $t = ${fr.t}$, $n = ${fr.n}$ und $f = ${fr.f}$`);
+    expect(text).toContain(`$\\mathbf x = (${ndcX.x}, ${ndcX.y}, ${ndcX.z})$`);
+    expect(text).toContain(`($\\ell = ${fr.l}$, $r = ${fr.r}$, $b = ${fr.b}$, $t = ${fr.t}$, near $= ${fr.n}$, far $= ${fr.f}$)`);
+    const [x0, x1, y0, y1, z0, z1] = [plate.min.x, plate.max.x, plate.min.y, plate.max.y, plate.min.z, plate.max.z].map((c) => +c.toFixed(6));   // as the text writes them
+    expect(text).toContain(`$${x0} \\le x \\le ${x1}$, $${y0} \\le y \\le ${y1}$ und $${z0} \\le z \\le ${z1}$`);
+    expect(text).toContain(`near $n = ${tiefe.n}$ und far $f = ${tiefe.f}$`);
+    expect(text).toContain(`<code>gl.viewport(${vp.x0}, ${vp.y0}, ${vp.width}, ${vp.height})</code>`);
+    expect(text).toContain(`$(x_n, y_n) = (${corner.x}, ${corner.y})$`);
+    expect(text).toContain(`$e = ${st.e}$ nebeneinander, die Leinwand ist $w = ${st.w}$ breit und $d = ${st.d}$ entfernt, die near-Ebene liegt bei $n = ${st.n}$`);
+  });
+});
+
+describe('chapter 6 exercises and their figures', () => {
+  it('the clipping figure starts where the answers file says, with the frustum of the aside', () => {
+    const initial = answers['platte-far']!.initial!;
+    expect(Object.fromEntries(controls(source('frustum-clipping')))).toEqual(initial);
+    const { frustum: fr } = given;
+    expect([initial.left, initial.right, initial.bottom, initial.top, initial.near, initial.far].map(Number)).toEqual([fr.l, fr.r, fr.b, fr.t, fr.n, fr.f]);
+  });
+
+  it('the division figure has the frustum of the NDC exercise, the viewport figure its corner C', () => {
+    const { frustum: fr, corner } = given;
+    expect(source('perspektive-division')).toContain(`const [L, R, B, T, N, F] = [${fr.l}, ${fr.r}, ${fr.b}, ${fr.t}, ${fr.n}, ${fr.f}];`);
+    expect(source('viewport')).toContain(`C: new Vec3(${corner.x}, ${corner.y}, 0)`);
+  });
+});
