@@ -25,7 +25,36 @@ export function initSiteUi(doc: Document = document): void {
   initTocCollapse(doc);
   initPrintSnapshots(doc);
   initScrollableRegions(doc);
+  openTargetDisclosure(doc);
   holdAnchorTarget(doc);
+}
+
+/**
+ * A link may lead into a closed disclosure (a line of the Gouraud shaders in 1.9): open every
+ * <details> around the target, on load and on every change of the address's fragment, and
+ * scroll to it. (Chromium opens them by itself; Firefox and WebKit do not.)
+ */
+function openTargetDisclosure(doc: Document): void {
+  const win = doc.defaultView;
+  if (!win) return;
+  const open = (scroll: boolean): void => {
+    let target: HTMLElement | null = null;
+    try {
+      target = win.location.hash.length > 1 ? doc.getElementById(decodeURIComponent(win.location.hash.slice(1))) : null;
+    } catch {
+      return;   // a broken escape in the address: no target
+    }
+    let opened = false;
+    for (let d = target?.closest('details'); d; d = d.parentElement?.closest('details')) {
+      if (!d.open) {
+        d.open = true;
+        opened = true;
+      }
+    }
+    if (opened && scroll) target!.scrollIntoView({ block: 'start' });
+  };
+  open(false);
+  win.addEventListener('hashchange', () => open(true));
 }
 
 /**

@@ -123,3 +123,17 @@ test('a figure exercise is solved by the figure\'s own controls: 1.8.4, turn and
   await expect(aside.locator('.exercise-feedback')).toHaveAttribute('data-status', 'right');
   await expect(page.locator('.toc a[data-exercises~="ch1/drehen-verschieben"] .toc-solved')).toBeAttached();
 });
+
+test('printed, an exercise is its task with space to work: no buttons, hints or solution', async ({ page }) => {
+  await openPage(page, 'kapitel/3.html');
+  const aside = page.locator('#aufgabe-diagonal-inverse');
+  await aside.getByRole('button', { name: 'Tipp' }).click();
+  await aside.getByRole('button', { name: 'Prüfen' }).click();
+  await page.emulateMedia({ media: 'print' });
+  await expect(aside.locator('.exercise-actions')).toBeHidden();
+  await expect(aside.locator('.exercise-hints')).toBeHidden();
+  await expect(aside.locator('.exercise-feedback')).toBeHidden();
+  await expect(aside.locator('table.exercise-matrix')).toBeVisible();
+  const room = await aside.evaluate((a) => parseFloat(getComputedStyle(a, '::after').height));
+  expect(room).toBeGreaterThan(40);
+});

@@ -51,7 +51,7 @@ test('start page lists all 8 chapters; only written ones are links', async ({ pa
   }
   await expect(page.locator('.interactive-note')).toContainText('Jede Abbildung');
   const nav = page.getByRole('navigation', { name: 'Hauptnavigation' }).getByRole('link');
-  await expect(nav).toHaveText(['Kapitel', 'Glossar', 'Literatur']);
+  await expect(nav).toHaveText(['Kapitel', 'Glossar', 'Literatur', 'Quelltext']);
   // every link of the start page leads to an existing page
   for (const href of await page.locator('main a, header a').evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href))) {
     expect((await page.request.get(href)).status(), href).toBe(200);

@@ -1,8 +1,9 @@
 // One chapter text (src/chapters/<id>/text.html) becomes page content: numbered section headings,
 // a table of contents, glossary terms with ids, numbered figures with their Code disclosure, and
 // typeset formulas. The format is documented in src/site/README.md.
-import { highlightTs } from './highlight.ts';
-import { formatAttributes, lineOf, parseAttributes, SiteBuildError, slugify, stripTags } from './html.ts';
+import { highlightTs, languageOf } from './highlight.ts';
+import { escapeHtml, formatAttributes, lineOf, parseAttributes, SiteBuildError, slugify, stripTags } from './html.ts';
+import { lineCount, listingCode, parseMarks, servedPath } from './listing.ts';
 import { renderMath, type Equation } from './math.ts';
 
 export interface TocEntry {
@@ -42,12 +43,25 @@ export interface ExerciseInfo {
   readonly sectionNr: string | undefined;
 }
 
+export interface ListingInfo {
+  /** The figure's id, e.g. 'listing-fshader1'; line n is `<id>-n`. */
+  readonly id: string;
+  /** The file shown, e.g. 'public/shaders/fShader1.frag'. */
+  readonly file: string;
+  /** 'Listing 1.3'. */
+  readonly label: string;
+  /** The marked lines, ascending. */
+  readonly marks: number[];
+  readonly lines: number;
+}
+
 export interface ChapterResult {
   readonly html: string;
   readonly toc: TocEntry[];
   readonly terms: TermUse[];
   readonly figures: FigureInfo[];
   readonly exercises: ExerciseInfo[];
+  readonly listings: ListingInfo[];
   readonly equations: Equation[];
   /** Figures left out because their demo module does not exist yet (production build). */
   readonly omitted: { id: string; demo: string }[];
@@ -63,6 +77,8 @@ export interface ChapterOptions {
   readonly demoSource: (demo: string) => string | undefined;
   /** Width : height of the demo's picture where its source tells (aspect.ts); its place is kept free until it mounts. */
   readonly demoAspect?: (demo: string) => number | undefined;
+  /** Text of a file of the project by its path from the root ('public/shaders/fShader1.frag'), or undefined if it does not exist. */
+  readonly listingSource?: (path: string) => string | undefined;
   /** A figure whose demo does not exist: leave it out (build), show a warning (dev), or fail (strict build). */
   readonly missingDemo: 'omit' | 'placeholder' | 'error';
   readonly warn: (message: string) => void;
@@ -99,6 +115,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   const terms: TermUse[] = [];
   const figures: FigureInfo[] = [];
   const exercises: ExerciseInfo[] = [];
+  const listings: ListingInfo[] = [];
   const omitted: { id: string; demo: string }[] = [];
   const codeBlocks: string[] = [];
   const labels = new Map<string, string>();
@@ -113,7 +130,9 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     out += source.slice(last, at);
     last = at + text.length;
 
-    if (text.startsWith('<!--') || m[1] !== undefined) {
+    if (m[1] === 'pre' && /^<pre\b[^>]*\sclass="(?:[^"]*\s)?listing(?:\s[^"]*)?"/.test(text)) {
+      out += listing(at, text);
+    } else if (text.startsWith('<!--') || m[1] !== undefined) {
       out += text;
     } else if (m[2] !== undefined) {
       // <section …> immediately followed by its heading
@@ -190,6 +209,39 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     return `<aside${formatAttributes(a)}><p class="aufgabe-head"><a class="aufgabe-nr" href="#${id}">${label}</a></p>`;
   }
 
+  /**
+   * `<pre class="listing" data-listing="public/shaders/fShader1.frag" data-mark="31 36" id="listing-fshader1"></pre>`
+   * becomes a numbered figure with the file's lines, read now, so the page shows what the demos compile.
+   */
+  function listing(at: number, text: string): string {
+    const parts = /^<pre\b((?:[^>"']|"[^"]*"|'[^']*')*)>([\s\S]*?)<\/pre\s*>$/.exec(text) ?? fail(at, 'malformed <pre class="listing">');
+    const a = parseAttributes(parts[1]!);
+    const id = a.get('id') ?? fail(at, '<pre class="listing"> without id');
+    if (!/^listing-[a-z0-9-]+$/.test(id)) fail(at, `listing id "${id}" must look like listing-fshader1`);
+    if (labels.has(id)) fail(at, `id "${id}" used twice`);
+    const path = a.get('data-listing') ?? fail(at, `listing ${id} without data-listing (the file to show)`);
+    if (!/^[\w.-]+(\/[\w.-]+)*$/.test(path) || path.split('/').includes('..')) fail(at, `listing ${id}: data-listing="${path}" must be a path from the project root`);
+    const language = languageOf(path) ?? fail(at, `listing ${id}: no highlighter for ${path} (.ts, .vert, .frag, .glsl)`);
+    if (parts[2]!.trim() !== '') fail(at, `listing ${id}: leave the <pre> empty, its lines come from ${path}`);
+    const source = opts.listingSource?.(path) ?? fail(at, `listing ${id}: ${path} does not exist`);
+    const lines = lineCount(source);
+    const marked = parseMarks(a.get('data-mark') ?? '', lines);
+    if ('error' in marked) fail(at, `listing ${id} (${path}): ${marked.error}`);
+    const marks = 'lines' in marked ? marked.lines : new Set<number>();
+    const label = `Listing ${n}.${listings.length + 1}`;
+    listings.push({ id, file: path, label, marks: [...marks].sort((x, y) => x - y), lines });
+    labels.set(id, label);
+    for (let line = 1; line <= lines; line++) labels.set(`${id}-${line}`, `Zeile ${line}`);
+    const served = servedPath(path);
+    // chapter pages live in kapitel/: a served file is one level up
+    const fileName = served === undefined
+      ? `<code>${escapeHtml(path)}</code>`
+      : `<a href="../${escapeHtml(served)}"><code>${escapeHtml(path)}</code></a>`;
+    const caption = a.get('data-caption');
+    codeBlocks.push(listingCode(source, language, id, marks));
+    return `<figure class="listing" id="${id}" data-file="${escapeHtml(path)}"><figcaption><a class="listing-nr" href="#${id}">${label}</a> ${fileName}${caption ? ` ${escapeHtml(caption)}` : ''}</figcaption>\u0000code${codeBlocks.length - 1}\u0000</figure>${'\n'.repeat(lineOf(text, text.length) - 1)}`;
+  }
+
   function figure(at: number, attrText: string, inner: string): string {
     const a = parseAttributes(attrText);
     const classes = (a.get('class') ?? '').split(/\s+/);
@@ -240,7 +292,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   }
   const tocHtml = (entries: TocEntry[]): TocEntry[] =>
     entries.map((e) => ({ ...e, titleHtml: renderMath(e.titleHtml, file).html, children: tocHtml(e.children) }));
-  return { html, toc: tocHtml(toc), terms, figures, exercises, equations: math.equations, omitted, labels };
+  return { html, toc: tocHtml(toc), terms, figures, exercises, listings, equations: math.equations, omitted, labels };
 }
 
 /**

@@ -18,12 +18,13 @@ export function mathCodePoints(html: string): Set<number> {
   return points;
 }
 
-/** The code points of every formula on the site: chapters (with their TOC), glossary, references. */
+/** The code points of every formula on the site: chapters (with their TOC), glossary, references, the Quelltext page. */
 export function siteMathCodePoints(site: Site, references: string): Set<number> {
   const html = [
     ...site.chapters.map((c) => c.result.html),
     ...site.glossary.map((g) => renderMath(escapeHtml(g.definition), g.term).html),
     renderMath(references, 'literatur.html').html,
+    site.quelltext?.html ?? '',
   ];
   const points = new Set<number>();
   for (const h of html) for (const p of mathCodePoints(h)) points.add(p);

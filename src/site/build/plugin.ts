@@ -41,10 +41,12 @@ export function sitePages(): Plugin {
       },
     },
     configureServer(server) {
-      // Chapter texts and demo sources are read by this plugin, not imported: reload on change.
+      // Chapter texts, demo sources and the files of listings (shaders, src/gl, src/math) are read
+      // by this plugin, not imported: reload on change.
       const reload = (file: string): void => {
         const rel = relative(root, file).split(sep).join('/');
-        if (/^src\/chapters\/([^/]+\/text|literatur)\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/site\/.*\.ts$/.test(rel)) {
+        if (/^src\/chapters\/([^/]+\/text|literatur)\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/(site|gl|math)\/.*\.ts$/.test(rel)
+          || /\.(vert|frag)$/.test(rel)) {
           server.ws.send({ type: 'full-reload' });
         }
       };

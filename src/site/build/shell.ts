@@ -62,6 +62,15 @@ export function renderPage(shell: Shell, page: string, site: Site): string {
       main: fragmentMain('src/chapters/literatur.html', page, site),
     });
   }
+  if (extra.id === 'quelltext') {
+    const quelltext = site.quelltext ?? { html: '', labels: new Map<string, string>() };
+    return document({
+      title: `Quelltext – ${siteTitle}`, description: 'Die Hilfsklassen initShaders, VertexArray, Transform, Vec3, Vec4, Mat3 und Mat4 im vollständigen Quelltext.',
+      bodyClass: 'page-source', pageId: 'quelltext', shell, href,
+      crumbs: [{ text: 'Start', href: href('index.html') }, { text: 'Quelltext' }],
+      main: resolveLinks(quelltext.html, page, quelltext.labels, site, 'src/site/build/quelltext.ts'),
+    });
+  }
   throw new SiteBuildError(page, undefined, `page "${extra.id}" has no content yet`);
 }
 
@@ -128,7 +137,7 @@ function document(p: DocumentParts): string {
 <a class="skip-link" href="#inhalt">Zum Inhalt springen</a>
 <header class="site-header">
 <a class="site-title" href="${p.href('index.html')}">${escapeHtml(siteTitle)}</a>
-<nav class="site-nav" aria-label="Hauptnavigation"><a href="${p.href('index.html')}">Kapitel</a> <a href="${p.href('glossar.html')}">Glossar</a> <a href="${p.href('literatur.html')}">Literatur</a></nav>
+<nav class="site-nav" aria-label="Hauptnavigation"><a href="${p.href('index.html')}">Kapitel</a> <a href="${p.href('glossar.html')}">Glossar</a> <a href="${p.href('literatur.html')}">Literatur</a> <a href="${p.href('quelltext.html')}">Quelltext</a></nav>
 <button type="button" class="theme-toggle" hidden>Farbschema</button>
 </header>
 <div class="page${p.toc ? ' has-toc' : ''}">
@@ -217,7 +226,7 @@ function startMain(site: Site, href: (t: string) => string): string {
 <ol class="chapter-list">
 ${items.join('\n')}
 </ol>
-<p>Die Fachbegriffe aller Kapitel stehen mit kurzer Erklärung im <a href="${href('glossar.html')}">Glossar</a>, die Quellen unter <a href="${href('literatur.html')}">Literatur</a>.</p>
+<p>Die Fachbegriffe aller Kapitel stehen mit kurzer Erklärung im <a href="${href('glossar.html')}">Glossar</a>, die Quellen unter <a href="${href('literatur.html')}">Literatur</a> und die Hilfsklassen der Programme unter <a href="${href('quelltext.html')}">Quelltext</a>.</p>
 <section class="remembered" aria-labelledby="h-remembered" hidden>
 <h2 id="h-remembered">Auf diesem Gerät gespeichert</h2>
 <p>Ihr Browser merkt sich das gewählte Farbschema, die Stelle, an der Sie zuletzt gelesen haben, und welche Aufgaben Sie gelöst haben. Nichts davon verlässt dieses Gerät.</p>

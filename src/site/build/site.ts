@@ -6,6 +6,7 @@ import { chapters, type ChapterInfo } from '../pages.ts';
 import { demoAspect, numericConstant } from './aspect.ts';
 import { processChapter, type ChapterResult } from './chapter.ts';
 import { escapeHtml, formatAttributes, parseAttributes, SiteBuildError, slugify } from './html.ts';
+import { quelltextPage, type QuelltextPage } from './quelltext.ts';
 
 export interface SiteChapter {
   readonly info: ChapterInfo;
@@ -36,6 +37,8 @@ export interface Site {
   readonly glossary: GlossaryEntry[];
   /** Does a file exist at this path relative to the site root? */
   readonly fileExists: (path: string) => boolean;
+  /** The Quelltext page (quelltext.ts): its content and anchors, which chapter links are checked against. */
+  readonly quelltext?: QuelltextPage;
 }
 
 export interface SiteOptions {
@@ -48,6 +51,10 @@ export interface SiteOptions {
 export function loadSite(opts: SiteOptions): Site {
   const { root } = opts;
   const fileExists = (path: string): boolean => existsSync(resolve(root, path));
+  const projectFile = (path: string): string | undefined => {
+    const full = resolve(root, path);
+    return existsSync(full) ? readFileSync(full, 'utf8') : undefined;
+  };
   const loaded: SiteChapter[] = [];
   for (const info of chapters) {
     const textFile = `src/chapters/${info.id}/text.html`;
@@ -62,6 +69,7 @@ export function loadSite(opts: SiteOptions): Site {
       missingDemo: opts.missingDemo,
       warn: opts.warn,
       demoSource: (demo) => demoFile(root, demo),
+      listingSource: projectFile,
       demoAspect: (demo) => {
         const source = demoFile(root, demo);
         return source === undefined ? undefined : demoAspect(source, (name) => chapterConstant(root, demo, source, name));
@@ -69,7 +77,7 @@ export function loadSite(opts: SiteOptions): Site {
     });
     loaded.push({ info, textFile, result });
   }
-  return { root, chapters: loaded, glossary: collectGlossary(loaded), fileExists };
+  return { root, chapters: loaded, glossary: collectGlossary(loaded), fileExists, quelltext: quelltextPage(projectFile) };
 }
 
 function demoFile(root: string, demo: string): string | undefined {
@@ -160,7 +168,14 @@ function linkLabel(href: string, pageDir: string, ownLabels: Map<string, string>
     if (!entry) throw new SiteBuildError(file, undefined, `link ${href}: the glossary has no entry "${hash}"`);
     return entry.term;
   }
-  if (target.startsWith('..') || !site.fileExists(target)) {
+  if (target === 'quelltext.html' && site.quelltext) {
+    if (hash === undefined) return 'Quelltext';
+    const label = site.quelltext.labels.get(hash);
+    if (label === undefined) throw new SiteBuildError(file, undefined, `link ${href}: the Quelltext page has no anchor "${hash}"`);
+    return label;
+  }
+  // files of public/ are served at the root (public/shaders/x.frag as shaders/x.frag)
+  if (target.startsWith('..') || !(site.fileExists(target) || site.fileExists(`public/${target}`))) {
     throw new SiteBuildError(file, undefined, `link ${href}: ${target} is not a page of the site (yet)`);
   }
   return '';

@@ -141,6 +141,17 @@ $$X = Mx \\tag{1.1}$$
     expect(() => processChapter('<aside class="aufgabe" id="aufgabe-a" data-exercise="ch1/a"></aside><aside class="aufgabe" id="aufgabe-b" data-exercise="ch1/a"></aside>', opts())).toThrow(/placed twice/);
   });
 
+  it('shows a listing from its file, numbered, with marked lines and a label for every line', () => {
+    const listingSource = (p: string) => (p === 'public/shaders/s.frag' ? 'void main() {\n  x = 1.0;\n}\n' : undefined);
+    const r = processChapter('<p>In <a href="#listing-s-2"></a></p>\n<pre class="listing" data-listing="public/shaders/s.frag" data-mark="2" id="listing-s"></pre>', opts({ listingSource }));
+    expect(r.listings).toEqual([{ id: 'listing-s', file: 'public/shaders/s.frag', label: 'Listing 1.1', marks: [2], lines: 3 }]);
+    expect(r.html).toContain('<figcaption><a class="listing-nr" href="#listing-s">Listing 1.1</a> <a href="../shaders/s.frag"><code>public/shaders/s.frag</code></a></figcaption>');
+    expect(r.html).toContain('<span id="listing-s-2" class="mark">  x = <span class="tok-n">1.0</span>;</span>\n');
+    expect(r.labels.get('listing-s-2')).toBe('Zeile 2');
+    expect(() => processChapter('\n<pre class="listing" data-listing="public/shaders/s.frag" data-mark="4" id="listing-s"></pre>', opts({ listingSource })))
+      .toThrow(/^text\.html:2: listing listing-s \(public\/shaders\/s\.frag\): data-mark="4": line 4 is outside the file \(lines 1-3\)/);
+  });
+
   it('fails on a missing demo in a strict build, naming the figure', () => {
     expect(() => processChapter(text, opts({ missingDemo: 'error' }))).toThrow(/text\.html:9: figure fig-b: src\/chapters\/ch1\/missing\.demo\.ts does not exist/);
   });
@@ -162,6 +173,8 @@ $$X = Mx \\tag{1.1}$$
     ['<figure class="demo" id="a" data-demo="ch1/x"><figcaption>c</figcaption></figure>', /must look like fig-/],
     ['<figure class="demo" id="fig-a" data-demo="x"><figcaption>c</figcaption></figure>', /must look like ch1\/my-first-3d/],
     ['<figure class="demo" id="fig-a" data-demo="ch1/my-first-3d"></figure>', /exactly one <figcaption>/],
+    ['<pre class="listing" data-listing="public/shaders/none.frag" id="listing-a"></pre>', /listing listing-a: public\/shaders\/none\.frag does not exist/],
+    ['<pre class="listing" data-listing="public/shaders/none.frag" id="a"></pre>', /listing id "a" must look like listing-/],
   ])('rejects bad structure with file and line: %s', (src, message) => {
     expect(() => processChapter(`\n${src}`, opts())).toThrow(message);
     expect(() => processChapter(`\n${src}`, opts())).toThrow(/^text\.html:\d+: /);
