@@ -261,11 +261,12 @@ test('rotating-triangle: frames in motion are drawn without multisampling, the f
   const rough30 = await picture(30);
   expect(rough30.moving).toBe(true);
   expect(rough30.png).not.toEqual(still30.png);            // the same triangle at 30°, its edges unsmoothed
-  await expect.poll(moving).toBe(false);                   // at rest: drawn again, multisampled
-  expect((await picture(0)).png).toEqual(still30.png);
+  // At rest: drawn again, multisampled. Polled, as a click may start one more frame in motion
+  // just after `moving` was read.
+  const atRest = async () => { const p = await picture(0); return !p.moving && p.png === still30.png; };
+  await expect.poll(atRest).toBe(true);
   await figure.locator('.demo-play').click();              // paused
-  await expect.poll(moving).toBe(false);
-  expect((await picture(0)).png).toEqual(still30.png);
+  await expect.poll(atRest).toBe(true);
 });
 
 test('my-first-3d: while dragged it draws in motion, at rest multisampled again', async ({ page }) => {
