@@ -2,7 +2,7 @@
 // and elevation (1.4, figure), the default configuration's cube (1.4), the viewport
 // transformation (1.7), rotation and translation in the current system (1.8.4, figure), the aspect
 // ratio of MyFirst3D's view volume (1.8.6) and a normal with the wrong w (1.11).
-import { checkChoice, checkNumber, checkVector, type Exercise, type FigureState, show, stateNumber, type Verdict } from '../../gl';
+import { checkChoice, checkNumber, checkVector, type Exercise, type FigureState, formatVector, show, stateNumber, type Verdict } from '../../gl';
 import { azimuthElevation, Mat4, toDegrees, toRadians, Vec3, Vec4, viewportTransform } from '../../math';
 
 const right: Verdict = { status: 'right' };
@@ -16,8 +16,8 @@ function angleDiff(a: number, b: number): number {
 /** Within half a slider step (plus a hair for the slider's rounding). */
 const onStep = (value: number, target: number, step: number): boolean => Math.abs(value - target) <= step / 2 + 1e-9;
 const onAngleStep = (value: number, target: number, step: number): boolean => Math.abs(angleDiff(value, target)) <= step / 2 + 1e-9;
-const vec = (v: Vec3, d = 2): string => `(${show(v.x, d)}; ${show(v.y, d)}; ${show(v.z, d)})`;
-const vec4 = (v: Vec4, d = 2): string => `(${show(v.x, d)}; ${show(v.y, d)}; ${show(v.z, d)}; ${show(v.w, d)})`;
+const vec = (v: Vec3 | Vec4, d = 2): string => formatVector(v, d);
+const vec4 = vec;
 
 // ---------------------------------------------------------------- 1.4 Kamera nach Azimut und Elevation
 /** The camera's place in the exercise: r, θ and φ follow from it. */

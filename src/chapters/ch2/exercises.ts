@@ -2,14 +2,14 @@
 // an orthogonal decomposition (2.2.3), a triangle's normal and the LookAt y'-axis (2.3), Lambert's
 // diffuse brightness (2.4.1) and the specular exponent (2.4.3, choice). Every expected value is
 // computed with src/math and the chapter's modules.
-import { checkChoice, checkNumber, checkVector, type Exercise, type FigureState, show, stateNumber, type Verdict } from '../../gl';
+import { checkChoice, checkNumber, checkVector, type Exercise, type FigureState, formatVector, show, stateNumber, type Verdict } from '../../gl';
 import { diffuseIntensity, orthogonalDecomposition, SHADING_DEFAULTS, toDegrees, toRadians, tracePoint, triangleNormal, Vec3 } from '../../math';
 import { apexAngle, CHEOPS, pyramid } from './cheops';
 
 const right: Verdict = { status: 'right' };
 const wrong = (hint: string): Verdict => ({ status: 'wrong', hint });
 const xyz = (v: Vec3): number[] => [v.x, v.y, v.z];
-const vec = (v: Vec3, decimals = 2): string => `(${show(v.x, decimals)}; ${show(v.y, decimals)}; ${show(v.z, decimals)})`;
+const vec = (v: Vec3, decimals = 2): string => formatVector(v, decimals);
 const COMPONENTS = ['1. Komponente', '2. Komponente', '3. Komponente'];
 /** A whole number as the solutions write it (German minus sign). */
 const int = (x: number): string => show(x, 0);

@@ -2,7 +2,7 @@
 // scheme (3.3); the inverse of a diagonal matrix and when it exists, the inverse of a product of
 // two swaps, the solution x = A⁻¹b of a system with its check A x = b (3.4, 3.8); and, in the
 // figure of the three planes, a singular system whose planes share a whole line.
-import { checkChoice, checkMatrix, checkVector, type Exercise, type FigureState, show, type SolutionLine } from '../../gl';
+import { checkChoice, checkMatrix, checkVector, type Exercise, type FigureState, formatShort, show, type SolutionLine } from '../../gl';
 import { EPSILON, isNegligible, Mat3, MatrixMN, Vec3 } from '../../math';
 import { solve } from './planes';
 
@@ -30,11 +30,7 @@ export const given = {
 };
 
 const rowText = (row: readonly number[], decimals = 0): string => `(${row.map((x) => show(x, decimals)).join('; ')})`;
-/** At most 4 decimals, trailing zeros dropped: 4, −0,5, 0,25. */
-const short = (x: number): string => {
-  const t = show(x, 4);
-  return t.includes(',') ? t.replace(/0+$/, '').replace(/,$/, '') : t;
-};
+const short = (x: number): string => formatShort(x, 4);   // 4, −0,5, 0,25
 const arr = (v: Vec3): number[] => [v.x, v.y, v.z];
 const vecText = (v: Vec3, decimals = 2): string => rowText(arr(v), decimals);
 /** A sum of products as written by hand: '14 · 5 − 6 · 1 − 2 · 16', a negative second factor in brackets. */

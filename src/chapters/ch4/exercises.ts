@@ -4,7 +4,7 @@
 // figure of 4.7; y = A x in homogeneous coordinates with its check (4.8, 4.16) and what a
 // translation does to a normal (w = 0). Every expected value is computed with src/math and the
 // chapter's modules.
-import { checkChoice, checkMatrix, checkNumber, checkVector, type Exercise, type FigureState, show, type SolutionLine, stateNumber, type Verdict } from '../../gl';
+import { checkChoice, checkMatrix, checkNumber, checkVector, type Exercise, type FigureState, formatShort, show, type SolutionLine, stateNumber, type Verdict } from '../../gl';
 import { azimuthElevation, crossProductMatrix, eulerYZY, Mat3, Mat4, MatrixMN, projectionMatrix, Vec3, Vec4 } from '../../math';
 import { reflection, rotation } from './maps2d';
 import { angleFromTrace } from './rodrigues';
@@ -41,10 +41,7 @@ const rows4 = (m: Mat4): Rows => [0, 1, 2, 3].map((i) => [0, 1, 2, 3].map((j) =>
 const arr3 = (v: Vec3): number[] => [v.x, v.y, v.z];
 const arr4 = (v: Vec4): number[] => [v.x, v.y, v.z, v.w];
 /** At most 4 decimals, trailing zeros dropped: 2, −0,5, 0,6667. */
-const short = (x: number, decimals = 4): string => {
-  const t = show(x, decimals);
-  return t.includes(',') ? t.replace(/0+$/, '').replace(/,$/, '') : t;
-};
+const short = formatShort;   // at most n decimals, trailing zeros dropped
 /** A sum of products as written by hand: '2 · 2 + 4 · (−1) − 1 · 1'. */
 function products(pairs: readonly (readonly [number, number])[]): string {
   const factor = (x: number) => (x < 0 ? `(${short(x)})` : short(x));
