@@ -5,6 +5,8 @@ import { defineConfig } from '@playwright/test';
 const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
 // Each worktree/helper may pick its own port so parallel runs do not share a server.
 const port = Number(process.env.E2E_PORT ?? 4400);
+// ... and its own built site (default dist/).
+const dist = process.env.E2E_DIST ?? 'dist';
 export const chromiumArgs = [
   '--use-angle=swiftshader',
   '--enable-unsafe-swiftshader',
@@ -56,7 +58,7 @@ export default defineConfig({
     { name: 'engines', testMatch: '**/engines/*.e2e.ts' },
   ],
   webServer: {
-    command: `node scripts/serve.mjs --port=${port} --base=/lehrbuch/`,
+    command: `node scripts/serve.mjs --port=${port} --base=/lehrbuch/ --dir=${dist}`,
     url: `http://127.0.0.1:${port}/lehrbuch/`,
     reuseExistingServer: false,
   },
