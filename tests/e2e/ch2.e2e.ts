@@ -4,8 +4,9 @@ import type { Locator, Page } from '@playwright/test';
 import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, picture, redrawn, setSlider, test } from './fixtures';
 
 const DEMOS = [
-  'vector-algebra', 'segment-points', 'trace-points', 'dot-angle', 'cheops', 'orthogonal-decomposition',
-  'cross-product', 'triangle-normal', 'lookat', 'lambert', 'specular', 'total-brightness',
+  'ortsvektor', 'vector-algebra', 'segment-points', 'trace-points', 'translation', 'standardbasis', 'dot-angle', 'cheops',
+  'orthogonal-decomposition', 'kreuzprodukt-index', 'cross-product', 'triangle-normal', 'lookat', 'lambert', 'specular',
+  'total-brightness',
 ] as const;
 
 /** The text of the readout `label` of a demo. */
@@ -56,6 +57,71 @@ test.describe('chapter 2 demos in test mode', () => {
 });
 
 test.describe('chapter 2 demos: behaviour', () => {
+  test('ortsvektor: d = 5 and |x| = √29 for P = (3, 2, 4); a typed x₂ changes only |x|; the construction can be hidden', async ({ page }) => {
+    const figure = await openDemo(page, 'ch2/ortsvektor');
+    // By hand: d² = 3² + 4² = 25, |x|² = 25 + 2² = 29, √29 = 5.385.
+    expect(await readout(figure, 'P₀')).toBe('(3,0; 0,0; 4,0)');
+    expect(await readout(figure, 'd = √(x₁² + x₃²)')).toBe('√(3² + 4²) = √25 = 5,000');
+    expect(await readout(figure, '|x| = √(d² + x₂²)')).toBe('√(25 + 2²) = √29 = 5,385');
+    const before = await picture(figure);
+    await figure.getByText('Punkte als Zahlen eingeben').click();
+    const x2 = figure.getByLabel('P: x₂');
+    await expect(x2).toHaveValue('2,0');
+    await redrawn(figure, async () => {
+      await x2.fill('-1');
+      await x2.press('Enter');
+    });
+    expect(await readout(figure, 'P')).toBe('(3,0; −1,0; 4,0)');
+    expect(await readout(figure, 'P₀')).toBe('(3,0; 0,0; 4,0)');
+    expect(await readout(figure, 'd = √(x₁² + x₃²)')).toBe('√(3² + 4²) = √25 = 5,000');
+    expect(await readout(figure, '|x| = √(d² + x₂²)')).toBe('√(25 + (−1)²) = √26 = 5,099');   // √26 = 5.0990
+    const moved = await picture(figure);
+    expect(Buffer.compare(before, moved)).not.toBe(0);
+    await redrawn(figure, () => figure.getByLabel('Konstruktion nach Pythagoras').uncheck());
+    await expect(figure.locator('.gl-label:not([hidden])').filter({ hasText: /^P₀$/ })).toHaveCount(0);
+    expect(Buffer.compare(moved, await picture(figure))).not.toBe(0);
+  });
+
+  test('translation: dragging v moves the image of the house; x′ = x + v for the ridge X', async ({ page }) => {
+    const figure = await openDemo(page, 'ch2/translation');
+    expect(await readout(figure, 'x′ = x + v')).toBe('(−3,2; −1,5) + (4,5; 1,5) = (1,3; 0,0)');
+    const before = await picture(figure);
+    await drag(page, figure, await at2d(figure, 4.5, 1.5), await at2d(figure, 2, -1));
+    await expect.poll(() => readout(figure, 'v')).toBe('(2,0; −1,0), Länge 2,24');
+    expect(await readout(figure, 'x')).toBe('(−3,2; −1,5)');
+    expect(await readout(figure, 'x′ = x + v')).toBe('(−3,2; −1,5) + (2,0; −1,0) = (−1,2; −2,5)');
+    expect(Buffer.compare(before, await picture(figure))).not.toBe(0);
+  });
+
+  test('standardbasis: the notes\' x = 2 e₁ − 5 e₂ + 3 e₃, and the linear combination follows the sliders', async ({ page }) => {
+    const figure = await openDemo(page, 'ch2/standardbasis');
+    expect(await readout(figure, 'x')).toBe('(2; −5; 3)');
+    expect(await readout(figure, 'x₁e₁ + x₂e₂ + x₃e₃')).toBe('x = 2 e₁ − 5 e₂ + 3 e₃');
+    const before = await picture(figure);
+    await setSlider(figure, 'x₂', '1,5');
+    expect(await readout(figure, 'x₁e₁ + x₂e₂ + x₃e₃')).toBe('x = 2 e₁ + 1,5 e₂ + 3 e₃');
+    expect(Buffer.compare(before, await picture(figure))).not.toBe(0);
+    await setSlider(figure, 'x₁', '-4');
+    expect(await readout(figure, 'x')).toBe('(−4; 1,5; 3)');
+    expect(await readout(figure, 'x₁e₁ + x₂e₂ + x₃e₃')).toBe('x = −4 e₁ + 1,5 e₂ + 3 e₃');
+  });
+
+  test('kreuzprodukt-index: each line of the notes\' example with its numbers; the readout follows a and b', async ({ page }) => {
+    const figure = await openDemo(page, 'ch2/kreuzprodukt-index');
+    expect(await readout(figure, 'Rechnung')).toBe('c₁ = a₂b₃ − a₃b₂ = (−2)·4 − 3·(−2) = −2');
+    expect(await readout(figure, 'c = a × b')).toBe('(−2; 5; 4)');
+    const c1 = await picture(figure);
+    await redrawn(figure, () => figure.getByLabel('c₂', { exact: true }).check());
+    expect(await readout(figure, 'Rechnung')).toBe('c₂ = a₃b₁ − a₁b₃ = 3·3 − 1·4 = 5');
+    expect(Buffer.compare(c1, await picture(figure))).not.toBe(0);
+    await redrawn(figure, () => figure.getByLabel('c₃', { exact: true }).check());
+    expect(await readout(figure, 'Rechnung')).toBe('c₃ = a₁b₂ − a₂b₁ = 1·(−2) − (−2)·3 = 4');
+    // a = (1, 1, 3), b = (3, −2, 4): a × b = (1·4 − 3·(−2), 3·3 − 1·4, 1·(−2) − 1·3) = (10, 5, −5), by hand.
+    await setSlider(figure, 'a₂', '1');
+    expect(await readout(figure, 'Rechnung')).toBe('c₃ = a₁b₂ − a₂b₁ = 1·(−2) − 1·3 = −5');
+    expect(await readout(figure, 'c = a × b')).toBe('(10; 5; −5)');
+  });
+
   test('vector-algebra: dragging b and choosing b − a change result and picture', async ({ page }) => {
     const figure = await openDemo(page, 'ch2/vector-algebra');
     expect(await readout(figure, 'Ergebnis')).toBe('a + b = (4,00; 3,50), Länge 5,32');

@@ -3,9 +3,9 @@
 // controls, and the chapter page as a whole.
 import { type Locator } from '@playwright/test';
 import { Mat4 } from '../../src/math';
-import { canvasOf, expect, expectEveryFigureMounted, hideLabels, openDemo, openPage, pictureWithoutLabels, readMatrix, readoutStartingWith, redrawn, setSlider, test } from './fixtures';
+import { canvasOf, expect, expectEveryFigureMounted, hideLabels, openDemo, openPage, pictureWithoutLabels, readMatrix, readout, readoutStartingWith, redrawn, setSlider, test } from './fixtures';
 
-const DEMOS = ['ortsbasis', 'erde', 'absolut-relativ', 'view-matrix', 'flugzeug', 'kamera', 'fernrohr'];
+const DEMOS = ['drehung-ebene', 'ortsbasis', 'erde', 'absolut-relativ', 'view-matrix', 'flugzeug', 'kamera', 'fernrohr'];
 
 async function click(figure: Locator, name: string): Promise<void> {
   await redrawn(figure, () => figure.getByRole('button', { name, exact: true }).click());
@@ -118,6 +118,27 @@ test('fernrohr: panning about the stand keeps the telescope on it, panning about
   expect((await pictureWithoutLabels(figure)).equals(before)).toBe(false);
   await click(figure, 'Schwenken um O +15°');
   await expect(readoutStartingWith(figure, 'Fernrohr auf dem Stativ')).toHaveText(/^nein/);
+});
+
+test('drehung-ebene: x′ = R(−φ)·x follows the angle while P stays; a point turned with S′ keeps its coordinates', async ({ page }) => {
+  const figure = await openDemo(page, 'ch5/drehung-ebene');
+  // φ = 30°, P = (3, 1): x′ = (3 cos 30° + sin 30°, −3 sin 30° + cos 30°) = (3.098, −0.634), by hand.
+  await expect(readout(figure, 'x (in S)')).toHaveText('(3,00; 1,00)');
+  await expect(readout(figure, 'x′ = R(−φ)·x (in S′)')).toHaveText('(3,10; −0,63)');
+  expect(await readMatrix(figure, 'R(−φ)')).toEqual([[0.866, 0.5], [-0.5, 0.866]]);
+  const before = await pictureWithoutLabels(figure);
+  // A quarter turn: the x′-axis is the y-axis, so x′ = y = 1 and y′ = −x = −3.
+  await setSlider(figure, 'Drehwinkel φ von S′', '90');
+  await expect(readout(figure, 'x′ = R(−φ)·x (in S′)')).toHaveText('(1,00; −3,00)');
+  await expect(readout(figure, 'x (in S)')).toHaveText('(3,00; 1,00)');
+  expect(await readMatrix(figure, 'R(−φ)')).toEqual([[0, 1], [-1, 0]]);
+  expect((await pictureWithoutLabels(figure)).equals(before)).toBe(false);
+  // Q = R(90°)·(3, 1) = (−1, 3) went round with S′: in S′ it has P's coordinates in S.
+  const fixed = await pictureWithoutLabels(figure);
+  await redrawn(figure, () => figure.getByLabel('Punkt mitdrehen').check());
+  await expect(readout(figure, 'Q = R(φ)·x (in S)')).toHaveText('(−1,00; 3,00)');
+  await expect(readout(figure, 'Q in S′')).toHaveText('(3,00; 1,00)');
+  expect((await pictureWithoutLabels(figure)).equals(fixed)).toBe(false);
 });
 
 test('ortsbasis: x\' = M⁻¹ x and the check M x\' = x follow the sliders', async ({ page }) => {

@@ -1,6 +1,6 @@
 // Chapter 7 "Quaternionen": every demo's picture (strict baselines in test mode), the notes'
 // worked examples reproduced by the demos, and the page as a whole.
-import { type Page } from '@playwright/test';
+import { type Locator, type Page } from '@playwright/test';
 import { canvasOf, canvasPixels, expect, openDemoWithoutLabels, openPage, parseGerman, picture, readMatrix, readout, redrawn, setSlider, sliderOf, step, test } from './fixtures';
 
 /** '(−11; 14; 24; 5)' -> [-11, 14, 24, 5]. */
@@ -48,6 +48,37 @@ test.describe('7.1-7.3 quaternion calculator', () => {
     await expect(readout(figure, 'a·b')).toHaveText('(−40; 60; 40; 20)');   // by hand with (7.2)
     // Once the camera stood so far off that near and far clipped the whole scene: a black canvas.
     expect((await canvasPixels(canvasOf(figure))).bright).toBeGreaterThan(1000);
+  });
+});
+
+/** Checks the radio `name` of the group `group` and waits for the redraw. */
+async function choose(figure: Locator, group: string, name: string): Promise<void> {
+  await redrawn(figure, () => figure.getByRole('group', { name: group }).getByRole('radio', { name, exact: true }).check());
+}
+
+test.describe('7.2 the circle i → j → k → i', () => {
+  test('baseline; j·k = i along the arrows, with the cross product e₂ × e₃ = e₁', async ({ page }) => {
+    const figure = await openDemoWithoutLabels(page, 'ch7/einheiten-zyklus');
+    await expect(canvasOf(figure)).toHaveScreenshot('einheiten-zyklus.png');
+    await expect(readout(figure, 'Quaternionenprodukt (7.1)')).toHaveText('j · k = i');
+    await expect(readout(figure, 'Weg auf dem Kreis')).toHaveText('j → k: in Pfeilrichtung');
+    await expect(readout(figure, 'Vektorprodukt')).toHaveText('e₂ × e₃ = e₁');
+    await expect(readout(figure, 'Probe mit (7.2)')).toHaveText('(0; 1; 0; 0)');
+  });
+
+  test('a unit with itself is −1; swapped factors give the negative, and the picture changes', async ({ page }) => {
+    const figure = await openDemoWithoutLabels(page, 'ch7/einheiten-zyklus');
+    const jk = await picture(figure);
+    await choose(figure, 'Zweiter Faktor', 'j');
+    await expect(readout(figure, 'Quaternionenprodukt (7.1)')).toHaveText('j · j = −1');
+    await expect(readout(figure, 'Vektorprodukt')).toHaveText('e₂ × e₂ = 0');
+    await expect(readout(figure, 'Probe mit (7.2)')).toHaveText('(−1; 0; 0; 0)');
+    await choose(figure, 'Erster Faktor', 'k');
+    await expect(readout(figure, 'Quaternionenprodukt (7.1)')).toHaveText('k · j = −i');
+    await expect(readout(figure, 'Weg auf dem Kreis')).toHaveText('k → j: gegen die Pfeilrichtung');
+    await expect(readout(figure, 'Vektorprodukt')).toHaveText('e₃ × e₂ = −e₁');
+    await expect(readout(figure, 'Probe mit (7.2)')).toHaveText('(0; −1; 0; 0)');
+    expect((await picture(figure)).equals(jk)).toBe(false);
   });
 });
 
@@ -185,8 +216,8 @@ async function checkPage(page: Page, path: string, figures: number): Promise<voi
   }
 }
 
-test('chapter 7 page: formulas typeset, all five figures mounted, no errors or foreign requests', async ({ page }) => {
-  await checkPage(page, 'kapitel/7.html', 5);
+test('chapter 7 page: formulas typeset, all six figures mounted, no errors or foreign requests', async ({ page }) => {
+  await checkPage(page, 'kapitel/7.html', 6);
   await expect(page.locator('#eq-7-17')).toBeVisible();
   await expect(page.locator('#eq-7-16')).toBeVisible();
 });

@@ -315,9 +315,9 @@ export class Scene {
     }
   }
 
-  /** A text label at a world point (gl/labels.ts), above right of it. */
-  label(gl: WebGL2RenderingContext, at: Vec3, text: string, color: Color = COLORS.white): void {
-    this.labels.put(gl, this.transform, text, at, { color: new Vec3(color[0], color[1], color[2]) });
+  /** A text label at a world point (gl/labels.ts), above right of it ('center': centred on it). */
+  label(gl: WebGL2RenderingContext, at: Vec3, text: string, color: Color = COLORS.white, align: 'corner' | 'center' = 'corner'): void {
+    this.labels.put(gl, this.transform, text, at, { color: new Vec3(color[0], color[1], color[2]), align });
   }
 
   // ---------------------------------------------------------------- pointer
