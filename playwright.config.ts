@@ -35,6 +35,9 @@ export default defineConfig({
     deviceScaleFactor: 1,
     colorScheme: 'light',
     locale: 'de-DE',
+    // The built site registers a service worker that precaches the whole book: in the tests it
+    // would fetch every file of the site at each new page. Only the offline test lets it run.
+    serviceWorkers: 'block',
     launchOptions: { executablePath, args: chromiumArgs },
   },
   // Firefox and WebKitGTK need a display for WebGL2: started here when there is none.

@@ -2,6 +2,7 @@ import { readdirSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { defineConfig } from 'vitest/config';
 import { sitePages } from './src/site/build/plugin.ts';
+import { serviceWorker } from './src/site/build/service-worker.ts';
 
 const root = import.meta.dirname;
 
@@ -20,7 +21,8 @@ function pageEntries(): Record<string, string> {
 export default defineConfig({
   // Relative base: dist/ works when copied under any sub-path of any static server.
   base: './',
-  plugins: [sitePages()],
+  // serviceWorker() last: it precaches what every other plugin wrote (build only, never in dev).
+  plugins: [sitePages(), serviceWorker()],
   build: {
     target: 'es2022',
     rollupOptions: { input: pageEntries() },

@@ -19,6 +19,7 @@ const nextTheme: Record<Theme, Theme> = { auto: 'light', light: 'dark', dark: 'a
 /** Wire up the page shell. Safe to call on every page, once. */
 export function initSiteUi(doc: Document = document): void {
   initTheme(doc);
+  initSearch(doc);
   initTocHighlight(doc, (link) => rememberSection(doc, link));
   initReadingPlace(doc);
   initProgress(doc);
@@ -27,6 +28,30 @@ export function initSiteUi(doc: Document = document): void {
   initScrollableRegions(doc);
   openTargetDisclosure(doc);
   holdAnchorTarget(doc);
+}
+
+/**
+ * The search button and its key `/`: the search itself (search.ts, its index and MiniSearch)
+ * loads only when the reader first opens it.
+ */
+function initSearch(doc: Document): void {
+  const button = doc.querySelector<HTMLButtonElement>('.search-open');
+  if (!button) return;
+  button.hidden = false;
+  const open = (): void => {
+    const opener = doc.activeElement instanceof HTMLElement ? doc.activeElement : button;
+    import('./search').then((search) => search.openSearch(doc, opener), () => {
+      button.title = 'Die Suche konnte nicht geladen werden.';
+    });
+  };
+  button.addEventListener('click', open);
+  doc.addEventListener('keydown', (event) => {
+    if (event.key !== '/' || event.ctrlKey || event.metaKey || event.altKey || event.defaultPrevented) return;
+    const target = event.target as HTMLElement | null;
+    if (target?.closest('input, textarea, select, [contenteditable]:not([contenteditable="false"]), dialog[open]')) return;
+    event.preventDefault();
+    open();
+  });
 }
 
 /**

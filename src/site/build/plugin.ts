@@ -3,7 +3,11 @@
 import { relative, sep } from 'node:path';
 import type { Plugin } from 'vite';
 import { readShell, renderPage } from './shell.ts';
+import { searchEntries } from './search-index.ts';
 import { loadSite, type Site } from './site.ts';
+
+/** Where the build writes the search index, relative to the site root (src/site/search.ts reads it). */
+export const searchIndexFile = 'suche/index.json';
 
 export function sitePages(): Plugin {
   let root = process.cwd();
@@ -38,6 +42,17 @@ export function sitePages(): Plugin {
       handler(html, ctx) {
         const page = relative(root, ctx.filename).split(sep).join('/');
         return renderPage(readShell(html, page), page, site());
+      },
+    },
+    // The search index, from the pages as built (after Vite has written their final HTML).
+    generateBundle: {
+      order: 'post',
+      handler(_options, bundle) {
+        const pages = Object.values(bundle)
+          .filter((f) => f.type === 'asset' && f.fileName.endsWith('.html'))
+          .map((f) => ({ file: f.fileName, html: String((f as { source: string | Uint8Array }).source) }));
+        const entries = searchEntries(pages);
+        this.emitFile({ type: 'asset', fileName: searchIndexFile, source: JSON.stringify({ entries }) });
       },
     },
     configureServer(server) {

@@ -132,12 +132,16 @@ function document(p: DocumentParts): string {
 <link rel="icon" href="${p.href('favicon.svg')}" type="image/svg+xml">
 <link rel="icon" href="${p.href('favicon-32.png')}" sizes="32x32" type="image/png">
 <link rel="apple-touch-icon" href="${p.href('apple-touch-icon.png')}">
+<link rel="manifest" href="${p.href('manifest.webmanifest')}">
+<meta name="theme-color" content="#fdfdfb" media="(prefers-color-scheme: light)">
+<meta name="theme-color" content="#16181c" media="(prefers-color-scheme: dark)">
 </head>
 <body data-page="${p.pageId}" class="${p.bodyClass}">
 <a class="skip-link" href="#inhalt">Zum Inhalt springen</a>
 <header class="site-header">
 <a class="site-title" href="${p.href('index.html')}">${escapeHtml(siteTitle)}</a>
 <nav class="site-nav" aria-label="Hauptnavigation"><a href="${p.href('index.html')}">Kapitel</a> <a href="${p.href('glossar.html')}">Glossar</a> <a href="${p.href('literatur.html')}">Literatur</a> <a href="${p.href('quelltext.html')}">Quelltext</a></nav>
+<button type="button" class="search-open" aria-keyshortcuts="/" title="Im ganzen Buch suchen (Taste /)" hidden>Suchen</button>
 <button type="button" class="theme-toggle" hidden>Farbschema</button>
 </header>
 <div class="page${p.toc ? ' has-toc' : ''}">

@@ -9,6 +9,8 @@ import puppeteer, { type Browser as PuppeteerBrowser, type Page as PuppeteerPage
 import { Builder, By, Key, type WebDriver } from 'selenium-webdriver';
 
 export type EngineName = 'firefox' | 'webkit';
+/** The keys a test presses on an element. */
+export type PressKey = 'ArrowLeft' | 'ArrowRight' | 'Escape' | '/';
 
 export interface Engine {
   readonly name: EngineName;
@@ -22,7 +24,7 @@ export interface Engine {
   /** Clicks the element `selector` as the reader would (a real click: the page gets user activation). */
   click(selector: string): Promise<void>;
   /** Presses a key on the element `selector` (focused first) as the reader would. */
-  press(selector: string, key: 'ArrowLeft' | 'ArrowRight'): Promise<void>;
+  press(selector: string, key: PressKey): Promise<void>;
   /** Console errors and warnings the browser itself reported since the last `open` (Firefox only; WebKit has none to read). */
   consoleProblems(): string[];
   /** The viewport as a PNG (for looking at a page in this engine; no test compares these). */
@@ -71,7 +73,7 @@ class Firefox implements Engine {
     await this.page.click(selector);
   }
 
-  async press(selector: string, key: 'ArrowLeft' | 'ArrowRight'): Promise<void> {
+  async press(selector: string, key: PressKey): Promise<void> {
     await this.page.focus(selector);
     await this.page.keyboard.press(key);
   }
@@ -127,10 +129,10 @@ class WebKit implements Engine {
     await this.driver.findElement(By.css(selector)).click();
   }
 
-  async press(selector: string, key: 'ArrowLeft' | 'ArrowRight'): Promise<void> {
+  async press(selector: string, key: PressKey): Promise<void> {
     const element = await this.driver.findElement(By.css(selector));
     await this.driver.executeScript('arguments[0].focus()', element);
-    await element.sendKeys(key === 'ArrowLeft' ? Key.ARROW_LEFT : Key.ARROW_RIGHT);
+    await element.sendKeys({ ArrowLeft: Key.ARROW_LEFT, ArrowRight: Key.ARROW_RIGHT, Escape: Key.ESCAPE, '/': '/' }[key]);
   }
 
   consoleProblems(): string[] {

@@ -248,3 +248,42 @@ export async function figureDrawn({ id }: { id: string }): Promise<boolean> {
   while (Number(figure?.dataset.frames ?? 0) < 1 && performance.now() - t0 < 20_000) await new Promise((r) => setTimeout(r, 50));
   return Number(figure?.dataset.frames ?? 0) >= 1;
 }
+
+/** Waits until the search dialog is open (search.ts loads on first use); where the focus is then. */
+export async function searchOpened(): Promise<{ open: boolean; focus: string }> {
+  const t0 = performance.now();
+  while (!document.querySelector<HTMLDialogElement>('dialog.search-dialog')?.open && performance.now() - t0 < 10_000) {
+    await new Promise((r) => setTimeout(r, 50));
+  }
+  return { open: document.querySelector<HTMLDialogElement>('dialog.search-dialog')?.open ?? false, focus: document.activeElement?.id ?? '' };
+}
+
+/** Types `query` into the search field as a reader would and waits for its verdict; the hits shown. */
+export async function searchFor({ query }: { query: string }): Promise<{ status: string; where: string[]; marks: string[]; hrefs: string[] }> {
+  const input = document.querySelector<HTMLInputElement>('#search-input')!;
+  const status = document.querySelector<HTMLElement>('#search-status')!;
+  status.textContent = '';
+  input.value = query;
+  input.dispatchEvent(new Event('input', { bubbles: true }));
+  const t0 = performance.now();
+  while (!/Treffer/.test(status.textContent ?? '') && performance.now() - t0 < 10_000) await new Promise((r) => setTimeout(r, 50));
+  // no helper function here: the driver sends this function's source alone
+  return {
+    status: status.textContent ?? '',
+    where: [...document.querySelectorAll('.search-results .search-where')].map((e) => e.textContent ?? ''),
+    marks: [...document.querySelectorAll('.search-results mark')].map((e) => e.textContent ?? ''),
+    hrefs: [...document.querySelectorAll<HTMLAnchorElement>('.search-results a')].map((a) => a.href),
+  };
+}
+
+/** Whether the search dialog is open and which element has the focus. */
+export function searchState(): { open: boolean; focus: string } {
+  return { open: document.querySelector<HTMLDialogElement>('dialog.search-dialog')?.open ?? false, focus: document.activeElement?.className ?? '' };
+}
+
+/** Follows the link `selector` a moment after returning (a driver's own click waits on the page it leaves). */
+export function followLink({ selector }: { selector: string }): boolean {
+  const link = document.querySelector<HTMLAnchorElement>(selector);
+  setTimeout(() => link?.click(), 50);
+  return link !== null;
+}
