@@ -4,9 +4,9 @@ import { existsSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, Page } from '@playwright/test';
 
-/** Every page of a build: the top-level pages, then the chapters in order (demos.html, the gallery, apart). */
+/** Every page of a build: the top-level pages, then the chapters in order (demos.html, the gallery, and buch.html, the print edition, apart). */
 export function pages(dist = 'dist'): string[] {
-  const top = readdirSync(dist).filter((f) => f.endsWith('.html') && f !== 'demos.html');
+  const top = readdirSync(dist).filter((f) => f.endsWith('.html') && f !== 'demos.html' && f !== 'buch.html');
   const chapters = existsSync(join(dist, 'kapitel'))
     ? readdirSync(join(dist, 'kapitel')).filter((f) => f.endsWith('.html')).map((f) => `kapitel/${f}`)
     : [];

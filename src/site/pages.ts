@@ -62,6 +62,8 @@ export const extraPages: readonly ExtraPageInfo[] = [
   { id: 'literatur', file: 'literatur.html', title: 'Literatur' },
   { id: 'quelltext', file: 'quelltext.html', title: 'Quelltext' },
   { id: 'demos', file: 'demos.html', title: 'Demo-Galerie' },
+  // the print edition: the whole book in one document, printed to mathe-3d-grafik.pdf by `npm run pdf`; not a reading page
+  { id: 'buch', file: 'buch.html', title: 'Druckausgabe' },
 ];
 
 export const siteTitle = 'Mathematische Grundlagen der 3D-Grafik';

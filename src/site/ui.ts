@@ -230,7 +230,8 @@ function initPrintSnapshots(doc: Document): void {
     win.dispatchEvent(new Event(beforeSnapshotEvent));   // demos never drawn draw now
     for (const figure of doc.querySelectorAll<HTMLElement>('figure.demo')) {
       const canvas = figure.querySelector('canvas');
-      if (!canvas || canvas.width === 0) continue;
+      // a second beforeprint before afterprint (page.pdf sends one of its own) keeps the first picture
+      if (!canvas || canvas.width === 0 || figure.classList.contains('has-snapshot')) continue;
       let url: string;
       try {
         url = canvas.toDataURL('image/png');

@@ -1,10 +1,11 @@
 // The pages of the built site (dist/), for the suites that must cover every page.
 import { existsSync, readdirSync } from 'node:fs';
 
-/** Every HTML page of dist/: the top-level pages, then kapitel/1.html … in order. */
+/** Every HTML page of dist/ to read: the top-level pages, then kapitel/1.html … in order (the print edition apart). */
 export function sitePages(): string[] {
   if (!existsSync('dist/index.html')) throw new Error('dist/ is missing: build the site first (npm run test:e2e does)');
-  const top = readdirSync('dist').filter((f) => f.endsWith('.html')).sort();
+  // buch.html is the print edition: the chapters again in one document, printed by scripts/pdf.mts
+  const top = readdirSync('dist').filter((f) => f.endsWith('.html') && f !== 'buch.html').sort();
   const chapters = existsSync('dist/kapitel')
     ? readdirSync('dist/kapitel').filter((f) => f.endsWith('.html')).map((f) => `kapitel/${f}`)
       .sort((a, b) => a.localeCompare(b, 'de', { numeric: true }))

@@ -53,7 +53,7 @@ test('start page lists all 8 chapters; only written ones are links', async ({ pa
   const nav = page.getByRole('navigation', { name: 'Hauptnavigation' }).getByRole('link');
   await expect(nav).toHaveText(['Kapitel', 'Glossar', 'Literatur', 'Quelltext']);
   // every link of the start page leads to an existing page
-  for (const href of await page.locator('main a, header a').evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href))) {
+  for (const href of await page.locator('main a:not([download]), header a').evaluateAll((as) => as.map((a) => (a as HTMLAnchorElement).href))) {
     expect((await page.request.get(href)).status(), href).toBe(200);
   }
 });
