@@ -79,7 +79,7 @@ const controls: DemoModule = {
     const green = demo.select({ label: 'Grün', options: { off: 'aus', half: 'halb', on: 'an' }, value: 'off' });
     const blue = demo.radio({ label: 'Blau', options: { off: 'aus', on: 'an' }, value: 'on' });
     demo.button({
-      label: 'Weiß',
+      label: 'Weiss',
       onClick: () => {
         red.value = true;
         green.value = 'on';

@@ -126,7 +126,7 @@ test.describe('7.4 rotation by q·x·q̄ and by the matrix', () => {
     const byProduct = await readout(figure, 'q·x·q̄ (7.12)').innerText();
     await expect(readout(figure, 'R·x (7.16)')).toHaveText(byProduct);
     await expect(readout(figure, 'Rodrigues (7.14)')).toHaveText(byProduct);
-    expect(parseGerman(await readout(figure, 'größte Abweichung').innerText())).toBeLessThan(1e-12);
+    expect(parseGerman(await readout(figure, 'grösste Abweichung').innerText())).toBeLessThan(1e-12);
     for (const label of ['q₀', 'q₁', 'q₂', 'q₃']) await setSlider(figure, label, '0');
     await expect(readout(figure, '|q|')).toHaveText('q = 0 stellt keine Drehung dar');
   });

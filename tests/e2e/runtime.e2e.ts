@@ -182,7 +182,7 @@ test('toggle, select, radio group, button and reset drive a demo', async ({ page
   expect(await colour()).toEqual([255, 128, 255, 255]);
   await redrawn(figure, () => figure.getByRole('radio', { name: 'aus' }).check());
   expect(await colour()).toEqual([255, 128, 0, 255]);
-  await redrawn(figure, () => figure.getByRole('button', { name: 'Weiß' }).click());
+  await redrawn(figure, () => figure.getByRole('button', { name: 'Weiss' }).click());
   expect(await colour()).toEqual([255, 255, 255, 255]);
   await expect(figure.getByRole('radio', { name: 'an' })).toBeChecked();
   await expect(figure.getByLabel('Grün')).toHaveValue('on');

@@ -38,7 +38,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'q·x·q̄ (7.12)', value: () => formatVector(byProduct(), 4, 'short') });
   demo.readout({ label: 'Rodrigues (7.14)', value: () => formatVector(byRodrigues(), 4, 'short') });
   demo.readout({ label: 'R·x (7.16)', value: () => formatVector(byMatrix(), 4, 'short') });
-  demo.readout({ label: 'größte Abweichung', value: () => formatShort(Math.max(byProduct().distance(byMatrix()), byProduct().distance(byRodrigues())), 12) });
+  demo.readout({ label: 'grösste Abweichung', value: () => formatShort(Math.max(byProduct().distance(byMatrix()), byProduct().distance(byRodrigues())), 12) });
   demo.matrix({ label: 'R (7.16)', size: 3, decimals: 4, value: () => q().toMat3() });
   demo.describe(() => `Drehung um ${formatShort(angleAxis().angle, 2)}° um ${formatVector(angleAxis().axis, 3, 'short')}; x = ${formatVector(x(), 2, 'short')} wird zu ${formatVector(byProduct(), 3, 'short')}`);
 
