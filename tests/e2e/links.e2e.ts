@@ -57,6 +57,8 @@ async function figureIds(page: Page): Promise<string[]> {
   return page.locator('figure[data-demo]').evaluateAll((fs) => fs.map((f) => f.id));
 }
 
+// Each figure's own link is checked as copied; then one fresh page opens with all the chapter's
+// links at once (a link may carry several figures, see below), so the page loads once, not once a figure.
 for (let n = 1; n <= 8; n++) {
   test(`kapitel/${n}: every figure, its controls changed, comes back from its link with the same values and picture`, async ({ page, context }) => {
     test.setTimeout(300_000);
@@ -64,7 +66,7 @@ for (let n = 1; n <= 8; n++) {
     await openPage(page, `kapitel/${n}.html`);
     const ids = await figureIds(page);
     expect(ids.length).toBeGreaterThan(0);
-    const other = await context.newPage();
+    const copied: { id: string; state: Awaited<ReturnType<typeof figureState>>; params: string; hash: number }[] = [];
     for (const id of ids) {
       const figure = page.locator(`#${id}`);
       await drawn(figure);
@@ -75,13 +77,20 @@ for (let n = 1; n <= 8; n++) {
       await expect(figure.locator('.demo-link-line')).toHaveText('Link kopiert.');
       const link = (await page.evaluate(lastCopied))!;
       expect(link, 'the figure\'s anchor, only its own state').toMatch(new RegExp(`/kapitel/${n}\\.html\\?test(&${id}\\.[\\w-]+=[^&#]+)*#${id}$`));
+      copied.push({ id, state, params: link.slice(link.indexOf('?test') + 5, link.indexOf('#')), hash: (await pixels(figure)).hash });
+    }
 
-      await other.goto(link.replace('?test', `?test${glPathParam()}`));
-      await waitReady(other);
+    const other = await context.newPage();
+    await other.goto(`kapitel/${n}.html?test${glPathParam()}${copied.map((c) => c.params).join('')}#${ids[0]}`);
+    await waitReady(other);
+    for (const { id, state, hash } of copied) {
       const restored = other.locator(`#${id}`);
       await drawn(restored);
       expect(await other.evaluate(figureState, { id }), `${id}: its controls' values and its text`).toEqual(state);
-      await expectSamePicture(figure, restored, `${id}: the same picture`);
+      if ((await pixels(restored)).hash !== hash) {
+        await drawn(page.locator(`#${id}`));    // the first page's picture again, to compare pixel by pixel
+        await expectSamePicture(page.locator(`#${id}`), restored, `${id}: the same picture`);
+      }
       await expect(restored.locator('.demo-link-line')).toHaveCount(0);
     }
     await other.close();

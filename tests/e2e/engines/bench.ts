@@ -9,7 +9,7 @@ export const ENGINES: EngineName[] = ['firefox', 'webkit'];
 
 /** A server of its own per engine that names every failed request, since WebDriver sees no network. */
 function serve(port: number): { process: ChildProcess; failures: string[] } {
-  const child = spawn(process.execPath, ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/', '--log'], { stdio: ['ignore', 'pipe', 'inherit'] });
+  const child = spawn(process.execPath, ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/', `--dir=${process.env.E2E_DIST ?? 'dist'}`, '--log'], { stdio: ['ignore', 'pipe', 'inherit'] });
   const failures: string[] = [];
   createInterface({ input: child.stdout! }).on('line', (line) => {
     if (/^\d{3} /.test(line)) failures.push(line);
