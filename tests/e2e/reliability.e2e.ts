@@ -38,7 +38,11 @@ async function drawsSomething(figure: Locator): Promise<boolean> {
 async function watchHygiene(page: Page, baseURL: string | undefined): Promise<string[]> {
   const problems: string[] = [];
   const site = new URL(baseURL ?? 'http://127.0.0.1/lehrbuch/');
-  page.on('console', (m) => { if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`); });
+  page.on('console', (m) => {
+    // the config blocks the service worker in the tests (playwright.config.ts), and says so
+    if (m.text() === 'Service Worker registration blocked by Playwright') return;
+    if (m.type() === 'error' || m.type() === 'warning') problems.push(`${m.type()}: ${m.text()}`);
+  });
   page.on('pageerror', (e) => problems.push(`uncaught: ${e.message}`));
   page.on('requestfailed', (r) => problems.push(`failed: ${r.url()} ${r.failure()?.errorText ?? ''}`));
   page.on('response', (r) => { if (r.status() >= 400) problems.push(`HTTP ${r.status()}: ${r.url()}`); });

@@ -31,7 +31,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'Weg auf dem Kreis', value: way });
   demo.readout({ label: 'Vektorprodukt', value: () => crossText(a(), b()) });
   demo.readout({ label: 'Probe mit (7.2)', value: () => formatQuaternion(pure(a()).multiply(pure(b()))) });
-  demo.describe(() => `${productText(a(), b())}, ${way()}; das Vektorprodukt der Basisvektoren ist ${crossText(a(), b())}`);
+  demo.describe(() => `${productText(a(), b())}, ${way()}; das Vektorprodukt der Basisvektoren ist ${crossText(a(), b())}; Ansicht von Azimut ${azimut.value}°, Elevation ${elevation.value}°`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;

@@ -1,8 +1,8 @@
 // The print edition: buch.html holds the whole book in one document (the start text, the eight
 // chapters, glossary and literature), so that `npm run pdf` (scripts/pdf.mts) prints it as one
 // PDF whose section numbers, equation numbers and cross-references are links inside the PDF.
-// Links between the pages of the site become links to the same ids in this one page; ids are
-// unique across all chapters, and a duplicate or a link to an id the book lacks fails the build.
+// Links between the pages of the site become links to the same ids in this one page; an id that a
+// later part repeats gets that part's prefix (uniqueIds), and a link to an id the book lacks fails the build.
 import { posix } from 'node:path';
 import { escapeHtml, parseAttributes, SiteBuildError } from './html.ts';
 import type { TocEntry } from './chapter.ts';
