@@ -15,12 +15,15 @@
 //   WebGL2RenderingContext.drawArrays/drawElements before any page script runs. Budget: 0 with
 //   prefers-reduced-motion (no animation runs by itself); the default column shows what visible
 //   autoplaying animations cost.
-// Run one part alone: npm run bench:site -- --only=pages (the first two tables) or --only=animation.
+// - the book's files (issue 17): the search index (entries, kB raw and gzipped), what the service
+//   worker precaches (files and MB, read from dist/sw.js), the PDF edition (MB and pages, read with
+//   pdf.js; npm run bench builds it with npm run build when a browser is there).
+// Run one part alone: npm run bench:site -- --only=files, --only=pages (the first three tables) or --only=animation.
 //
 // - JavaScript per page: every script the page loaded while all its figures were shown,
 //   gzipped; CSS and fonts (mostly KaTeX) counted apart. Budget: JS under 80 kB gzip.
 import { spawn } from 'node:child_process';
-import { readFileSync, existsSync } from 'node:fs';
+import { existsSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { chromium, type Browser } from '@playwright/test';
@@ -29,7 +32,7 @@ import { fmt, frameIntervals, median, pages, quantile, showEveryFigure, table } 
 
 const port = Number(process.env.BENCH_PORT ?? 4490);
 const only = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length);
-if (only && only !== 'pages' && only !== 'animation') throw new Error(`--only=${only}: expected --only=pages or --only=animation`);
+if (only && !['files', 'pages', 'animation'].includes(only)) throw new Error(`--only=${only}: expected --only=files, --only=pages or --only=animation`);
 const root = `http://127.0.0.1:${port}/lehrbuch/`;
 // BENCH_DIST=dir measures another build (e.g. the old one, built with vite build --outDir).
 const dist = process.env.BENCH_DIST ?? 'dist';
@@ -144,6 +147,38 @@ async function animatedDemos(browser: Browser): Promise<string[]> {
   return animated;
 }
 
+/** The search index, the service worker's precache and the PDF edition of dist/. */
+async function bookFiles(): Promise<(string | number)[][]> {
+  const rows: (string | number)[][] = [];
+  const kb = (bytes: number): string => fmt(bytes / 1024);
+  const indexFile = join('dist', 'suche', 'index.json');
+  if (existsSync(indexFile)) {
+    const raw = readFileSync(indexFile);
+    const entries = (JSON.parse(raw.toString('utf8')) as { entries: unknown[] }).entries.length;
+    rows.push(['search index suche/index.json', `${entries} entries`, `${kb(raw.length)} kB`, `${kb(gzipSync(raw).length)} kB gzip`]);
+  } else {
+    rows.push(['search index suche/index.json', 'missing', '', '']);
+  }
+  const worker = join('dist', 'sw.js');
+  if (existsSync(worker)) {
+    // generateSW writes its manifest as [{url:"…",revision:…}, …] into sw.js
+    const urls = [...readFileSync(worker, 'utf8').matchAll(/url:"([^"]+)"/g)].map((m) => decodeURIComponent(m[1]!));
+    const bytes = urls.reduce((sum, u) => sum + (existsSync(join('dist', u)) ? statSync(join('dist', u)).size : 0), 0);
+    rows.push(['service worker precache (sw.js)', `${urls.length} files`, `${fmt(bytes / 1024 / 1024, 2)} MB`, '']);
+  }
+  const pdf = join('dist', 'mathe-3d-grafik.pdf');
+  if (existsSync(pdf)) {
+    const { getDocument } = await import('pdfjs-dist/legacy/build/pdf.mjs');
+    const data = new Uint8Array(readFileSync(pdf));
+    const doc = await getDocument({ data: data.slice(), verbosity: 0 }).promise;
+    rows.push(['PDF edition mathe-3d-grafik.pdf', `${doc.numPages} pages`, `${fmt(data.length / 1024 / 1024, 1)} MB`, '']);
+    await doc.destroy();
+  } else {
+    rows.push(['PDF edition mathe-3d-grafik.pdf', 'not built (npm run pdf)', '', '']);
+  }
+  return rows;
+}
+
 async function main(): Promise<void> {
   if (!existsSync(join(dist, 'index.html'))) throw new Error('dist/ is missing: run `npx vite build` first (npm run bench does)');
   const server = spawn('node', ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/', `--dir=${dist}`], { stdio: 'ignore' });
@@ -152,6 +187,9 @@ async function main(): Promise<void> {
   const browser = await chromium.launch({ executablePath, args: chromiumArgs });
   try {
     console.log(`Site benchmark, ${new Date().toISOString().slice(0, 10)}, ${readFileSync('/proc/cpuinfo', 'utf8').match(/model name\s*:\s*(.*)/)?.[1] ?? 'unknown CPU'}, headless Chromium + SwiftShader`);
+
+    if (only !== 'animation') table('The book\'s files', ['file', 'count', 'size', 'gzip'], await bookFiles());
+    if (only === 'files') return;
 
     const firstRows: (string | number)[][] = [];
     const pageRows: (string | number)[][] = [];
