@@ -10,13 +10,12 @@
 //   node --import tsx scripts/pdf.mts [--dir=dist] [--out=<dir>/mathe-3d-grafik.pdf] [--scale=2] [--if-browser]
 //
 // --if-browser: without a browser (CHROMIUM_PATH or /usr/bin/chromium) say so and exit 0 (npm run build).
-import { spawn, type ChildProcess } from 'node:child_process';
 import { existsSync, readFileSync, statSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
 import { chromiumArgs } from '../playwright.config.ts';
+import { serveSite } from './serve-site.mts';
 
 export interface PdfOptions {
   /** The built site, e.g. 'dist'. */
@@ -53,33 +52,6 @@ export function browserPath(): string | undefined {
   return existsSync(path) ? path : undefined;
 }
 
-async function freePort(): Promise<number> {
-  return new Promise((ok, fail) => {
-    const server = createServer();
-    server.once('error', fail);
-    server.listen(0, '127.0.0.1', () => {
-      const { port } = server.address() as { port: number };
-      server.close(() => ok(port));
-    });
-  });
-}
-
-/** scripts/serve.mjs on a free port, serving `dir` under /lehrbuch/ with the site's strict CSP. */
-async function serve(dir: string): Promise<{ base: string; server: ChildProcess }> {
-  const port = await freePort();
-  const script = fileURLToPath(new URL('./serve.mjs', import.meta.url));
-  const server = spawn(process.execPath, [script, `--port=${port}`, '--base=/lehrbuch/', `--dir=${dir}`], { stdio: 'ignore' });
-  const base = `http://127.0.0.1:${port}/lehrbuch/`;
-  for (let i = 0; i < 100; i++) {
-    try {
-      if ((await fetch(base)).ok) return { base, server };
-    } catch { /* not listening yet */ }
-    await new Promise((r) => setTimeout(r, 50));
-  }
-  server.kill();
-  throw new Error(`scripts/serve.mjs did not answer at ${base}`);
-}
-
 const header = `<div style="width:100%; margin:0 ${pageMargin.right}mm 0 ${pageMargin.left}mm; font:7.5pt sans-serif; color:#666; text-align:right">Mathematische Grundlagen der 3D-Grafik</div>`;
 const footer = `<div style="width:100%; font:8pt sans-serif; color:#444; text-align:center"><span class="pageNumber"></span> / <span class="totalPages"></span></div>`;
 
@@ -93,7 +65,7 @@ export async function buildPdf(opts: PdfOptions): Promise<PdfResult> {
   if (!existsSync(join(dir, 'buch.html'))) throw new Error(`${dir}/buch.html is missing: build the site first (npx vite build)`);
   const executablePath = opts.executablePath ?? browserPath();
   if (!executablePath) throw new Error('no browser: set CHROMIUM_PATH or install chromium');
-  const { base, server } = await serve(dir);
+  const { base, server } = await serveSite(dir);
   // The figures size their canvases by the device-pixel box (src/gl/host.ts), which follows the
   // browser's own scale, not the page's emulated one: both are set.
   const browser = await chromium.launch({ executablePath, args: [...chromiumArgs, `--force-device-scale-factor=${scale}`] });

@@ -6,44 +6,16 @@
 //
 // Each test runs its own server (scripts/serve.mjs) on a free port, so it can stop it (nothing
 // can then come from the network) or change the files it serves.
-import { type ChildProcess, spawn } from 'node:child_process';
 import { cpSync, mkdtempSync, readdirSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
-import { createServer } from 'node:net';
 import { tmpdir } from 'node:os';
 import { join, relative, resolve } from 'node:path';
 import type { Browser, BrowserContext, Page } from '@playwright/test';
 import { generateServiceWorker, notPrecached, serviceWorkerFile } from '../../src/site/build/service-worker';
+import { serveSite } from '../../scripts/serve-site.mts';
 import { expect, guardPage, test } from './fixtures';
 
 const dist = resolve(process.env.E2E_DIST ?? 'dist');
 const updateText = 'Neue Version verfügbar – neu laden';
-
-async function freePort(): Promise<number> {
-  return new Promise((done, fail) => {
-    const s = createServer();
-    s.once('error', fail);
-    s.listen(0, '127.0.0.1', () => {
-      const address = s.address();
-      s.close(() => done(typeof address === 'object' && address ? address.port : 0));
-    });
-  });
-}
-
-/** serve.mjs for `dir` under /lehrbuch/ on a port of its own; resolves once it answers. */
-async function serve(dir: string): Promise<{ base: string; server: ChildProcess }> {
-  const port = await freePort();
-  const server = spawn(process.execPath, ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/', `--dir=${dir}`], { stdio: 'ignore' });
-  const base = `http://127.0.0.1:${port}/lehrbuch/`;
-  for (let i = 0; i < 100; i++) {
-    try {
-      if ((await fetch(base)).ok) return { base, server };
-    } catch {
-      await new Promise((r) => setTimeout(r, 100));
-    }
-  }
-  server.kill();
-  throw new Error(`serve.mjs did not answer at ${base}`);
-}
 
 /** Every file under `dir`, as paths relative to it with '/'. */
 function filesOf(dir: string): string[] {
@@ -89,7 +61,7 @@ async function cached(page: Page, base: string): Promise<string[]> {
 test('after one visit every page reads offline: text, fonts, figures and the search', async ({ browser }) => {
   test.setTimeout(120_000);
   const started = Date.now();
-  const { base, server } = await serve(dist);
+  const { base, server } = await serveSite(dist);
   const { context, page, check } = await openContext(browser, base);
   try {
     await page.goto('index.html');
@@ -147,7 +119,7 @@ test('a rebuilt site with a changed file shows "Neue Version verfügbar – neu 
   test.setTimeout(90_000);
   const dir = mkdtempSync(join(tmpdir(), 'lehrbuch-update-'));
   cpSync(dist, dir, { recursive: true });
-  const { base, server } = await serve(dir);
+  const { base, server } = await serveSite(dir);
   const { context, page, check } = await openContext(browser, base);
   try {
     await page.goto('index.html');

@@ -4,9 +4,9 @@
 // talks to both through one small interface, so every check is written once.
 import { type ChildProcess, spawn } from 'node:child_process';
 import { existsSync } from 'node:fs';
-import { createServer } from 'node:net';
 import puppeteer, { type Browser as PuppeteerBrowser, type Page as PuppeteerPage } from 'puppeteer-core';
 import { Builder, By, Key, type WebDriver } from 'selenium-webdriver';
+import { freePort } from '../../../scripts/serve-site.mts';
 
 export type EngineName = 'firefox' | 'webkit';
 /** The keys a test presses on an element. */
@@ -150,17 +150,6 @@ class WebKit implements Engine {
       this.server.kill();
     }
   }
-}
-
-async function freePort(): Promise<number> {
-  return new Promise((resolve, reject) => {
-    const s = createServer();
-    s.once('error', reject);
-    s.listen(0, '127.0.0.1', () => {
-      const address = s.address();
-      s.close(() => resolve(typeof address === 'object' && address ? address.port : 0));
-    });
-  });
 }
 
 export async function launchWebKit(): Promise<Engine> {

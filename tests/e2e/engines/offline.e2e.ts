@@ -6,24 +6,12 @@
 //
 // A server of its own on a free port (so a new origin: the worker stays out of the other
 // engine tests' pages), serving E2E_DIST like the Chromium suite.
-import { type ChildProcess, spawn } from 'node:child_process';
-import { createServer } from 'node:net';
 import { resolve } from 'node:path';
+import { serveSite } from '../../../scripts/serve-site.mts';
 import { engineTest, ENGINES } from './bench';
 import { expect, test } from '../fixtures';
 
 const dist = resolve(process.env.E2E_DIST ?? 'dist');
-
-async function freePort(): Promise<number> {
-  return new Promise((done, fail) => {
-    const s = createServer();
-    s.once('error', fail);
-    s.listen(0, '127.0.0.1', () => {
-      const address = s.address();
-      s.close(() => done(typeof address === 'object' && address ? address.port : 0));
-    });
-  });
-}
 
 /** In the page: the worker's state once it is active, or why there is none (within `ms`). */
 const activeWorker = async (ms: number): Promise<{ supported: boolean; scope?: string; script?: string; error?: string }> => {
@@ -50,17 +38,8 @@ const forget = async (): Promise<void> => {
 
 engineTest('Firefox and WebKit: the service worker registers, precaches and controls the page after a reload', async ({ bench }) => {
   test.setTimeout(180_000);
-  const port = await freePort();
-  const server: ChildProcess = spawn(process.execPath, ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/', `--dir=${dist}`], { stdio: 'ignore' });
-  const base = `http://127.0.0.1:${port}/lehrbuch/`;
+  const { base, server } = await serveSite(dist);
   try {
-    for (let i = 0; i < 100; i++) {
-      try {
-        if ((await fetch(base)).ok) break;
-      } catch {
-        await new Promise((r) => setTimeout(r, 100));
-      }
-    }
     for (const name of ENGINES) {
       const engine = bench.engines[name];
       await engine.open(`${base}index.html`);
