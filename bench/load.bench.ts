@@ -32,7 +32,9 @@ const observeLongTasks = () => {
 interface Load { fcp: number; dcl: number; longest: number; blocking: number; elements: number }
 
 async function load(browser: Browser, build: Build, path: string): Promise<Load> {
-  const context = await browser.newContext({ viewport: { width: 1200, height: 900 } });
+  // The service worker registers after load and then fetches the whole site: it would still be
+  // at work during the next load. A first visit's own load is over before it starts.
+  const context = await browser.newContext({ viewport: { width: 1200, height: 900 }, serviceWorkers: 'block' });
   const page = await context.newPage();
   await page.addInitScript(observeLongTasks);
   await page.goto(`http://127.0.0.1:${build.port}/lehrbuch/${path}`, { waitUntil: 'load' });

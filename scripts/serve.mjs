@@ -1,7 +1,10 @@
 // Minimal static server for the built site, used by the e2e tests and `npm run serve`.
 // Serves dist/ under a sub-path (default /lehrbuch/) the way an offline host would,
 // and sends a strict Content-Security-Policy so the tests prove the pages need nothing else.
+// Text files go out gzip-compressed when the browser asks for it, as every common static host
+// (GitHub Pages, Netlify, nginx with gzip on) sends them, so the benchmarks time what a reader loads.
 import { createServer } from 'node:http';
+import { gzipSync } from 'node:zlib';
 import { readFile, stat } from 'node:fs/promises';
 import { extname, join, normalize, resolve } from 'node:path';
 
@@ -21,6 +24,18 @@ const types = {
   '.frag': 'text/plain; charset=utf-8', '.ico': 'image/x-icon', '.txt': 'text/plain; charset=utf-8',
   '.webmanifest': 'application/manifest+json',
 };
+const compressible = new Set(['.html', '.js', '.css', '.json', '.svg', '.vert', '.frag', '.txt', '.webmanifest']);
+const gzipped = new Map();   // file -> { mtimeMs, body }: each file is compressed once per change
+
+async function gzipOf(file, body) {
+  const { mtimeMs } = await stat(file);
+  const cached = gzipped.get(file);
+  if (cached?.mtimeMs === mtimeMs) return cached.body;
+  const compressed = gzipSync(body);
+  gzipped.set(file, { mtimeMs, body: compressed });
+  return compressed;
+}
+
 const csp = "default-src 'self'; script-src 'self'; style-src 'self' 'unsafe-inline'; img-src 'self' data: blob:; font-src 'self' data:; connect-src 'self'; object-src 'none'; base-uri 'self'";
 
 createServer(async (req, res) => {
@@ -39,12 +54,18 @@ createServer(async (req, res) => {
   let file = join(dir, path);
   try {
     if ((await stat(file)).isDirectory()) file = join(file, 'index.html');
-    const body = await readFile(file);
-    res.writeHead(200, {
+    let body = await readFile(file);
+    const headers = {
       'content-type': types[extname(file)] ?? 'application/octet-stream',
       'content-security-policy': csp,
       'cache-control': 'no-store',
-    });
+      vary: 'accept-encoding',
+    };
+    if (compressible.has(extname(file)) && /\bgzip\b/.test(req.headers['accept-encoding'] ?? '')) {
+      body = await gzipOf(file, body);
+      headers['content-encoding'] = 'gzip';
+    }
+    res.writeHead(200, headers);
     res.end(body);
   } catch {
     if (logFailures) console.log(`404 ${url.pathname}`);
