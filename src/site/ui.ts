@@ -37,7 +37,7 @@ export function initSiteUi(doc: Document = document): void {
 function initSearch(doc: Document): void {
   const button = doc.querySelector<HTMLButtonElement>('.search-open');
   if (!button) return;
-  button.hidden = false;
+  button.classList.remove('awaits-script');
   const open = (): void => {
     const opener = doc.activeElement instanceof HTMLElement ? doc.activeElement : button;
     import('./search').then((search) => search.openSearch(doc, opener), () => {
@@ -165,7 +165,7 @@ function initTheme(doc: Document): void {
     button.title = `Farbschema: ${themeLabels[theme]} – umschalten auf ${themeLabels[nextTheme[theme]]}`;
   };
   label();
-  button.hidden = false;
+  button.classList.remove('awaits-script');
   button.addEventListener('click', () => {
     theme = nextTheme[theme];
     applyTheme(doc, theme);
@@ -179,7 +179,11 @@ function initTheme(doc: Document): void {
   });
 }
 
-/** On narrow screens the TOC sits above the text: start it collapsed so the text comes first. */
+/**
+ * On narrow screens the TOC sits above the text and stays collapsed so the text comes first
+ * (the page is sent with it collapsed: opening it there would push the text down after the
+ * first paint); on wide screens it stands open beside the text.
+ */
 function initTocCollapse(doc: Document): void {
   const details = doc.querySelector<HTMLDetailsElement>('.toc-details');
   const wide = doc.defaultView?.matchMedia('(min-width: 72rem)');

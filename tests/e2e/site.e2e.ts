@@ -283,6 +283,42 @@ test('phone layout: no horizontal scrolling, TOC above the text, wide formulas s
   await expect(wide).not.toHaveAttribute('tabindex');
 });
 
+
+test('phone: nothing on the page shifts while it loads (the header buttons keep their place, the TOC starts collapsed)', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 412, height: 823 }, deviceScaleFactor: 1.75, isMobile: true, hasTouch: true, serviceWorkers: 'block' });
+  const page = await context.newPage();
+  await page.addInitScript(() => {
+    const w = window as unknown as { __shifts: string[] };
+    w.__shifts = [];
+    new PerformanceObserver((list) => {
+      for (const e of list.getEntries() as (PerformanceEntry & { value: number; sources?: { node?: Node | null }[] })[]) {
+        w.__shifts.push(`${e.value.toFixed(4)} ${(e.sources ?? []).map((s) => (s.node as Element | null)?.className ?? s.node?.nodeName).join(', ')}`);
+      }
+    }).observe({ type: 'layout-shift', buffered: true });
+  });
+  for (const path of ['kapitel/2.html', 'kapitel/5.html', 'glossar.html']) {
+    await page.goto(`${path}?test`);
+    await waitReady(page);
+    await page.waitForTimeout(500);
+    expect(await page.evaluate(() => (window as unknown as { __shifts: string[] }).__shifts), path).toEqual([]);
+    await expect(page.locator('.search-open')).toBeVisible();
+    if (path.startsWith('kapitel/')) await expect(page.locator('.toc-details')).not.toHaveAttribute('open');
+  }
+  await context.close();
+});
+
+test('every font a page loads was asked for in its head, and every font it asks for is used', async ({ page }) => {
+  for (const path of ['kapitel/2.html', 'kapitel/8.html', 'glossar.html', 'index.html']) {
+    await page.goto(`${path}?test`);
+    await waitReady(page);
+    await page.evaluate(() => document.fonts.ready);
+    const { loaded, preloaded } = await page.evaluate(() => ({
+      loaded: performance.getEntriesByType('resource').map((r) => r.name).filter((u) => u.endsWith('.woff2')).sort(),
+      preloaded: [...document.querySelectorAll<HTMLLinkElement>('link[rel="preload"][as="font"]')].map((l) => l.href).sort(),
+    }));
+    expect(preloaded, path).toEqual(loaded);
+  }
+});
 test('print stylesheet hides navigation and code, keeps text, formulas and each figure as its picture', async ({ page }) => {
   test.setTimeout(120_000);
   await page.goto('kapitel/1.html?test');

@@ -127,6 +127,20 @@ interface DocumentParts {
   readonly after?: string;
 }
 
+/**
+ * A page with formulas asks for their fonts at once, beside its stylesheet. Found only through the
+ * stylesheet, each font arrived after the first layout, and its arrival laid out every formula
+ * again: a second style and layout pass of 100-300 ms on a chapter page (traced on kapitel/2).
+ * Vite turns the source paths into the built font files, the ones the stylesheets load. Temml's
+ * small font (its primes and script capitals, Temml-Local.css) only where a page has those, so
+ * that no preload goes unused.
+ */
+function mathFontPreloads(main: string): string {
+  const preload = (href: string): string => `<link rel="preload" href="${href}" as="font" type="font/woff2" crossorigin>\n`;
+  return (main.includes('<math') ? preload('/src/site/fonts/latinmodern-math.woff2') : '')
+    + (/\b(tml-prime|mathscr)\b/.test(main) ? preload('/node_modules/temml/dist/Temml.woff2') : '');
+}
+
 function document(p: DocumentParts): string {
   const crumbs = p.crumbs
     ? `<nav class="breadcrumbs" aria-label="Brotkrumen"><ol>${p.crumbs
@@ -146,7 +160,7 @@ function document(p: DocumentParts): string {
 <link rel="icon" href="${p.href('favicon-32.png')}" sizes="32x32" type="image/png">
 <link rel="apple-touch-icon" href="${p.href('apple-touch-icon.png')}">
 <link rel="manifest" href="${p.href('manifest.webmanifest')}">
-<meta name="theme-color" content="#fdfdfb" media="(prefers-color-scheme: light)">
+${mathFontPreloads(p.main)}<meta name="theme-color" content="#fdfdfb" media="(prefers-color-scheme: light)">
 <meta name="theme-color" content="#16181c" media="(prefers-color-scheme: dark)">
 </head>
 <body data-page="${p.pageId}" class="${p.bodyClass}">
@@ -154,8 +168,8 @@ function document(p: DocumentParts): string {
 <header class="site-header">
 <a class="site-title" href="${p.href('index.html')}">${escapeHtml(siteTitle)}</a>
 <nav class="site-nav" aria-label="Hauptnavigation"><a href="${p.href('index.html')}">Kapitel</a> <a href="${p.href('glossar.html')}">Glossar</a> <a href="${p.href('literatur.html')}">Literatur</a> <a href="${p.href('quelltext.html')}">Quelltext</a></nav>
-<button type="button" class="search-open" aria-keyshortcuts="/" title="Im ganzen Buch suchen (Taste /)" hidden>Suchen</button>
-<button type="button" class="theme-toggle" hidden>Farbschema</button>
+<button type="button" class="search-open awaits-script" aria-keyshortcuts="/" title="Im ganzen Buch suchen (Taste /)">Suchen</button>
+<button type="button" class="theme-toggle awaits-script"><span aria-hidden="true">◐ </span>Auto</button>
 </header>
 <div class="page${p.toc ? ' has-toc' : ''}">
 ${crumbs}
@@ -187,7 +201,7 @@ function chapterPage(info: ChapterInfo, shell: Shell, page: string, site: Site, 
   const nextLink = next
     ? `<a class="next" rel="next" href="${href(next.info.file)}"><span class="dir">Weiter</span> ${next.info.number} ${escapeHtml(next.info.title)}</a>`
     : `<a class="next" rel="next" href="${href('glossar.html')}"><span class="dir">Weiter</span> Glossar</a>`;
-  const toc = `<nav class="toc" aria-labelledby="toc-title"><details class="toc-details" open><summary id="toc-title">Inhalt</summary>${tocList(ch.result.toc, ch.result.exercises)}</details></nav>`;
+  const toc = `<nav class="toc" aria-labelledby="toc-title"><details class="toc-details"><summary id="toc-title">Inhalt</summary>${tocList(ch.result.toc, ch.result.exercises)}</details></nav>`;
   return document({
     title: `${info.number} ${info.title} – ${siteTitle}`,
     description: info.summary,
