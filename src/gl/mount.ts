@@ -75,22 +75,47 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
     else idle(next);
   };
   for (const figure of waiting) observer?.observe(figure);
-  afterFirstPaint(() => {
+  afterFirstContentfulPaint(() => {
     painted = true;
     pump();
-  });
-  if (waiting.length > 0) {
+    if (waiting.length === 0) return;
     void gpuWarmedUp().then(() => {
       warm = true;
       pump();
     });
-  }
+  });
   host.checkReady();
   return () => {
     disposed = true;
     observer?.disconnect();
     for (const d of disposers.splice(0)) d();
   };
+}
+
+/**
+ * Once the reader sees the page: the browser has shown its first text (paint timing), or, where
+ * it does not tell, after the first frame. The worker's WebGL context (warmup.ts) is set up in
+ * the GPU process, which also has to show that first frame: any earlier, the two compete.
+ */
+function afterFirstContentfulPaint(run: () => void): void {
+  let done = false;
+  const once = (): void => {
+    if (done) return;
+    done = true;
+    run();
+  };
+  if (typeof PerformanceObserver === 'function' && PerformanceObserver.supportedEntryTypes?.includes('paint')) {
+    const seen = (entries: PerformanceEntryList): boolean => entries.some((e) => e.name === 'first-contentful-paint');
+    const observer = new PerformanceObserver((list) => {
+      if (!seen(list.getEntries())) return;
+      observer.disconnect();
+      setTimeout(once, 0);
+    });
+    observer.observe({ type: 'paint', buffered: true });
+    setTimeout(() => { observer.disconnect(); once(); }, 1500);   // a page that paints no text
+    return;
+  }
+  afterFirstPaint(once);
 }
 
 function afterFirstPaint(run: () => void): void {
