@@ -6,13 +6,11 @@
 //   runtime's own clock from "became visible" to "frame on its canvas" (window.__gl.stats());
 // - animations: the rotating triangle and SLERP alone in the gallery (normal mode), the intervals
 //   between the frames each drew over 3 s (its data-frames counter, sampled every animation frame).
-import { spawn } from 'node:child_process';
+import { serveSite } from '../scripts/serve-site.mts';
 import { launchFirefox, missing } from '../tests/e2e/engines/drivers';
 import startXvfb from '../tests/e2e/engines/xvfb';
 import { fmt, median, pages, quantile, table } from './common';
 
-const port = Number(process.env.BENCH_PORT ?? 4498);
-const root = `http://127.0.0.1:${port}/lehrbuch/`;
 const only = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length);
 const ANIMATIONS: Record<string, number> = { 'ch1/rotating-triangle': 20, 'ch7/slerp': 25 };
 
@@ -61,8 +59,7 @@ async function main(): Promise<void> {
     stopXvfb?.();
     return;
   }
-  const server = spawn('node', ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/'], { stdio: 'ignore' });
-  await new Promise((r) => setTimeout(r, 500));
+  const { base: root, server } = await serveSite('dist');
   const firefox = await launchFirefox();
   try {
     const all: number[] = [];
