@@ -1,8 +1,12 @@
+import { resolve } from 'node:path';
 import { defineConfig } from '@playwright/test';
 
 // Playwright cannot download its own browsers here: drive Debian's Chromium with SwiftShader,
 // whose output is the same pixels run after run, so screenshot baselines compare strictly.
-const executablePath = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
+// It is started through scripts/chromium.sh (CHROMIUM_PATH or /usr/bin/chromium), which joins
+// Playwright's --disable-features with the one below: Chromium would keep only the last.
+export const chromiumExecutable = resolve('scripts/chromium.sh');
+const executablePath = chromiumExecutable;
 // Each worktree/helper may pick its own port so parallel runs do not share a server.
 const port = Number(process.env.E2E_PORT ?? 4400);
 // ... and its own built site (default dist/).
@@ -16,6 +20,9 @@ export const chromiumArgs = [
   '--disable-sync',
   '--disable-quic',
   '--no-first-run',
+  // Each new browser context opens a window whose address bar loads its suggestion popup, a
+  // WebUI page of its own: on 2 cores it took 0.6 s of CPU beside every page being loaded.
+  '--disable-features=WebUIOmniboxPopup,WebUIOmniboxFullPopup,WebUIOmniboxAimPopup,PreloadTopChromeWebUI',
 ];
 
 export default defineConfig({

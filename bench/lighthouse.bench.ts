@@ -6,6 +6,7 @@
 import { spawn } from 'node:child_process';
 import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
+import { chromiumArgs, chromiumExecutable } from '../playwright.config';
 import { fmt, pages, table, verdict } from './common';
 
 const port = Number(process.env.BENCH_PORT ?? 4495);
@@ -16,8 +17,9 @@ async function main(): Promise<void> {
   const server = spawn('node', ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/'], { stdio: 'ignore' });
   await new Promise((r) => setTimeout(r, 500));
   const chrome = await chromeLauncher.launch({
-    chromePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium',
-    chromeFlags: ['--headless=new', '--no-sandbox', '--use-angle=swiftshader', '--enable-unsafe-swiftshader'],
+    // Through the tests' wrapper: chrome-launcher's --disable-features and ours are joined.
+    chromePath: chromiumExecutable,
+    chromeFlags: ['--headless=new', ...chromiumArgs],
   });
   const rows: (string | number)[][] = [];
   const failed: string[] = [];

@@ -14,7 +14,7 @@ import { existsSync, readFileSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
-import { chromiumArgs } from '../playwright.config.ts';
+import { chromiumArgs, chromiumExecutable } from '../playwright.config.ts';
 import { serveSite } from './serve-site.mts';
 
 export interface PdfOptions {
@@ -48,8 +48,7 @@ export const layoutWidth = Math.ceil(mm(210 - pageMargin.left - pageMargin.right
 
 /** The browser the e2e tests drive (playwright.config.ts), or undefined when there is none. */
 export function browserPath(): string | undefined {
-  const path = process.env.CHROMIUM_PATH ?? '/usr/bin/chromium';
-  return existsSync(path) ? path : undefined;
+  return existsSync(process.env.CHROMIUM_PATH ?? '/usr/bin/chromium') ? chromiumExecutable : undefined;
 }
 
 const header = `<div style="width:100%; margin:0 ${pageMargin.right}mm 0 ${pageMargin.left}mm; font:7.5pt sans-serif; color:#666; text-align:right">Mathematische Grundlagen der 3D-Grafik</div>`;

@@ -1,9 +1,9 @@
 // Chromium without WebGL: every demo shows the German fallback message, the text stays.
-import { chromiumArgs } from '../../playwright.config';
+import { chromiumArgs, chromiumExecutable } from '../../playwright.config';
 import { expect, openPage, test } from './fixtures';
 
 test.use({
-  launchOptions: { executablePath: process.env.CHROMIUM_PATH ?? '/usr/bin/chromium', args: [...chromiumArgs, '--disable-webgl'] },
+  launchOptions: { executablePath: chromiumExecutable, args: [...chromiumArgs, '--disable-webgl'] },
 });
 
 test('without WebGL every demo shows the fallback message and the page text stays readable', async ({ page }) => {
