@@ -143,7 +143,9 @@ class Host {
   /** The demo drawn alone in the previous pass: drawn alone again, it gets the buffer at its size. */
   private drawnAlone: Slot | null = null;
   private printHooked = false;
-  private buffersPrepared = false;   // prepareBuffers scheduled once per page
+  /** prepareBuffers is at work (in idle tasks), and the largest size it has prepared. */
+  private preparingBuffers = false;
+  private preparedFor = { width: 0, height: 0 };
   private passWaiters: (() => void)[] = [];
   private io: IntersectionObserver | null = null;
   private nearIo: IntersectionObserver | null = null;
@@ -476,13 +478,8 @@ class Host {
    */
   private sizeBufferFor(c: Slot, exactly: boolean): void {
     const canvas = this.canvas!;
-    if (exactly && (canvas.width !== c.width || canvas.height !== c.height)) {
-      canvas.width = c.width;
-      canvas.height = c.height;
-    } else if (canvas.width < c.width || canvas.height < c.height) {
-      canvas.width = Math.max(canvas.width, c.width);
-      canvas.height = Math.max(canvas.height, c.height);
-    }
+    if (exactly) resizeBuffer(canvas, c.width, c.height);
+    else resizeBuffer(canvas, Math.max(canvas.width, c.width), Math.max(canvas.height, c.height));
   }
 
   /**
@@ -502,12 +499,12 @@ class Host {
   /**
    * Once the page's figures are laid out, and before the first is drawn if the page gives the
    * time: grows the shared drawing buffer and the multisampled one to the largest figure, each
-   * in an idle task of its own. Growing them costs SwiftShader 40-300 ms each, which otherwise
-   * falls into the first frame of the page.
+   * in an idle task of its own, and again when a larger figure is laid out later (mounted in
+   * idle time). Growing them costs SwiftShader 40-300 ms each, which otherwise falls into the
+   * first frame of a figure.
    */
   private prepareBuffers(): void {
-    if (this.buffersPrepared) return;
-    this.buffersPrepared = true;
+    if (this.preparingBuffers) return;
     const idle = (task: () => void): void => {
       if (typeof requestIdleCallback === 'function') requestIdleCallback(task, { timeout: 1000 });
       else setTimeout(task, 0);   // Safari: no requestIdleCallback
@@ -516,20 +513,26 @@ class Host {
       const sized = [...this.slots.values()].filter((s) => s.width > 0 && s.height > 0);
       return { width: Math.max(0, ...sized.map((s) => s.width)), height: Math.max(0, ...sized.map((s) => s.height)) };
     };
+    const wanted = largest();
+    if (wanted.width <= this.preparedFor.width && wanted.height <= this.preparedFor.height) return;
+    this.preparingBuffers = true;
     idle(() => {
-      if (!this.gl || !this.canvas || this.lost) return;
-      const { width, height } = largest();
-      if (width === 0) return;
-      if (this.canvas.width < width || this.canvas.height < height) {
-        this.canvas.width = Math.max(this.canvas.width, width);
-        this.canvas.height = Math.max(this.canvas.height, height);
+      if (!this.gl || !this.canvas || this.lost) {
+        this.preparingBuffers = false;
+        return;
       }
+      const { width, height } = largest();
+      resizeBuffer(this.canvas, Math.max(this.canvas.width, width), Math.max(this.canvas.height, height));
       idle(() => {
         const gl = this.gl;
+        this.preparingBuffers = false;
         if (!gl || this.lost) return;
         this.multisample ??= Multisample.create(gl);
         const size = largest();
         this.multisample?.prepare(gl, size.width, size.height);
+        this.preparedFor = size;
+        // A figure laid out meanwhile (mounted later, in idle time) may be larger still.
+        this.prepareBuffers();
       });
     });
   }
@@ -606,6 +609,7 @@ class Host {
     for (const k of Object.keys(this.counts) as Kind[]) this.counts[k] = 0;
     clearShaderCache(this.gl!);
     this.multisample = undefined;
+    this.preparedFor = { width: 0, height: 0 };
     for (const c of this.slots.values()) {
       c.owned.clear();
       c.uniforms.clear();
@@ -697,6 +701,15 @@ class Host {
       };
     }
   }
+}
+
+/**
+ * Resizes the shared drawing buffer, setting only what changes: each assignment to width or
+ * height reallocates it, also with the value it has (SwiftShader: 10-270 ms).
+ */
+function resizeBuffer(canvas: OffscreenCanvas | HTMLCanvasElement, width: number, height: number): void {
+  if (canvas.width !== width) canvas.width = width;
+  if (canvas.height !== height) canvas.height = height;
 }
 
 /** Gives a demo's canvas the size of the frame it receives now (setting a size clears a canvas). */

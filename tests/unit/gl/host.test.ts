@@ -271,6 +271,45 @@ describe('the host', () => {
     expect([shared.width, shared.height]).toEqual([300, 150]);
   });
 
+  test('a larger figure laid out later grows the buffer again in idle time, setting only what changes', async () => {
+    const first = client({ init() {}, display() {} });
+    host.add(first);
+    browser.layout(first.canvas, 300);
+    const shared = browser.offscreens.find((o) => o.width <= 2)!;
+    await settle();
+    await settle();
+    expect([shared.width, shared.height]).toEqual([300, 150]);
+    // Mounted afterwards (in idle time, far down the page): wider, so taller too.
+    const later = client({ init() {}, display() {} });
+    host.add(later);
+    const widths: number[] = [];
+    const heights: number[] = [];
+    const proto = Object.getPrototypeOf(shared) as object;
+    const size = (name: 'width' | 'height', log: number[]) => {
+      const d = Object.getOwnPropertyDescriptor(proto, name) ?? Object.getOwnPropertyDescriptor(shared, name);
+      let value = shared[name];
+      Object.defineProperty(shared, name, {
+        configurable: true,
+        get: () => (d?.get ? d.get.call(shared) : value),
+        set: (v: number) => { log.push(v); if (d?.set) d.set.call(shared, v); else value = v; },
+      });
+    };
+    size('width', widths);
+    size('height', heights);
+    browser.layout(later.canvas, 400);
+    await settle();
+    await settle();
+    expect([shared.width, shared.height]).toEqual([400, 200]);
+    expect(widths).toEqual([400]);
+    expect(heights).toEqual([200]);
+    expect(first.frames + later.frames).toBe(0);
+    browser.show(later.canvas, 400);
+    await browser.frames();
+    expect(later.frames).toBe(1);
+    expect(widths).toEqual([400]);                 // its first frame resized nothing
+    expect(browser.fakes[0]!.errors).toEqual([]);
+  });
+
   test('a refused cut-out: the pass\'s waiters are released, and the demo draws again on the next pass', async () => {
     // Two demos of different widths share the buffer: the smaller one's frame is cut out of it.
     const wide = client({ init() {}, display() {} });
