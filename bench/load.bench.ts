@@ -7,7 +7,7 @@
 // main-thread task while loading (PerformanceObserver 'longtask', from before the first byte
 // is parsed) and the sum of task time over 50 ms (what Lighthouse calls blocking time).
 import { spawn, type ChildProcess } from 'node:child_process';
-import { readFileSync, statSync } from 'node:fs';
+import { existsSync, readFileSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { chromium, type Browser } from '@playwright/test';
 import { chromiumArgs, chromiumExecutable } from '../playwright.config';
@@ -62,9 +62,10 @@ async function main(): Promise<void> {
     console.log(`Page load, ${new Date().toISOString().slice(0, 10)}, ${readFileSync('/proc/cpuinfo', 'utf8').match(/model name\s*:\s*(.*)/)?.[1] ?? 'unknown CPU'}, headless Chromium + SwiftShader, median of ${LOADS} cold loads`);
     const rows: (string | number)[][] = [];
     for (const path of pages(builds.at(-1)!.dir)) {
-      const runs = new Map<string, Load[]>(builds.map((b) => [b.label, []]));
-      for (let i = 0; i < LOADS; i++) for (const b of builds) runs.get(b.label)!.push(await load(browser, b, path));
-      for (const b of builds) {
+      const present = builds.filter((b) => existsSync(join(b.dir, path)));   // an older build may lack a page
+      const runs = new Map<string, Load[]>(present.map((b) => [b.label, []]));
+      for (let i = 0; i < LOADS; i++) for (const b of present) runs.get(b.label)!.push(await load(browser, b, path));
+      for (const b of present) {
         const r = runs.get(b.label)!;
         const m = (k: keyof Load) => median(r.map((x) => x[k]));
         const kb = statSync(join(b.dir, path)).size / 1024;
