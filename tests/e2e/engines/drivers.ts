@@ -50,6 +50,11 @@ function source(fn: (...args: never[]) => unknown, args: unknown[]): string {
   return `(${fn.toString()})(...${JSON.stringify(args)})`;
 }
 
+// Firefox reports a MathML element as invalid when it lays the page out while its parser has read
+// only part of that element (a <mover> with its first child so far): now and then, on a long
+// page. The parsed page's MathML is checked on its own (in-page.ts, mathmlProblems).
+const PARTIAL_MATHML = /^Invalid markup: Incorrect number of children for <\w+\/> tag\.$/;
+
 class Firefox implements Engine {
   readonly name = 'firefox';
   private problems: string[] = [];
@@ -57,7 +62,10 @@ class Firefox implements Engine {
     page.on('console', (m) => {
       if (m.type() === 'error' || m.type() === 'warn') this.problems.push(`${m.type()}: ${m.text()}`);
     });
-    page.on('pageerror', (e) => this.problems.push(`uncaught: ${e instanceof Error ? e.message : String(e)}`));
+    page.on('pageerror', (e) => {
+      const message = e instanceof Error ? e.message : String(e);
+      if (!PARTIAL_MATHML.test(message)) this.problems.push(`uncaught: ${message}`);
+    });
   }
 
   async open(url: string): Promise<void> {
