@@ -478,8 +478,8 @@ class Host {
    */
   private sizeBufferFor(c: Slot, exactly: boolean): void {
     const canvas = this.canvas!;
-    if (exactly) resizeBuffer(canvas, c.width, c.height);
-    else resizeBuffer(canvas, Math.max(canvas.width, c.width), Math.max(canvas.height, c.height));
+    if (exactly) fitCanvas(canvas, c.width, c.height);
+    else fitCanvas(canvas, Math.max(canvas.width, c.width), Math.max(canvas.height, c.height));
   }
 
   /**
@@ -522,7 +522,7 @@ class Host {
         return;
       }
       const { width, height } = largest();
-      resizeBuffer(this.canvas, Math.max(this.canvas.width, width), Math.max(this.canvas.height, height));
+      fitCanvas(this.canvas, Math.max(this.canvas.width, width), Math.max(this.canvas.height, height));
       idle(() => {
         const gl = this.gl;
         this.preparingBuffers = false;
@@ -704,16 +704,11 @@ class Host {
 }
 
 /**
- * Resizes the shared drawing buffer, setting only what changes: each assignment to width or
- * height reallocates it, also with the value it has (SwiftShader: 10-270 ms).
+ * Gives a canvas (a demo's, or the shared drawing buffer) this size, setting only what changes:
+ * each assignment to width or height clears it and reallocates its buffer, also with the value
+ * it has (SwiftShader: 10-270 ms for the shared one).
  */
-function resizeBuffer(canvas: OffscreenCanvas | HTMLCanvasElement, width: number, height: number): void {
-  if (canvas.width !== width) canvas.width = width;
-  if (canvas.height !== height) canvas.height = height;
-}
-
-/** Gives a demo's canvas the size of the frame it receives now (setting a size clears a canvas). */
-function fitCanvas(canvas: HTMLCanvasElement, width: number, height: number): void {
+function fitCanvas(canvas: OffscreenCanvas | HTMLCanvasElement, width: number, height: number): void {
   if (canvas.width !== width) canvas.width = width;
   if (canvas.height !== height) canvas.height = height;
 }
