@@ -2,19 +2,42 @@
 // and no "-0,00". Vectors and quaternions are written "(x; y; z)": the comma is taken.
 import type { Quaternion, Vec3, Vec4 } from '../math';
 
-const formats = new Map<number, Intl.NumberFormat>();
-
 /** `value` with exactly `decimals` decimals, German style: formatNumber(-0.5, 2) === '−0,50'. */
 export function formatNumber(value: number, decimals = 2): string {
   if (!Number.isFinite(value)) return String(value);
-  let f = formats.get(decimals);
-  if (!f) {
-    f = new Intl.NumberFormat('de-DE', { minimumFractionDigits: decimals, maximumFractionDigits: decimals, useGrouping: false });
-    formats.set(decimals, f);
-  }
-  const text = f.format(value);
+  const digits = roundedDigits(Math.abs(value), decimals);
+  const whole = digits.slice(0, digits.length - decimals) || '0';
+  const text = decimals > 0 ? `${whole},${digits.slice(-decimals)}` : whole;
   // Rounds to zero: show it without sign.
-  return /^-0(,0*)?$/.test(text) ? text.slice(1) : text.replace('-', '−');
+  return value < 0 && /[1-9]/.test(digits) ? `−${text}` : text;
+}
+
+/**
+ * The digits of `x` ≥ 0 rounded to `decimals` decimals, without the point, at least
+ * `decimals + 1` of them: roundedDigits(1.005, 2) === '101'. Like Intl.NumberFormat (and unlike
+ * toFixed, which rounds the binary value 1.00499…), it rounds the shortest decimal that reads
+ * back as x, half away from zero. By hand, because the first Intl.NumberFormat of a page
+ * costs 40–130 ms in Chromium (its locale data is loaded), before any figure can show a number.
+ */
+function roundedDigits(x: number, decimals: number): string {
+  const [mantissa = '0', exponent = '0'] = x.toExponential().split('e');
+  const significant = mantissa.replace('.', '');
+  // x = 0.<significant> · 10^point; keep the digits before the point plus `decimals`
+  const point = Number(exponent) + 1;
+  const keep = point + decimals;
+  if (keep < 0) return '0'.repeat(decimals + 1);
+  const padded = significant.padEnd(keep + 1, '0');
+  let kept = padded.slice(0, keep);
+  if (padded[keep]! >= '5') kept = addOne(kept);
+  const leading = Math.max(0, decimals + 1 - kept.length);
+  return '0'.repeat(leading) + kept;
+}
+
+/** A string of decimal digits plus one: '129' -> '130', '99' -> '100', '' -> '1'. */
+function addOne(digits: string): string {
+  let i = digits.length - 1;
+  while (i >= 0 && digits[i] === '9') i--;
+  return i < 0 ? `1${'0'.repeat(digits.length)}` : digits.slice(0, i) + String(Number(digits[i]) + 1) + '0'.repeat(digits.length - i - 1);
 }
 
 /** At most `decimals` decimals, trailing zeros dropped: 3 -> '3', -0.5 -> '−0,5', 0.05882 -> '0,0588'. */

@@ -79,3 +79,36 @@ describe('excerpt (shader error context)', () => {
     expect(excerpt('x\ny', 'link failed').split('\n')).toEqual(['  1 | x', '  2 | y']);
   });
 });
+
+describe('formatNumber rounds as Intl.NumberFormat does', () => {
+  const formats = new Map<number, Intl.NumberFormat>();
+  const intl = (x: number, decimals: number): string => {
+    if (!formats.has(decimals)) formats.set(decimals, new Intl.NumberFormat('de-DE', { minimumFractionDigits: decimals, maximumFractionDigits: decimals, useGrouping: false }));
+    const text = formats.get(decimals)!.format(x);
+    return /^-0(,0*)?$/.test(text) ? text.slice(1) : text.replace('-', '−');
+  };
+  it('halves away from zero on the decimal that reads back as the number (1,005 -> 1,01; toFixed gives 1.00)', () => {
+    expect(formatNumber(1.005, 2)).toBe('1,01');
+    expect(formatNumber(-2.5, 0)).toBe('−3');
+    expect(formatNumber(0.125, 2)).toBe('0,13');
+    expect(formatNumber(9.995, 2)).toBe('10,00');
+    expect(formatNumber(99.96, 1)).toBe('100,0');
+    expect(formatNumber(0.0004, 3)).toBe('0,000');
+    expect(formatNumber(-0.0005, 3)).toBe('−0,001');
+  });
+  it('agrees with Intl on large, tiny, exponent-written and random numbers', () => {
+    const fixed = [0, 1, 0.1, 0.05, 1e-7, 1.5e-7, 123456789.125, 1e21, 1.7976931348623157e308, 5e-324, 2 ** 53, 0.1 + 0.2, 1 / 3, 2 / 3, 1e-3, 4.35, 1.45, 8.345];
+    let seed = 7;
+    const random = (): number => ((seed = (seed * 16807) % 2147483647) / 2147483647);
+    const samples = [...fixed, ...Array.from({ length: 4000 }, (_, i) => {
+      const r = random();
+      // also numbers that end exactly on a five at the rounding place, the hard cases
+      return i % 4 === 0 ? Math.round(r * 20000) / 2000 - 5 : (r - 0.5) * 10 ** Math.floor(random() * 12 - 6);
+    })];
+    const wrong: string[] = [];
+    for (const x of samples) for (const d of [0, 1, 2, 3, 4, 6]) {
+      for (const v of [x, -x]) if (formatNumber(v, d) !== intl(v, d)) wrong.push(`${v} (${d}): ${formatNumber(v, d)} vs ${intl(v, d)}`);
+    }
+    expect(wrong.slice(0, 10)).toEqual([]);
+  });
+});
