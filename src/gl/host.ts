@@ -187,7 +187,7 @@ class Host {
     });
     canvas.addEventListener('webglcontextrestored', () => this.onRestored());
     this.pathChosen = choosePath(canvas).then((path) => {
-      this.path = path;
+      this.path ??= path;     // unless printing came first (drawForPrint)
       this.request();
     });
     return gl;
@@ -462,11 +462,16 @@ class Host {
   /**
    * Before printing, every demo shows its current picture, also those never scrolled into
    * view: each is drawn at exactly its size, so its frame is on its canvas before this returns.
+   * Runs on the snapshot event (print.ts), and from mount.ts for the figures it mounts on that
+   * event: the host's own listener, added while the event is dispatched, is not called then.
    */
-  private drawForPrint(): void {
-    const gl = this.gl;
-    if (!gl || this.lost || !this.path) return;
+  drawForPrint(): void {
+    const gl = this.context();     // none yet when every figure mounted for print (mount.ts)
+    if (!gl || this.lost) return;
+    // Printed before the path was chosen: the '2d' way works everywhere, and stays.
+    this.path ??= this.canvas instanceof HTMLCanvasElement ? 'element+2d' : 'offscreen+2d';
     for (const c of this.slots.values()) {
+      if (c.width === 0) this.measure(c);   // mounted for print just now (mount.ts): not reported yet
       if (!c.failed && c.width > 0 && c.height > 0 && (c.frames === 0 || c.dirty || c.rough)) void this.render(gl, c, performance.now(), true, true);
     }
   }
@@ -584,20 +589,30 @@ class Host {
       const c = this.byCanvas.get(e.target);
       if (!c) continue;
       const box = e.devicePixelContentBoxSize?.[0];
-      const w = box ? box.inlineSize : Math.round(e.contentRect.width * devicePixelRatio);
-      // From the width and the demo's aspect, not from the layout, whose fractional heights
-      // snap to different pixel counts at different places on the page.
-      const h = Math.max(1, Math.round(w / c.client.aspect));
-      if (w === c.width && h === c.height) continue;
-      // The canvas keeps its picture (stretched) until the frame at the new size replaces it:
-      // setting its size now would blank it until then (fitCanvas).
-      c.width = w;
-      c.height = h;
-      c.needsReshape = true;
-      c.dirty = true;
+      this.setSize(c, box ? box.inlineSize : Math.round(e.contentRect.width * devicePixelRatio));
     }
     if (this.gl) this.prepareBuffers();
     this.request();
+  }
+
+  /** The drawing buffer size of `c` for a canvas `w` device pixels wide. */
+  private setSize(c: Slot, w: number): void {
+    // From the width and the demo's aspect, not from the layout, whose fractional heights
+    // snap to different pixel counts at different places on the page.
+    const h = Math.max(1, Math.round(w / c.client.aspect));
+    if (w === c.width && h === c.height) return;
+    // The canvas keeps its picture (stretched) until the frame at the new size replaces it:
+    // setting its size now would blank it until then (fitCanvas).
+    c.width = w;
+    c.height = h;
+    c.needsReshape = true;
+    c.dirty = true;
+  }
+
+  /** The size of `c` from its layout now, before the ResizeObserver reports it. */
+  private measure(c: Slot): void {
+    const w = Math.round(c.client.canvas.getBoundingClientRect().width * devicePixelRatio);
+    if (w > 0) this.setSize(c, w);
   }
 
   private onLost(): void {

@@ -1,15 +1,20 @@
 // mountFigures: every <figure data-demo="chapter/name"> on the page gets its demo.
 import { type DemoModule, type Dispose, showFigureError } from './demo';
 import { host } from './host';
+import { beforeSnapshotEvent } from './print';
+import { testMode } from './testmode';
 import { gpuWarmedUp } from './warmup';
 
 /**
  * Mounts the demo of every `figure[data-demo]` under `root`. The page paints first, while a
- * worker sets up the page's GPU link (warmup.ts); then the figures near the screen mount, then
- * the others, one per task in idle time, so that neither the first paint nor the reader's input
- * waits for figures far down the page. A figure the reader
- * scrolls to is mounted next. A demo draws only once it scrolls into view. An unknown name or a
- * module that fails to load shows a visible message in its figure.
+ * worker sets up the page's GPU link (warmup.ts); then the figures within a screen's height of
+ * the screen mount, one per task. A figure further away mounts when the reader comes that near:
+ * each mount adds its controls and readouts to the page, which is laid out again, and on a
+ * phone that takes 100-250 ms a figure, time that should go to figures the reader looks at.
+ * Its module loads in idle time before that, so that printing (print.ts) can mount every figure
+ * at once and print its picture. In test mode every figure mounts, the far ones in idle time:
+ * the tests look at all of them. A demo draws only once it scrolls into view. An unknown name
+ * or a module that fails to load shows a visible message in its figure.
  * @returns disposes every demo mounted by this call
  */
 export function mountFigures(root: ParentNode, loaders: Record<string, () => Promise<DemoModule>>): Dispose {
@@ -29,21 +34,43 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
     waiting.push(figure);
   }
 
+  const modules = new Map<string, Promise<DemoModule>>();
+  const loaded = new Map<string, DemoModule>();
+  const load = (name: string): Promise<DemoModule> => {
+    let module = modules.get(name);
+    if (!module) {
+      module = loaders[name]!();
+      modules.set(name, module);
+      module.then((m) => loaded.set(name, m), () => undefined);
+    }
+    return module;
+  };
+  const finished = (): void => {
+    host.pendingMounts--;
+    host.checkReady();
+  };
+  const mountNow = (figure: HTMLElement, module: DemoModule): void => {
+    try {
+      keepingTextInPlace(figure, () => disposers.push(module.mount(figure)));
+    } catch (error) {
+      console.error(error);
+      showFigureError(figure, `Die Demo „${figure.dataset.demo}“ konnte nicht gezeigt werden: ${error instanceof Error ? error.message : String(error)}`);
+    }
+  };
   const mount = (figure: HTMLElement): void => {
     const name = figure.dataset.demo!;
-    loaders[name]!()
+    load(name)
       .then((module) => {
-        if (disposed) return;
-        disposers.push(module.mount(figure));
-      })
-      .catch((error: unknown) => {
+        if (!disposed) mountNow(figure, module);
+      }, (error: unknown) => {
         console.error(error);
         showFigureError(figure, `Die Demo „${name}“ konnte nicht geladen werden: ${error instanceof Error ? error.message : String(error)}`);
       })
-      .finally(() => {
-        host.pendingMounts--;
-        host.checkReady();
-      });
+      .finally(finished);
+  };
+  const take = (figure: HTMLElement): void => {
+    waiting.splice(waiting.indexOf(figure), 1);
+    observer?.unobserve(figure);
   };
 
   const near = new Set<Element>();
@@ -60,21 +87,54 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
   let warm = false;
   const pump = (): void => {
     if (!painted || !warm || (observer && !located) || scheduled || disposed || waiting.length === 0) return;
-    const i = waiting.findIndex((f) => near.has(f) || !observer);
+    const nearby = waiting.find((f) => near.has(f) || !observer);
+    if (nearby) {
+      scheduled = true;
+      setTimeout(() => {
+        scheduled = false;
+        if (disposed || !waiting.includes(nearby)) return;
+        take(nearby);
+        mount(nearby);
+        pump();
+      }, 0);
+      return;
+    }
+    if (testMode) {
+      scheduled = true;
+      idle(() => {
+        scheduled = false;
+        const [far] = waiting;
+        if (disposed || !far) return;
+        take(far);
+        mount(far);
+        pump();
+      });
+      return;
+    }
+    const unloaded = waiting.find((f) => !modules.has(f.dataset.demo!));
+    if (!unloaded) return;
     scheduled = true;
-    const next = (): void => {
+    idle(() => {
       scheduled = false;
-      if (disposed || waiting.length === 0) return;
-      const k = waiting.findIndex((f) => near.has(f) || !observer);
-      const [figure] = waiting.splice(k >= 0 ? k : 0, 1);
-      observer?.unobserve(figure!);
-      mount(figure!);
+      if (disposed) return;
+      void load(unloaded.dataset.demo!).catch(() => undefined);
       pump();
-    };
-    if (i >= 0) setTimeout(next, 0);
-    else idle(next);
+    });
   };
   for (const figure of waiting) observer?.observe(figure);
+  // Printing shows every figure: those not mounted yet mount now, if their module is there,
+  // and are drawn before the page copies the pictures (print.ts).
+  const mountForPrint = (): void => {
+    for (const figure of [...waiting]) {
+      const module = loaded.get(figure.dataset.demo!);
+      if (!module || disposed) continue;
+      take(figure);
+      mountNow(figure, module);
+      finished();
+    }
+    host.drawForPrint();
+  };
+  addEventListener(beforeSnapshotEvent, mountForPrint);
   afterFirstContentfulPaint(() => {
     painted = true;
     pump();
@@ -88,8 +148,32 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
   return () => {
     disposed = true;
     observer?.disconnect();
+    removeEventListener(beforeSnapshotEvent, mountForPrint);
     for (const d of disposers.splice(0)) d();
   };
+}
+
+/**
+ * Runs `grow`, which makes `figure` taller (its demo mounts). Where the browser has scroll
+ * anchoring (CSS overflow-anchor; not Safari), it keeps the text on the screen in its place. Elsewhere a
+ * figure wholly above the screen scrolls the page by as much as it grew, so the reader's text
+ * stays where it was.
+ */
+function keepingTextInPlace(figure: HTMLElement, grow: () => void): void {
+  if (scrollAnchoring()) {
+    grow();
+    return;
+  }
+  const before = figure.getBoundingClientRect();
+  grow();
+  if (before.bottom > 0) return;
+  const grown = figure.getBoundingClientRect().height - before.height;
+  if (grown !== 0) scrollBy({ top: grown, behavior: 'instant' });
+}
+
+/** Whether the browser keeps the content in view in place when content above it changes size. */
+function scrollAnchoring(): boolean {
+  return typeof CSS !== 'undefined' && typeof CSS.supports === 'function' && CSS.supports('overflow-anchor', 'auto');
 }
 
 /**

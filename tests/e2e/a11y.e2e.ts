@@ -95,14 +95,15 @@ for (const path of readingPages()) {
       await page.goto(path);
       for (const figure of await page.locator('figure[data-demo]').all()) {
         const name = await figure.getAttribute('data-demo');
+        // outside test mode a figure mounts when the reader comes near it (mount.ts)
+        await figure.scrollIntoViewIfNeeded();
+        await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 20_000 });
         const canvas = figure.locator('canvas.demo-canvas');
         expect((await canvas.getAttribute('aria-label'))?.trim(), `${name}: aria-label`).toBeTruthy();
         const describedBy = await canvas.getAttribute('aria-describedby');
         expect(describedBy, `${name}: aria-describedby`).toBeTruthy();
         const status = page.locator(`[id="${describedBy}"]`);
         await expect(status).toHaveAttribute('aria-live', /polite|assertive/);
-        await figure.scrollIntoViewIfNeeded();
-        await expect(figure).toHaveAttribute('data-frames', /^[1-9]\d*$/, { timeout: 20_000 });
         await expect(status, `${name}: description`).not.toBeEmpty();
         // A figure with sliders names their current values, so its description carries numbers.
         if (await figure.locator('input[type="range"]').count() > 0) {

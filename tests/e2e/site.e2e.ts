@@ -319,6 +319,94 @@ test('every font a page loads was asked for in its head, and every font it asks 
     expect(preloaded, path).toEqual(loaded);
   }
 });
+/** Outside test mode: waits until every figure's module has loaded (in idle time, for printing). */
+async function waitFigureModules(page: Page): Promise<void> {
+  await expect.poll(() => page.locator('figure.demo').evaluateAll((fs) => {
+    const loaded = performance.getEntriesByType('resource').map((r) => r.name);
+    return fs.filter((f) => !loaded.some((url) => url.includes(`/${f.getAttribute('data-demo')!.split('/')[1]}.demo-`))).length;
+  }), { message: 'figures whose module has not loaded', timeout: 20_000 }).toBe(0);
+}
+
+/** The ids of the figures whose demo has mounted (the place kept for it is gone). */
+function mountedFigures(page: Page): Promise<string[]> {
+  return page.locator('figure.demo').evaluateAll((fs) => fs.filter((f) => !f.querySelector(':scope > .demo-placeholder')).map((f) => f.id));
+}
+
+test('outside test mode a figure far from the screen mounts when the reader comes near it', async ({ page }) => {
+  const n = expectedFigures('ch1').length;
+  await page.goto('kapitel/1.html');
+  await waitFigureModules(page);
+  const first = await mountedFigures(page);
+  expect(first.length, `mounted at the top of the page: ${first.join(', ')}`).toBeLessThan(n / 2);
+  const last = page.locator('figure.demo').last();
+  expect(first).not.toContain(await last.getAttribute('id'));
+  await expect(last.locator('.demo-placeholder')).toHaveCount(1);   // its place is kept: nothing moves when it mounts
+  await last.scrollIntoViewIfNeeded();
+  await expect(last.locator('.demo-placeholder')).toHaveCount(0);
+  await expect.poll(() => last.getAttribute('data-frames')).not.toBe('0');
+});
+
+test('without scroll anchoring (Safari) the text in view stays in place when a figure above it mounts', async ({ page }) => {
+  // Chromium made to look like an engine without it: the feature test says no, and it is off
+  await page.addInitScript(() => {
+    const supports = CSS.supports.bind(CSS) as (...args: string[]) => boolean;
+    CSS.supports = ((...args: string[]) => (String(args[0]).includes('overflow-anchor') ? false : supports(...args))) as typeof CSS.supports;
+  });
+  await page.goto('kapitel/1.html');
+  await page.addStyleTag({ content: '* { overflow-anchor: none !important; }' });
+  await waitFigureModules(page);
+  const figure = page.locator('#fig-modelview');
+  const h = await page.evaluate(() => innerHeight);
+  // the figure's lower edge 1.4 screens above the screen's top edge, beyond where figures mount
+  await page.evaluate((h) => scrollTo(0, document.getElementById('fig-modelview')!.getBoundingClientRect().bottom + scrollY + 1.4 * h), h);
+  await page.waitForTimeout(1500);
+  await expect(figure.locator('.demo-placeholder')).toHaveCount(1);
+  const unmounted = await figure.evaluate((f) => f.getBoundingClientRect().height);
+  // the first paragraph whose top is in the lower half of the screen: in view after the scroll
+  const text = page.locator('main p');
+  const index = await text.evaluateAll((ps) => ps.findIndex((p) => p.getBoundingClientRect().top > innerHeight / 2));
+  const paragraph = text.nth(index);
+  const top = await paragraph.evaluate((p) => p.getBoundingClientRect().top);
+  // scrolled up by half a screen: the figure is within a screen above the top edge now, and mounts
+  await page.evaluate((h) => scrollBy({ top: -h / 2, behavior: 'instant' }), h);
+  await expect(figure.locator('.demo-placeholder')).toHaveCount(0);
+  await page.waitForTimeout(300);
+  expect(await figure.evaluate((f) => f.getBoundingClientRect().bottom)).toBeLessThan(0);
+  expect(await figure.evaluate((f) => f.getBoundingClientRect().height)).toBeGreaterThan(unmounted + 50);
+  expect(Math.abs(await paragraph.evaluate((p) => p.getBoundingClientRect().top) - (top + h / 2))).toBeLessThanOrEqual(1);
+});
+
+test('outside test mode printing mounts and draws the figures not mounted yet', async ({ page }) => {
+  test.setTimeout(120_000);
+  const n = expectedFigures('ch1').length;
+  await page.goto('kapitel/1.html');
+  await waitFigureModules(page);
+  // at the top of chapter 1 no figure is within a screen's height: none mounted, no GL context yet
+  expect(await mountedFigures(page)).toEqual([]);
+  await page.evaluate(() => window.dispatchEvent(new Event('beforeprint')));
+  expect(await mountedFigures(page)).toHaveLength(n);
+  const shots = page.locator('figure.demo.has-snapshot img.print-snapshot');
+  await expect(shots).toHaveCount(n);
+  // each a drawn picture: opaque (a canvas never drawn is transparent), not black all over
+  const blank = await shots.evaluateAll((imgs) => Promise.all(imgs.map(async (img) => {
+    const i = img as HTMLImageElement;
+    await i.decode();
+    const ctx = document.createElement('canvas').getContext('2d', { willReadFrequently: true })!;
+    ctx.drawImage(i, 0, 0, 32, 32);
+    const px = ctx.getImageData(0, 0, 32, 32).data;
+    const colours = new Set<number>();
+    let opaque = true;
+    for (let k = 0; k < px.length; k += 4) {
+      colours.add((px[k]! << 16) | (px[k + 1]! << 8) | px[k + 2]!);
+      if (px[k + 3] !== 255) opaque = false;
+    }
+    // (the first program only clears the window, to a colour of its sliders: one, but not black)
+    return opaque && (colours.size > 1 || !colours.has(0)) ? '' : `${i.closest('figure')?.id}: ${opaque ? 'all black' : 'not opaque'}`;
+  })));
+  expect(blank.filter(Boolean)).toEqual([]);
+  await page.evaluate(() => window.dispatchEvent(new Event('afterprint')));
+});
+
 test('print stylesheet hides navigation and code, keeps text, formulas and each figure as its picture', async ({ page }) => {
   test.setTimeout(120_000);
   await page.goto('kapitel/1.html?test');
