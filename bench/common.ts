@@ -3,6 +3,18 @@
 import { existsSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import type { Browser, Page } from '@playwright/test';
+import { chromiumArgs } from '../playwright.config';
+
+/**
+ * The benchmark browser's switches: the tests' (playwright.config.ts) and those in
+ * BENCH_CHROMIUM_FLAGS, e.g. `--disable-gpu-compositing`, to measure Chromium as it runs on a
+ * machine whose GPU it refuses (it composites the page in software there).
+ */
+export function benchChromiumArgs(): string[] {
+  const extra = (process.env.BENCH_CHROMIUM_FLAGS ?? '').split(/\s+/).filter(Boolean);
+  if (extra.length > 0) console.log(`with ${extra.join(' ')} (BENCH_CHROMIUM_FLAGS)`);
+  return [...chromiumArgs, ...extra];
+}
 
 /** Every page of a build: the top-level pages, then the chapters in order (demos.html, the gallery, and buch.html, the print edition, apart). */
 export function pages(dist = 'dist'): string[] {

@@ -9,8 +9,8 @@ import { spawn, type ChildProcess } from 'node:child_process';
 import { existsSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium, type Browser } from '@playwright/test';
-import { chromiumArgs, chromiumExecutable } from '../playwright.config';
-import { fmt, frameIntervals, median, quantile, showEveryFigure } from './common';
+import { chromiumExecutable } from '../playwright.config';
+import { benchChromiumArgs, fmt, frameIntervals, median, quantile, showEveryFigure } from './common';
 
 const dirs = process.argv.slice(2).filter((a) => !a.startsWith('--'));
 const rounds = Number(process.argv.find((a) => a.startsWith('--rounds='))?.slice(9) ?? 3);
@@ -35,7 +35,7 @@ async function main(): Promise<void> {
   });
   await new Promise((r) => setTimeout(r, 400));
   const roots = dirs.map((_, i) => `http://127.0.0.1:${port + i}/lehrbuch/`);
-  const browser = await chromium.launch({ executablePath: chromiumExecutable, args: chromiumArgs });
+  const browser = await chromium.launch({ executablePath: chromiumExecutable, args: benchChromiumArgs() });
   try {
     console.log(`${dirs[0]} (old) vs ${dirs[1]} (new), ${rounds} rounds, ${new Date().toISOString().slice(0, 16)}`);
     if (only !== 'animation') {

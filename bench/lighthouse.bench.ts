@@ -6,8 +6,8 @@
 import { spawn } from 'node:child_process';
 import * as chromeLauncher from 'chrome-launcher';
 import lighthouse from 'lighthouse';
-import { chromiumArgs, chromiumExecutable } from '../playwright.config';
-import { fmt, pages, table, verdict } from './common';
+import { chromiumExecutable } from '../playwright.config';
+import { benchChromiumArgs, fmt, pages, table, verdict } from './common';
 
 const port = Number(process.env.BENCH_PORT ?? 4495);
 const only = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length);
@@ -19,7 +19,7 @@ async function main(): Promise<void> {
   const chrome = await chromeLauncher.launch({
     // Through the tests' wrapper: chrome-launcher's --disable-features and ours are joined.
     chromePath: chromiumExecutable,
-    chromeFlags: ['--headless=new', ...chromiumArgs],
+    chromeFlags: ['--headless=new', ...benchChromiumArgs()],
   });
   const rows: (string | number)[][] = [];
   const failed: string[] = [];

@@ -10,8 +10,8 @@ import { spawn, type ChildProcess } from 'node:child_process';
 import { existsSync, readFileSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { chromium, type Browser } from '@playwright/test';
-import { chromiumArgs, chromiumExecutable } from '../playwright.config';
-import { fmt, median, pages, table, verdict } from './common';
+import { chromiumExecutable } from '../playwright.config';
+import { benchChromiumArgs, fmt, median, pages, table, verdict } from './common';
 
 const LOADS = Number(process.env.BENCH_LOADS ?? 5);
 const target = { fcp: 600, dcl: 900, longTask: 200, htmlKb: 400 };
@@ -57,7 +57,7 @@ async function main(): Promise<void> {
     b.server = spawn('node', ['scripts/serve.mjs', `--port=${b.port}`, '--base=/lehrbuch/', `--dir=${b.dir}`], { stdio: 'ignore' });
   }
   await new Promise((r) => setTimeout(r, 500));
-  const browser = await chromium.launch({ executablePath: chromiumExecutable, args: chromiumArgs });
+  const browser = await chromium.launch({ executablePath: chromiumExecutable, args: benchChromiumArgs() });
   try {
     console.log(`Page load, ${new Date().toISOString().slice(0, 10)}, ${readFileSync('/proc/cpuinfo', 'utf8').match(/model name\s*:\s*(.*)/)?.[1] ?? 'unknown CPU'}, headless Chromium + SwiftShader, median of ${LOADS} cold loads`);
     const rows: (string | number)[][] = [];

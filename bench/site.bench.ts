@@ -27,8 +27,8 @@ import { existsSync, readFileSync, statSync } from 'node:fs';
 import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { chromium, type Browser } from '@playwright/test';
-import { chromiumArgs, chromiumExecutable } from '../playwright.config';
-import { fmt, frameIntervals, median, pages, quantile, showEveryFigure, table } from './common';
+import { chromiumExecutable } from '../playwright.config';
+import { benchChromiumArgs, fmt, frameIntervals, median, pages, quantile, showEveryFigure, table } from './common';
 
 const port = Number(process.env.BENCH_PORT ?? 4490);
 const only = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length);
@@ -183,7 +183,7 @@ async function main(): Promise<void> {
   if (!existsSync(join(dist, 'index.html'))) throw new Error('dist/ is missing: run `npx vite build` first (npm run bench does)');
   const server = spawn('node', ['scripts/serve.mjs', `--port=${port}`, '--base=/lehrbuch/', `--dir=${dist}`], { stdio: 'ignore' });
   await new Promise((r) => setTimeout(r, 400));
-  const browser = await chromium.launch({ executablePath: chromiumExecutable, args: chromiumArgs });
+  const browser = await chromium.launch({ executablePath: chromiumExecutable, args: benchChromiumArgs() });
   try {
     console.log(`Site benchmark, ${new Date().toISOString().slice(0, 10)}, ${readFileSync('/proc/cpuinfo', 'utf8').match(/model name\s*:\s*(.*)/)?.[1] ?? 'unknown CPU'}, headless Chromium + SwiftShader`);
 
