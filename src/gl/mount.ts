@@ -85,32 +85,24 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
   let scheduled = false;
   let painted = false;
   let warm = false;
+  /** Mounts `figure` when `schedule` calls back, then looks for the next one. */
+  const mountLater = (figure: HTMLElement, schedule: (run: () => void) => void): void => {
+    scheduled = true;
+    schedule(() => {
+      scheduled = false;
+      if (disposed) return;
+      if (waiting.includes(figure)) {   // not taken meanwhile (by printing)
+        take(figure);
+        mount(figure);
+      }
+      pump();
+    });
+  };
   const pump = (): void => {
     if (!painted || !warm || (observer && !located) || scheduled || disposed || waiting.length === 0) return;
     const nearby = waiting.find((f) => near.has(f) || !observer);
-    if (nearby) {
-      scheduled = true;
-      setTimeout(() => {
-        scheduled = false;
-        if (disposed || !waiting.includes(nearby)) return;
-        take(nearby);
-        mount(nearby);
-        pump();
-      }, 0);
-      return;
-    }
-    if (testMode) {
-      scheduled = true;
-      idle(() => {
-        scheduled = false;
-        const [far] = waiting;
-        if (disposed || !far) return;
-        take(far);
-        mount(far);
-        pump();
-      });
-      return;
-    }
+    if (nearby) return mountLater(nearby, (run) => setTimeout(run, 0));
+    if (testMode) return mountLater(waiting[0]!, idle);
     const unloaded = waiting.find((f) => !modules.has(f.dataset.demo!));
     if (!unloaded) return;
     scheduled = true;
