@@ -77,7 +77,8 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
   let located = false; // the observer's first report: which figures are near the screen
   const observer = typeof IntersectionObserver === 'function'
     ? new IntersectionObserver((entries) => {
-      for (const e of entries) if (e.isIntersecting) near.add(e.target);
+      // near now, not once: a reader who jumps elsewhere (a link) gets the figures there first
+      for (const e of entries) if (e.isIntersecting) near.add(e.target); else near.delete(e.target);
       located = true;
       pump();
     }, { rootMargin: '100% 0px' })

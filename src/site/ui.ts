@@ -87,7 +87,9 @@ function openTargetDisclosure(doc: Document): void {
  * above it mount and grow (their controls), and the target moves out of view. Scroll anchoring
  * does not hold it (WebKit has none; Chromium's anchor is often a figure's kept place, which the
  * mounting demo replaces): so the page keeps the target at the top until the reader scrolls,
- * types or clicks, or ten seconds have passed.
+ * types or clicks, or ten seconds have passed. A scroll the hold did not make (the scroll bar
+ * dragged, which sends no input event; a script) ends it too: the target is no longer where the
+ * hold put it.
  */
 function holdAnchorTarget(doc: Document): void {
   const win = doc.defaultView;
@@ -101,12 +103,23 @@ function holdAnchorTarget(doc: Document): void {
   const main = doc.querySelector('main');
   if (!target || !main) return;
   const inputs = ['wheel', 'touchstart', 'keydown', 'pointerdown'] as const;
-  const observer = new ResizeObserver(() => target.scrollIntoView({ block: 'start' }));
+  let heldTop: number | null = null;   // where the hold last put the target, px from the top of the screen
+  const observer = new ResizeObserver(() => {
+    target.scrollIntoView({ block: 'start' });
+    heldTop = target.getBoundingClientRect().top;
+  });
+  // A scroll event comes in the frame after the scroll; the hold's own scrolls left the target
+  // at heldTop, and a change of size in main is held again (above) before that event comes.
+  const scrolled = (): void => {
+    if (heldTop !== null && Math.abs(target.getBoundingClientRect().top - heldTop) > 2) stop();
+  };
   const stop = (): void => {
     observer.disconnect();
+    win.removeEventListener('scroll', scrolled);
     for (const type of inputs) win.removeEventListener(type, stop, true);
   };
   for (const type of inputs) win.addEventListener(type, stop, { capture: true, passive: true });
+  win.addEventListener('scroll', scrolled, { passive: true });
   win.setTimeout(stop, 10_000);
   observer.observe(main);
 }

@@ -196,3 +196,21 @@ test('a link to a figure far down its page shows that figure at the top once the
   await page.waitForTimeout(500);
   expect(await top(), 'no jump back after the reader scrolled').toBeLessThan(-300);
 });
+
+test('a scroll that sends no input (the scroll bar dragged) ends a link\'s hold too: the page is not pulled back when it grows', async ({ page }) => {
+  const id = 'fig-absolut-relativ';
+  await page.goto(`kapitel/5.html?test${glPathParam()}#${id}`);
+  const frames = () => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  await frames();   // the hold has put the figure at the top, and holds it for ten seconds
+  expect(await page.evaluate(() => scrollY)).toBeGreaterThan(1000);
+  await page.evaluate(() => scrollTo(0, 0));   // no wheel, key, touch or pointer event, as a scroll bar drag
+  await frames();
+  await page.evaluate(() => {
+    const grown = document.createElement('div');
+    grown.style.height = '600px';
+    document.querySelector('main')!.append(grown);
+  });
+  await frames();
+  await page.waitForTimeout(300);
+  expect(await page.evaluate(() => scrollY), 'still where the reader went').toBeLessThan(50);
+});

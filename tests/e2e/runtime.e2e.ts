@@ -233,6 +233,31 @@ test('the page paints before any figure mounts; figures near the screen mount fi
   expect(deep.at(-1)!.away).toBeGreaterThan(1); // the far ones came last
 });
 
+test('a reader who leaves the first screen before its figures mount gets the figures where the reader went first', async ({ page }) => {
+  await page.addInitScript(recordMounts);
+  await page.addInitScript(() => {
+    // as the first text shows, before the figures mount (they wait for it): to the last section
+    new PerformanceObserver((list, observer) => {
+      if (!list.getEntries().some((e) => e.name === 'first-contentful-paint')) return;
+      observer.disconnect();
+      document.querySelector('.chapter-text > section:last-of-type')!.scrollIntoView();
+    }).observe({ type: 'paint', buffered: true });
+  });
+  // the worker that sets up the GPU link (mount.ts waits for it) comes late, as on a slow machine
+  let delayed = 0;
+  await page.route(/warmup\.worker-[\w-]+\.js$/, async (route) => {
+    delayed++;
+    await new Promise((done) => setTimeout(done, 1000));
+    await route.continue();
+  });
+  await page.goto(`kapitel/2.html?test${glPathParam()}`);
+  await waitReady(page);
+  expect(delayed).toBe(1);
+  const mounts = await page.evaluate(() => (window as unknown as { __mounts: { index: number; away: number }[] }).__mounts);
+  expect(mounts[0]!.index, 'not a figure of the first screen').toBeGreaterThan(2);
+  expect(mounts[0]!.away).toBeLessThanOrEqual(1);
+});
+
 /** A CSS aspect-ratio as the browser gives it back ("1.33333 / 1") as a number. */
 const ratio = (css: string): number => css.split('/').map(Number).reduce((a, b) => a / b);
 
