@@ -127,7 +127,9 @@ function holdAnchorTarget(doc: Document): void {
 /**
  * Wide formulas, tables and code scroll sideways on narrow screens; make those reachable by
  * keyboard. Measured when the browser has laid them out (ResizeObserver), in the next animation
- * frame: never by forcing a layout of the whole page before its first paint.
+ * frame: never by forcing a layout of the whole page before its first paint. A formula far from
+ * the screen is not laid out at all (content-visibility, site.css), so it is laid out for its
+ * measurement, a few at a time in idle time: a keyboard reader can reach it before it is near.
  */
 function initScrollableRegions(doc: Document): void {
   const regions = [...doc.querySelectorAll<HTMLElement>('main .equation, main table, main pre')];
@@ -140,6 +142,27 @@ function initScrollableRegions(doc: Document): void {
     requestAnimationFrame(() => regions.forEach(update));
     return;
   }
+  const notLaidOut = new Set<Element>();
+  const measureNotLaidOut = (timeLeft: () => number): void => {
+    for (const el of notLaidOut) {   // at least one each time, also when idle time never came
+      notLaidOut.delete(el);
+      el.firstElementChild?.getBoundingClientRect();   // lays out this one formula
+      update(el);
+      if (timeLeft() <= 0) break;
+    }
+    if (notLaidOut.size > 0) whenIdle(measureNotLaidOut);
+  };
+  const measure = (el: Element): void => {
+    const content = el.firstElementChild;
+    // not laid out yet, and not for being in a closed disclosure: far from the screen
+    const far = typeof content?.checkVisibility === 'function' && !content.checkVisibility({ contentVisibilityAuto: true }) && !el.closest('details:not([open])');
+    if (!far) {
+      update(el);
+      return;
+    }
+    if (notLaidOut.size === 0) whenIdle(measureNotLaidOut);
+    notLaidOut.add(el);
+  };
   // The box and its content: the box changes with the window, the content (a formula as wide as
   // it is, math.css) when the math font arrives. (Asking document.fonts.ready here would itself
   // force a layout.)
@@ -148,10 +171,22 @@ function initScrollableRegions(doc: Document): void {
   const changed = new Set<Element>();
   const observer = new ResizeObserver((entries) => {
     // measured in the next frame, not in the callback, which must not cause more layout
-    if (changed.size === 0) requestAnimationFrame(() => { changed.forEach(update); changed.clear(); });
+    if (changed.size === 0) requestAnimationFrame(() => { changed.forEach(measure); changed.clear(); });
     for (const e of entries) changed.add(regionOf.get(e.target)!);
   });
   for (const part of regionOf.keys()) observer.observe(part);
+}
+
+/** Runs `task` in idle time, telling it how many milliseconds are left (Safari: a task of 8 ms). */
+function whenIdle(task: (timeLeft: () => number) => void): void {
+  if (typeof requestIdleCallback === 'function') {
+    requestIdleCallback((deadline) => task(() => deadline.timeRemaining()), { timeout: 1000 });
+    return;
+  }
+  setTimeout(() => {
+    const end = performance.now() + 8;
+    task(() => end - performance.now());
+  }, 0);
 }
 
 function storedTheme(): Theme {

@@ -4,6 +4,7 @@
 import { readFileSync, existsSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
+import { PNG } from 'pngjs';
 import { readingPages } from './site-pages';
 import { waitReady } from './fixtures';
 
@@ -276,11 +277,63 @@ test('phone layout: no horizontal scrolling, TOC above the text, wide formulas s
   // screen is wide enough it fits and leaves the tab order again
   await page.goto('kapitel/7.html');
   const wide = page.locator('#eq-7-15');
-  expect(await wide.evaluate((e) => e.scrollWidth > e.clientWidth)).toBe(true);
   await expect(wide).toHaveAttribute('tabindex', '0');
+  expect(await wide.evaluate((e) => e.scrollWidth > e.clientWidth)).toBe(true);
   await expect(page.locator('#eq-7-2')).not.toHaveAttribute('tabindex');
   await page.setViewportSize({ width: 1200, height: 900 });
   await expect(wide).not.toHaveAttribute('tabindex');
+});
+
+test('phone: prose and display formulas far from the screen are laid out only when the reader comes near; a wide formula there is reachable by keyboard before', async ({ browser }) => {
+  const context = await browser.newContext({ viewport: { width: 412, height: 823 }, deviceScaleFactor: 1.75, isMobile: true, hasTouch: true, serviceWorkers: 'block' });
+  const page = await context.newPage();
+  await page.goto('kapitel/2.html');
+  // whether the element's content is laid out (a block far away is skipped: content-visibility)
+  const laidOut = (selector: string) => page.locator(selector).first().evaluate((e) => e.checkVisibility({ contentVisibilityAuto: true }));
+  const opening = '.chapter-text > section:first-of-type > p:nth-child(-n+12) math';
+  const farText = '#s-2-4-3 p math';
+  const wide = page.locator('#s-2-4-3 > .equation');
+  // once the page has settled (its fonts, two frames): measured by then are the formulas laid out
+  await page.evaluate(() => document.fonts.ready.then(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)))));
+  expect(await laidOut(opening), 'the opening, on the first screen').toBe(true);
+  expect(await laidOut(farText), 'a paragraph three screens down').toBe(false);
+  await expect(wide, 'a formula wider than the phone, far down: in the tab order').toHaveAttribute('tabindex', '0');
+  expect(await laidOut('#s-2-4-3 > .equation > math'), 'and still not drawn').toBe(false);
+  await wide.scrollIntoViewIfNeeded();
+  await expect.poll(() => laidOut(farText)).toBe(true);
+  expect(await laidOut('#s-2-4-3 > .equation > math')).toBe(true);
+  expect(await wide.evaluate((e) => e.scrollWidth > e.clientWidth)).toBe(true);
+  await context.close();
+});
+
+test('a link at the edge of a paragraph laid out late shows its whole focus ring', async ({ page }) => {
+  await page.setViewportSize({ width: 1280, height: 900 });
+  await page.goto('kapitel/1.html?test');
+  await waitReady(page);   // every figure mounted: the text moves no more
+  // a link in a paragraph with content-visibility whose first line starts with it
+  const index = await page.locator('.chapter-text p a').evaluateAll((links) => links.findIndex((a) => {
+    const p = a.closest('p')!;
+    return getComputedStyle(p).contentVisibility === 'auto' && Math.abs(a.getClientRects()[0]!.left - p.getBoundingClientRect().left) < 1;
+  }));
+  expect(index).toBeGreaterThanOrEqual(0);
+  const link = page.locator('.chapter-text p a').nth(index);
+  await link.scrollIntoViewIfNeeded();
+  await page.keyboard.press('Shift');   // the keyboard was used: focus() shows the ring
+  await link.focus();
+  expect(await link.evaluate((a) => a.matches(':focus-visible'))).toBe(true);
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  const { ring, x, y, height } = await link.evaluate((a) => {
+    const r = a.getClientRects()[0]!;
+    return { ring: getComputedStyle(a).outlineColor, x: r.left, y: r.top, height: r.height };
+  });
+  // the strip 2 to 5 px left of the paragraph, where the ring (3 px, 2 px away) is drawn
+  const strip = PNG.sync.read(await page.screenshot({ clip: { x: x - 5, y: y + 2, width: 3, height: height - 4 } }));
+  const [r, g, b] = ring.match(/\d+/g)!.map(Number);
+  let ringPixels = 0;
+  for (let k = 0; k < strip.data.length; k += 4) {
+    if (Math.abs(strip.data[k]! - r!) + Math.abs(strip.data[k + 1]! - g!) + Math.abs(strip.data[k + 2]! - b!) < 40) ringPixels++;
+  }
+  expect(ringPixels, `pixels of the ring ${ring} left of the paragraph`).toBeGreaterThan((strip.data.length / 4) / 2);
 });
 
 

@@ -7,6 +7,7 @@ import { existsSync } from 'node:fs';
 import puppeteer, { type Browser as PuppeteerBrowser, type Page as PuppeteerPage } from 'puppeteer-core';
 import { Builder, By, Key, type WebDriver } from 'selenium-webdriver';
 import { freePort } from '../../../scripts/serve-site.mts';
+import { restingInView } from './in-page';
 
 export type EngineName = 'firefox' | 'webkit';
 /** The keys a test presses on an element. */
@@ -78,6 +79,7 @@ class Firefox implements Engine {
   }
 
   async click(selector: string): Promise<void> {
+    await this.run(restingInView, { selector });
     await this.page.click(selector);
   }
 
@@ -134,6 +136,7 @@ class WebKit implements Engine {
   }
 
   async click(selector: string): Promise<void> {
+    await this.run(restingInView, { selector });
     await this.driver.findElement(By.css(selector)).click();
   }
 

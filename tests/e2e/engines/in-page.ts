@@ -287,3 +287,13 @@ export function followLink({ selector }: { selector: string }): boolean {
   setTimeout(() => link?.click(), 50);
   return link !== null;
 }
+
+/**
+ * Scrolls the element `selector` to the middle of the screen and waits two frames: the text that
+ * comes near is laid out then (content-visibility, site.css), and the page has come to rest
+ * before a click aims at the element, as it has when a reader clicks what they see.
+ */
+export async function restingInView({ selector }: { selector: string }): Promise<void> {
+  document.querySelector(selector)?.scrollIntoView({ block: 'center' });
+  for (let frame = 0; frame < 2; frame++) await new Promise((done) => requestAnimationFrame(done));
+}
