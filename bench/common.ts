@@ -25,6 +25,9 @@ export function pages(dist = 'dist'): string[] {
   return [...top.sort(), ...chapters.sort((a, b) => a.localeCompare(b, 'de', { numeric: true }))];
 }
 
+/** The value of the command-line option `--name=value`, or undefined. */
+export const arg = (name: string): string | undefined => process.argv.find((a) => a.startsWith(`--${name}=`))?.slice(name.length + 3);
+
 export const median = (xs: number[]) => quantile(xs, 0.5);
 export function quantile(xs: number[], q: number): number {
   if (xs.length === 0) return NaN;

@@ -11,14 +11,13 @@ import { existsSync, readFileSync, statSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { chromium, type Browser } from '@playwright/test';
 import { chromiumExecutable } from '../playwright.config';
-import { benchChromiumArgs, fmt, median, pages, table, verdict } from './common';
+import { arg, benchChromiumArgs, fmt, median, pages, table, verdict } from './common';
 
 const LOADS = Number(process.env.BENCH_LOADS ?? 5);
 const target = { fcp: 600, dcl: 900, longTask: 200, htmlKb: 400 };
 
 interface Build { readonly label: string; readonly dir: string; readonly port: number; server?: ChildProcess }
 
-const arg = (name: string) => process.argv.find((a) => a.startsWith(`--${name}=`))?.slice(name.length + 3);
 const builds: Build[] = [{ label: 'new', dir: 'dist', port: Number(process.env.BENCH_PORT ?? 4490) }];
 const compare = arg('compare');
 if (compare) builds.unshift({ label: 'old', dir: resolve(compare), port: builds[0]!.port + 1 });
