@@ -22,6 +22,7 @@
 // Programs are the page's (one per shader pair, shaders.ts): the uniform values each demo sets
 // are recorded and put back before its frame (restoreUniforms). A still frame is drawn
 // multisampled, a frame in motion (playing, dragged) without (multisample.ts, inMotion).
+import { whenIdle } from './idle';
 import { Multisample } from './multisample';
 import { beforeSnapshotEvent } from './print';
 import { clearShaderCache, isShared } from './shaders';
@@ -510,10 +511,7 @@ class Host {
    */
   private prepareBuffers(): void {
     if (this.preparingBuffers) return;
-    const idle = (task: () => void): void => {
-      if (typeof requestIdleCallback === 'function') requestIdleCallback(task, { timeout: 1000 });
-      else setTimeout(task, 0);   // Safari: no requestIdleCallback
-    };
+    const idle = (task: () => void): void => whenIdle(task, 1000);
     const largest = () => {
       const sized = [...this.slots.values()].filter((s) => s.width > 0 && s.height > 0);
       return { width: Math.max(0, ...sized.map((s) => s.width)), height: Math.max(0, ...sized.map((s) => s.height)) };

@@ -1,6 +1,7 @@
 // mountFigures: every <figure data-demo="chapter/name"> on the page gets its demo.
 import { type DemoModule, type Dispose, showFigureError } from './demo';
 import { host } from './host';
+import { whenIdle } from './idle';
 import { beforeSnapshotEvent } from './print';
 import { testMode } from './testmode';
 import { gpuWarmedUp } from './warmup';
@@ -204,8 +205,7 @@ function afterFirstPaint(run: () => void): void {
   requestAnimationFrame(() => setTimeout(run, 0));
 }
 
-/** In idle time where the browser tells (requestIdleCallback), else soon; never later than 200 ms. */
+/** In idle time where the browser tells, else soon; never later than 200 ms. */
 function idle(run: () => void): void {
-  if (typeof requestIdleCallback === 'function') requestIdleCallback(run, { timeout: 200 });
-  else setTimeout(run, 16);
+  whenIdle(run, 200, 16);
 }

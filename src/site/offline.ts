@@ -5,6 +5,7 @@
 // Only in a production build and only where the browser has service workers (detected, never
 // assumed); without them the site works as before, online.
 import './offline.css';
+import { whenIdle } from '../gl/idle';
 
 export const updateText = 'Neue Version verfügbar – neu laden';
 
@@ -16,8 +17,7 @@ export function initOffline(doc: Document = document): void {
   if (!manifest) return;
   const root = new URL('./', manifest.href);
   const start = (): void => {
-    const idle = (fn: () => void): unknown => ('requestIdleCallback' in window ? requestIdleCallback(fn, { timeout: 2000 }) : setTimeout(fn, 200));
-    idle(() => void register(doc, new URL('sw.js', root).href, root.href));
+    whenIdle(() => void register(doc, new URL('sw.js', root).href, root.href), 2000, 200);
   };
   if (doc.readyState === 'complete') start();
   else addEventListener('load', start, { once: true });

@@ -2,6 +2,7 @@
 // place and exercise progress, and print snapshots of the live figures. Everything else on the page was built at build time.
 import './math.css';
 import './site.css';
+import { whenIdle } from '../gl/idle';
 import { beforeSnapshotEvent } from '../gl/print';
 import { initProgress } from './progress';
 import { initReadingPlace, rememberSection } from './reading-place';
@@ -150,7 +151,7 @@ function initScrollableRegions(doc: Document): void {
       update(el);
       if (timeLeft() <= 0) break;
     }
-    if (notLaidOut.size > 0) whenIdle(measureNotLaidOut);
+    if (notLaidOut.size > 0) whenIdle(measureNotLaidOut, 1000);
   };
   const measure = (el: Element): void => {
     const content = el.firstElementChild;
@@ -160,7 +161,7 @@ function initScrollableRegions(doc: Document): void {
       update(el);
       return;
     }
-    if (notLaidOut.size === 0) whenIdle(measureNotLaidOut);
+    if (notLaidOut.size === 0) whenIdle(measureNotLaidOut, 1000);
     notLaidOut.add(el);
   };
   // The box and its content: the box changes with the window, the content (a formula as wide as
@@ -175,18 +176,6 @@ function initScrollableRegions(doc: Document): void {
     for (const e of entries) changed.add(regionOf.get(e.target)!);
   });
   for (const part of regionOf.keys()) observer.observe(part);
-}
-
-/** Runs `task` in idle time, telling it how many milliseconds are left (Safari: a task of 8 ms). */
-function whenIdle(task: (timeLeft: () => number) => void): void {
-  if (typeof requestIdleCallback === 'function') {
-    requestIdleCallback((deadline) => task(() => deadline.timeRemaining()), { timeout: 1000 });
-    return;
-  }
-  setTimeout(() => {
-    const end = performance.now() + 8;
-    task(() => end - performance.now());
-  }, 0);
 }
 
 function storedTheme(): Theme {

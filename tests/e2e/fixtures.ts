@@ -97,6 +97,11 @@ export async function waitReady(page: Page): Promise<void> {
   await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
 }
 
+/** Waits until the page has shown two more frames: what a change started has been laid out and drawn. */
+export async function twoFrames(page: Page): Promise<void> {
+  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+}
+
 /**
  * The runtime path this Playwright project forces (`metadata.glPath` in playwright.config.ts,
  * e.g. 'element+2d'), as the query parameter test mode reads; '' for the browser's own choice.

@@ -3,7 +3,7 @@
 // other figures at their start. Garbage links, the clipboard refused, no history entries.
 import { type Locator, type Page } from '@playwright/test';
 import { changeFigure, figureState, lastCopied, recordClipboard } from './engines/in-page';
-import { canvasOf, expect, glPathParam, openPage, test, waitReady } from './fixtures';
+import { canvasOf, expect, glPathParam, openPage, test, twoFrames, waitReady } from './fixtures';
 
 /** The text of figure `id` (readouts, matrices, tables, labels). */
 const textOf = async (page: Page, id: string) => (await page.evaluate(figureState, { id })).text;
@@ -200,17 +200,16 @@ test('a link to a figure far down its page shows that figure at the top once the
 test('a scroll that sends no input (the scroll bar dragged) ends a link\'s hold too: the page is not pulled back when it grows', async ({ page }) => {
   const id = 'fig-absolut-relativ';
   await page.goto(`kapitel/5.html?test${glPathParam()}#${id}`);
-  const frames = () => page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
-  await frames();   // the hold has put the figure at the top, and holds it for ten seconds
+  await twoFrames(page);   // the hold has put the figure at the top, and holds it for ten seconds
   expect(await page.evaluate(() => scrollY)).toBeGreaterThan(1000);
   await page.evaluate(() => scrollTo(0, 0));   // no wheel, key, touch or pointer event, as a scroll bar drag
-  await frames();
+  await twoFrames(page);
   await page.evaluate(() => {
     const grown = document.createElement('div');
     grown.style.height = '600px';
     document.querySelector('main')!.append(grown);
   });
-  await frames();
+  await twoFrames(page);
   await page.waitForTimeout(300);
   expect(await page.evaluate(() => scrollY), 'still where the reader went').toBeLessThan(50);
 });

@@ -1,7 +1,7 @@
 // The GL runtime: one shared context for many demos, state isolation, context loss, shader
 // errors, unknown demos, idle pages, disposal.
 import { type Page } from '@playwright/test';
-import { canvasOf, expect, glPathParam, openDemo, openPage, pixelAt, redrawn, test, waitReady } from './fixtures';
+import { canvasOf, expect, glPathParam, openDemo, openPage, pixelAt, redrawn, test, twoFrames, waitReady } from './fixtures';
 
 const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
 
@@ -115,7 +115,7 @@ test('an animation stops drawing off-screen and resumes on-screen', async ({ pag
   const frames = async () => Number(await triangle.getAttribute('data-frames'));
   await expect.poll(frames, { timeout: 30_000 }).toBeGreaterThan(3);   // playing
   await page.locator('figure').last().scrollIntoViewIfNeeded();
-  await page.evaluate(() => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r))));
+  await twoFrames(page);
   await page.waitForTimeout(300);                              // a frame in flight may still land
   const off = await frames();
   await page.waitForTimeout(1000);

@@ -6,7 +6,7 @@ import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
 import { PNG } from 'pngjs';
 import { readingPages } from './site-pages';
-import { waitReady } from './fixtures';
+import { twoFrames, waitReady } from './fixtures';
 
 const pages = ['index.html', 'kapitel/1.html', 'glossar.html'];
 
@@ -321,7 +321,7 @@ test('a link at the edge of a paragraph laid out late shows its whole focus ring
   await page.keyboard.press('Shift');   // the keyboard was used: focus() shows the ring
   await link.focus();
   expect(await link.evaluate((a) => a.matches(':focus-visible'))).toBe(true);
-  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  await twoFrames(page);
   const { ring, x, y, height } = await link.evaluate((a) => {
     const r = a.getClientRects()[0]!;
     return { ring: getComputedStyle(a).outlineColor, x: r.left, y: r.top, height: r.height };
