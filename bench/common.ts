@@ -28,6 +28,13 @@ export function pages(dist = 'dist'): string[] {
 /** The value of the command-line option `--name=value`, or undefined. */
 export const arg = (name: string): string | undefined => process.argv.find((a) => a.startsWith(`--${name}=`))?.slice(name.length + 3);
 
+/** --settle=MS of the first-frame benches: how long the page rests before the first figure is scrolled to. */
+export function settle(): number {
+  const ms = Number(arg('settle') ?? 0);
+  if (!Number.isFinite(ms) || ms < 0) throw new Error(`--settle=${arg('settle')}: expected milliseconds ≥ 0`);
+  return ms;
+}
+
 export const median = (xs: number[]) => quantile(xs, 0.5);
 export function quantile(xs: number[], q: number): number {
   if (xs.length === 0) return NaN;
@@ -49,7 +56,9 @@ export function table(title: string, head: string[], rows: (string | number)[][]
 }
 
 /** Scrolls every figure of a page (test mode, ready) into view in turn, each until it drew or failed. */
-export async function showEveryFigure(page: Page): Promise<void> {
+export async function showEveryFigure(page: Page, settleMs = settle()): Promise<void> {
+  // --settle=MS: the reader waits that long on the first screen before scrolling (default 0: at once)
+  if (settleMs > 0) await page.waitForTimeout(settleMs);
   const figures = page.locator('figure[data-demo]');
   for (let i = 0; i < await figures.count(); i++) {
     const figure = figures.nth(i);

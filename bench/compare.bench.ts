@@ -4,19 +4,20 @@
 //   BENCH_PORT=4621 node --import tsx bench/compare.bench.ts /tmp/old dist --rounds=3
 // Per figure the median over the rounds of its first frame after scrolling into view, and for
 // the two animations of issue 13 the frame intervals over 3 s (the same measurements as
-// site.bench.ts). Prints figures, never passes or fails. --only=pages or --only=animation.
+// site.bench.ts). Prints figures, never passes or fails. --only=pages or --only=animation;
+// --settle=MS waits that long after a page is ready before its first figure is scrolled to.
 import { spawn, type ChildProcess } from 'node:child_process';
 import { existsSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { chromium, type Browser } from '@playwright/test';
 import { chromiumExecutable } from '../playwright.config';
-import { benchChromiumArgs, fmt, frameIntervals, median, quantile, showEveryFigure } from './common';
+import { arg, benchChromiumArgs, fmt, frameIntervals, median, quantile, settle, showEveryFigure } from './common';
 
 const dirs = process.argv.slice(2).filter((a) => !a.startsWith('--'));
-const rounds = Number(process.argv.find((a) => a.startsWith('--rounds='))?.slice(9) ?? 3);
-const only = process.argv.find((a) => a.startsWith('--only='))?.slice(7);
+const rounds = Number(arg('rounds') ?? 3);
+const only = arg('only');
 const port = Number(process.env.BENCH_PORT ?? 4490);
-if (dirs.length !== 2) throw new Error('usage: compare.bench.ts <old dist> <new dist> [--rounds=3] [--only=pages|animation]');
+if (dirs.length !== 2) throw new Error('usage: compare.bench.ts <old dist> <new dist> [--rounds=3] [--only=pages|animation] [--settle=MS]');
 
 async function firstFrames(browser: Browser, root: string, path: string): Promise<Map<string, number>> {
   const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
@@ -37,7 +38,7 @@ async function main(): Promise<void> {
   const roots = dirs.map((_, i) => `http://127.0.0.1:${port + i}/lehrbuch/`);
   const browser = await chromium.launch({ executablePath: chromiumExecutable, args: benchChromiumArgs() });
   try {
-    console.log(`${dirs[0]} (old) vs ${dirs[1]} (new), ${rounds} rounds, ${new Date().toISOString().slice(0, 16)}`);
+    console.log(`${dirs[0]} (old) vs ${dirs[1]} (new), ${rounds} rounds, first figure scrolled to ${settle()} ms after ready, ${new Date().toISOString().slice(0, 16)}`);
     if (only !== 'animation') {
       const pages = readdirSync(join(dirs[1]!, 'kapitel')).filter((f) => f.endsWith('.html')).map((f) => `kapitel/${f}`)
         .sort((a, b) => a.localeCompare(b, 'de', { numeric: true }));

@@ -19,6 +19,8 @@
 //   worker precaches (files and MB, read from dist/sw.js), the PDF edition (MB and pages, read with
 //   pdf.js; npm run bench builds it with npm run build when a browser is there).
 // Run one part alone: npm run bench:site -- --only=files, --only=pages (the first three tables) or --only=animation.
+// --settle=MS: each page rests that long after it is ready before its first figure is scrolled
+// to (default 0, at once; a reader reads the first screen first).
 //
 // - JavaScript per page: every script the page loaded while all its figures were shown,
 //   gzipped; CSS and fonts (mostly KaTeX) counted apart. Budget: JS under 80 kB gzip.
@@ -28,10 +30,10 @@ import { join } from 'node:path';
 import { gzipSync } from 'node:zlib';
 import { chromium, type Browser } from '@playwright/test';
 import { chromiumExecutable } from '../playwright.config';
-import { benchChromiumArgs, fmt, frameIntervals, median, pages, quantile, showEveryFigure, table } from './common';
+import { arg, benchChromiumArgs, fmt, frameIntervals, median, pages, quantile, settle, showEveryFigure, table } from './common';
 
 const port = Number(process.env.BENCH_PORT ?? 4490);
-const only = process.argv.find((a) => a.startsWith('--only='))?.slice('--only='.length);
+const only = arg('only');
 if (only && !['files', 'pages', 'animation'].includes(only)) throw new Error(`--only=${only}: expected --only=files, --only=pages or --only=animation`);
 const root = `http://127.0.0.1:${port}/lehrbuch/`;
 // BENCH_DIST=dir measures another build (e.g. the old one, built with vite build --outDir).
@@ -200,7 +202,7 @@ async function main(): Promise<void> {
       pageRows.push([path, stats.length, idle.atLoad, fmt(idle.perSecond), fmt(idleDefault.perSecond), fmt(jsKb), jsKb < 80 ? 'ok' : 'MISS', fmt(cssFontKb)]);
     }
     if (only !== 'animation') {
-      table('First frame after scrolling into view (budget 100 ms)', ['demo', 'page', 'ms', 'budget'], firstRows);
+      table(`First frame after scrolling into view${settle() > 0 ? `, the first ${settle()} ms after the page is ready` : ''} (budget 100 ms)`, ['demo', 'page', 'ms', 'budget'], firstRows);
       const ff = firstRows.map((r) => Number(r[2])).filter(Number.isFinite);
       const p95 = quantile(ff, 0.95), max = Math.max(...ff);
       console.log(`all ${ff.length} figures: median ${fmt(median(ff))} ms, p95 ${fmt(p95)} ms, max ${fmt(max)} ms`

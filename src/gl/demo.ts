@@ -391,12 +391,6 @@ export class Demo implements Client {
     if (this.options.animated) this.addAnimationLinkParts();
     this.restoreFromLink();
     this.addLinkButton();
-    if (!host.context()) {
-      this.showMessage(NO_WEBGL_MESSAGE, 'demo-nowebgl');
-      // Nothing to control: only the message stays, as tall as its text.
-      this.body.classList.add('demo-unavailable');
-      return () => this.body.remove();
-    }
     host.add(this);
     host.request();
     return () => {
@@ -421,6 +415,13 @@ export class Demo implements Client {
       const text = this.description();
       if (this.status.textContent !== text) this.status.textContent = text;
     }
+  }
+
+  /** Host: the browser has no WebGL2. */
+  unavailable(): void {
+    this.showMessage(NO_WEBGL_MESSAGE, 'demo-nowebgl');
+    // Nothing to control: only the message stays, as tall as its text.
+    this.body.classList.add('demo-unavailable');
   }
 
   /** Host: init, reshape or display threw. */

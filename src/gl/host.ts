@@ -27,6 +27,7 @@ import { Multisample } from './multisample';
 import { beforeSnapshotEvent } from './print';
 import { clearShaderCache, isShared } from './shaders';
 import { forcedGlPath, testMode } from './testmode';
+import { gpuQuiet } from './warmup';
 
 /** What `display` gets each frame. */
 export interface Frame {
@@ -60,6 +61,8 @@ export interface Client {
   afterFrame(frames: number): void;
   /** init/reshape/display threw. */
   fail(error: unknown): void;
+  /** The browser has no WebGL2: the host has let go of this demo, which shows why instead. */
+  unavailable(): void;
 }
 
 /** The host's bookkeeping of one demo, private to this module. */
@@ -117,6 +120,8 @@ class Host {
   private canvas: OffscreenCanvas | HTMLCanvasElement | null = null;
   private gl: WebGL2RenderingContext | null = null;
   private unavailable = false;
+  /** The GPU process answers quickly (warmup.ts): demos not on the screen may set up now. */
+  private quiet = false;
   /** Chosen with the context; null until the browser has answered whether bitmap crops show. */
   path: GlPath | null = null;
   private pathChosen: Promise<void> | null = null;
@@ -175,6 +180,10 @@ class Host {
     const found = webgl2Enabled() ? createSharedContext(forcedGlPath === 'element+2d') : null;
     if (!found) {
       this.unavailable = true;
+      for (const client of [...this.slots.keys()]) {
+        this.remove(client);
+        client.unavailable();
+      }
       return null;
     }
     const { canvas, gl } = found;
@@ -187,17 +196,29 @@ class Host {
       this.onLost();
     });
     canvas.addEventListener('webglcontextrestored', () => this.onRestored());
+    // Asked when the first demo was added: known by now, the first frame follows in this pass.
+    this.path ??= pathKnownFor(canvas);
     this.pathChosen = choosePath(canvas).then((path) => {
       this.path ??= path;     // unless printing came first (drawForPrint)
       this.request();
     });
+    this.prepareBuffers();
     return gl;
   }
 
   add(client: Client): void {
+    if (this.unavailable) {
+      client.unavailable();
+      return;
+    }
     if (!this.printHooked) {
       addEventListener(beforeSnapshotEvent, () => this.drawForPrint());
       this.printHooked = true;
+      void askCropsShow();
+      void gpuQuiet().then(() => {
+        this.quiet = true;
+        this.request();
+      });
     }
     const slot = new Slot(client);
     this.slots.set(client, slot);
@@ -299,7 +320,7 @@ class Host {
 
   private pass(now: number): void {
     this.raf = 0;
-    const gl = this.gl;
+    const gl = this.gl ?? this.contextWhenWanted();
     const landed: Promise<void>[] = [];
     if (gl && !this.path) {
       // The browser has not answered yet how frames may reach the figures: ask again after it did.
@@ -317,8 +338,10 @@ class Host {
       }
       if ([...this.slots.values()].some((c) => c.visible && !c.failed && ((c.client.playing && !testMode) || c.rough))) this.request();
       // Linking shaders is the slow part of a first frame (SwiftShader: 5-100 ms): demos about
-      // to scroll into view run init ahead of time, one per animation frame.
-      const ahead = [...this.slots.values()].find((c) => c.near && !c.visible && !c.initialized && !c.failed && c.width > 0);
+      // to scroll into view run init ahead of time, one per animation frame, once the GPU
+      // process answers quickly (while it shows the loading page, a link status waits behind
+      // that: 110 ms and more).
+      const ahead = this.quiet && [...this.slots.values()].find((c) => c.near && !c.visible && !c.initialized && !c.failed && c.width > 0);
       if (ahead) {
         this.initAhead(gl, ahead);
         this.request();
@@ -330,6 +353,17 @@ class Host {
       for (const w of waiters) w();
       this.checkReady();
     });
+  }
+
+  /**
+   * The shared context, created in the first pass with a demo on the screen, or within a screen
+   * of it once the GPU process answers quickly: while the page loads, creating it waited behind
+   * the GPU process for 90-250 ms (Lighthouse's phone, kapitel/3; warmup.ts). A demo's mount only
+   * adds its controls.
+   */
+  private contextWhenWanted(): WebGL2RenderingContext | null {
+    const wanted = [...this.slots.values()].some((c) => c.width > 0 && (c.visible || (c.near && this.quiet)));
+    return wanted ? this.context() : null;
   }
 
   /** Playing, or drawn a moment ago (dragged): then its frames may be drawn without multisampling. */
@@ -732,7 +766,11 @@ function fitCanvas(canvas: OffscreenCanvas | HTMLCanvasElement, width: number, h
  * a throw-away canvas and give its context back at once.
  */
 function webgl2Enabled(): boolean {
-  const probe = document.createElement('canvas').getContext('webgl2');
+  // 1 x 1 pixels and no buffers beyond colour: the default (300 x 150, antialiased, with depth)
+  // took 17-68 ms of the page load in SwiftShader (Lighthouse's phone, kapitel/3).
+  const canvas = document.createElement('canvas');
+  canvas.width = canvas.height = 1;
+  const probe = canvas.getContext('webgl2', { alpha: false, antialias: false, depth: false, stencil: false });
   probe?.getExtension('WEBGL_lose_context')?.loseContext();
   return probe !== null;
 }
@@ -762,9 +800,23 @@ function createSharedContext(onElement: boolean): { canvas: OffscreenCanvas | HT
 
 /** Chooses how frames reach the figures (see GlPath); test mode may force a path (`?glpath=`). */
 async function choosePath(canvas: OffscreenCanvas | HTMLCanvasElement): Promise<GlPath> {
+  await askCropsShow();
+  return pathKnownFor(canvas)!;
+}
+
+let cropsShowAsked: Promise<boolean> | null = null;
+let cropsShow: boolean | undefined;
+
+/** The browser's answer to bitmapCropsShow, asked once per page. */
+function askCropsShow(): Promise<boolean> {
+  return (cropsShowAsked ??= bitmapCropsShow().then((answer) => (cropsShow = answer)));
+}
+
+/** choosePath's answer where it needs nothing more from the browser, else null. */
+function pathKnownFor(canvas: OffscreenCanvas | HTMLCanvasElement): GlPath | null {
   if (canvas instanceof HTMLCanvasElement) return 'element+2d';
   if (forcedGlPath === 'offscreen+2d') return 'offscreen+2d';
-  return (await bitmapCropsShow()) ? 'offscreen+bitmap' : 'offscreen+2d';
+  return cropsShow === undefined ? null : cropsShow ? 'offscreen+bitmap' : 'offscreen+2d';
 }
 
 /**

@@ -331,7 +331,12 @@ test('kapitel/1.html: all 15 figures mount in place, formulas are typeset, no co
   await expect(page.locator('main merror')).toHaveCount(0);
   await expect(page.locator('#eq-1-1')).toContainText('(1.1)');
   await expect(page.locator('#eq-1-2')).toContainText('(1.2)');
-  expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);   // one shared context for all figures
+  // One shared context for all figures: the first and the last drawn, still one.
+  for (const figure of [figures.first(), figures.last()]) {
+    await figure.scrollIntoViewIfNeeded();
+    await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+  }
+  expect(await page.evaluate(() => window.__gl!.contexts)).toBe(1);
 });
 
 test('kapitel/1.html: every glossary term links back to its <dfn> and every <dfn> of the chapter is in the glossary', async ({ page }) => {

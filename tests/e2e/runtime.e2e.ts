@@ -318,4 +318,54 @@ test.describe('the GPU link set up in a worker', () => {
     await open(page);
     await drawn(page);
   });
+
+  // While the page loads, the GPU process is busy showing it, and every GL call that waits for
+  // it waits behind that. The worker tells when it answers quickly again; only then does a
+  // figure near the screen, but not on it, create the context and set up ahead of time.
+  test('a figure near the screen sets up only once the worker finds the GPU process quiet, and before it is seen', async ({ page }) => {
+    await page.setViewportSize({ width: 412, height: 823 });
+    await page.route(/warmup\.worker-[\w-]+\.js$/, (route) => route.fulfill({
+      contentType: 'text/javascript',
+      body: `const gl = new OffscreenCanvas(1, 1).getContext('webgl2');
+        postMessage({ kind: 'linked', created: gl !== null });
+        setTimeout(() => postMessage({ kind: 'quiet' }), 2500);`,
+    }));
+    await page.addInitScript(() => {
+      const seen = { quiet: 0, context: 0, link: 0 };
+      (window as unknown as { __setUp: typeof seen }).__setUp = seen;
+      const Original = window.Worker;
+      window.Worker = class extends Original {
+        constructor(url: string | URL, options?: WorkerOptions) {
+          super(url, options);
+          this.addEventListener('message', (e: MessageEvent<{ kind?: string }>) => {
+            if (e.data?.kind === 'quiet') seen.quiet = performance.now();
+          });
+        }
+      };
+      const watch = (): void => {
+        const gl = window.__gl;
+        if (gl && !seen.context && gl.contexts > 0) seen.context = performance.now();
+        if (gl && !seen.link && gl.links > 0) seen.link = performance.now();
+        requestAnimationFrame(watch);
+      };
+      requestAnimationFrame(watch);
+    });
+    await page.goto(`kapitel/3.html?test${glPathParam()}`);
+    await waitReady(page);
+    const figure = page.locator('#fig-bitmap');
+    const place = await figure.evaluate((f) => f.getBoundingClientRect().top - innerHeight);
+    expect(place, 'below the first screen, within a screen of it').toBeGreaterThan(0);
+    expect(place).toBeLessThan(823);
+    await page.waitForFunction(() => (window as unknown as { __setUp: { link: number } }).__setUp.link > 0);
+    const seen = await page.evaluate(() => (window as unknown as { __setUp: { quiet: number; context: number; link: number } }).__setUp);
+    expect(seen.quiet).toBeGreaterThan(0);
+    expect(seen.context, 'the context is created after the worker said quiet').toBeGreaterThanOrEqual(seen.quiet);
+    expect(seen.link).toBeGreaterThanOrEqual(seen.quiet);
+    expect(seen.link - seen.quiet, 'and soon after').toBeLessThan(2000);
+    await expect(figure, 'not drawn: nobody sees it yet').toHaveAttribute('data-frames', '0');
+    const links = await page.evaluate(() => window.__gl!.links);
+    await figure.locator('canvas.demo-canvas').scrollIntoViewIfNeeded();
+    await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
+    expect(await page.evaluate(() => window.__gl!.links), 'set up ahead: its first frame links nothing').toBe(links);
+  });
 });

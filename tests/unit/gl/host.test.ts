@@ -76,7 +76,9 @@ describe('resetState', () => {
 /** The browser parts the host uses, as stand-ins. */
 class Browser {
   frameCallbacks: FrameRequestCallback[] = [];
-  observers: { kind: 'intersection' | 'resize'; callback: (entries: unknown[]) => void; targets: Set<Element> }[] = [];
+  observers: { kind: 'intersection' | 'resize'; callback: (entries: unknown[]) => void; targets: Set<Element>; margin?: string }[] = [];
+  /** What getContext('webgl2') answers: a FakeGL, or null (a browser without WebGL2). */
+  webgl2 = true;
   /** What createImageBitmap does with a cut-out (x, y, w, h given): resolve or reject. */
   cropRefused = false;
   crops = 0;
@@ -97,7 +99,7 @@ class Browser {
         browser.offscreens.push(this);
       }
       getContext(kind: string) {
-        if (kind !== 'webgl2') return null;
+        if (kind !== 'webgl2' || !browser.webgl2) return null;
         const f = new FakeGL();
         browser.fakes.push(f);
         return f;
@@ -114,8 +116,8 @@ class Browser {
     }
     const observer = (kind: 'intersection' | 'resize') => class {
       entry: Browser['observers'][number];
-      constructor(callback: (entries: unknown[]) => void) {
-        this.entry = { kind, callback, targets: new Set() };
+      constructor(callback: (entries: unknown[]) => void, options?: IntersectionObserverInit) {
+        this.entry = { kind, callback, targets: new Set(), margin: options?.rootMargin };
         browser.observers.push(this.entry);
       }
       observe(target: Element) {
@@ -140,7 +142,7 @@ class Browser {
     vi.stubGlobal('requestAnimationFrame', (cb: FrameRequestCallback) => browser.frameCallbacks.push(cb));
     vi.stubGlobal('cancelAnimationFrame', () => {});
     vi.spyOn(HTMLCanvasElement.prototype, 'getContext').mockImplementation(function (this: HTMLCanvasElement, kind: string) {
-      if (kind === 'webgl2') return new FakeGL() as unknown as RenderingContext;   // webgl2Enabled's probe
+      if (kind === 'webgl2') return browser.webgl2 ? new FakeGL() as unknown as RenderingContext : null;   // webgl2Enabled's probe
       if (kind === 'bitmaprenderer') {
         const canvas = this;
         return { transferFromImageBitmap: (b: { width: number }) => browser.shown.push({ canvas, width: b.width }) } as unknown as RenderingContext;
@@ -166,6 +168,14 @@ class Browser {
     }
   }
 
+  /** The canvas is laid out `width` device pixels wide, within a screen of the screen but not on it. */
+  near(canvas: HTMLCanvasElement, width: number): void {
+    this.layout(canvas, width);
+    for (const o of this.observers) {
+      if (o.kind === 'intersection' && o.margin && o.targets.has(canvas)) o.callback([{ target: canvas, isIntersecting: true }]);
+    }
+  }
+
   /** The canvas is laid out `width` device pixels wide and in view. */
   show(canvas: HTMLCanvasElement, width: number): void {
     for (const o of this.observers) {
@@ -182,8 +192,9 @@ async function settle(): Promise<void> {
   await new Promise((r) => setTimeout(r, 0));
 }
 
-function client(listener: GLEventListener): Client & { frames: number; failures: unknown[] } {
+function client(listener: GLEventListener): Client & { frames: number; failures: unknown[]; told: number } {
   const c = {
+    told: 0,
     canvas: document.createElement('canvas'),
     listener,
     aspect: 2,
@@ -195,6 +206,9 @@ function client(listener: GLEventListener): Client & { frames: number; failures:
     },
     fail(error: unknown) {
       c.failures.push(error);
+    },
+    unavailable() {
+      c.told++;
     },
   };
   document.body.append(c.canvas);
@@ -333,5 +347,79 @@ describe('the host', () => {
     expect(narrow.frames).toBe(1);
     expect(browser.shown.filter((s) => s.canvas === narrow.canvas).map((s) => s.width)).toEqual([100]);
     expect(narrow.failures).toEqual([]);
+  });
+});
+
+describe('when the host sets up', () => {
+  let browser: Browser;
+  let host: typeof import('../../../src/gl/host')['host'];
+  let quiet: () => void;
+
+  beforeEach(async () => {
+    vi.resetModules();
+    browser = new Browser();
+    browser.install();
+    // The worker's verdict on the GPU process (warmup.ts), given by the test.
+    const answered = new Promise<void>((resolve) => (quiet = resolve));
+    vi.doMock('../../../src/gl/warmup', () => ({ gpuQuiet: () => answered, gpuWarmedUp: () => Promise.resolve() }));
+    ({ host } = await import('../../../src/gl/host'));
+  });
+
+  afterEach(() => {
+    vi.doUnmock('../../../src/gl/warmup');
+    vi.unstubAllGlobals();
+    vi.restoreAllMocks();
+    document.body.replaceChildren();
+  });
+
+  test('a demo added creates no context; the first pass with a demo on the screen does, before the GPU process is quiet', async () => {
+    const demo = client({ init() {}, display() {} });
+    host.add(demo);
+    browser.layout(demo.canvas, 200);
+    await browser.frames(3);
+    expect(browser.fakes).toHaveLength(0);
+    browser.show(demo.canvas, 200);
+    await browser.frames();
+    expect(browser.fakes).toHaveLength(1);
+    expect(demo.frames, 'the way frames reach the figure was asked when it was added: drawn in the same pass').toBe(1);
+    expect(demo.told).toBe(0);
+  });
+
+  test('a demo near the screen sets up (context, init) only once the GPU process answers quickly, then before it is seen', async () => {
+    let inits = 0;
+    const demo = client({ init() { inits++; }, display() {} });
+    host.add(demo);
+    browser.near(demo.canvas, 200);
+    await browser.frames(3);
+    expect(browser.fakes).toHaveLength(0);
+    expect(inits).toBe(0);
+    quiet();
+    await settle();
+    await browser.frames(3);
+    expect(browser.fakes).toHaveLength(1);
+    expect(inits).toBe(1);
+    expect(demo.frames).toBe(0);                  // set up ahead, not drawn: nobody sees it yet
+    browser.show(demo.canvas, 200);
+    await browser.frames();
+    expect(demo.frames).toBe(1);
+    expect(inits).toBe(1);
+  });
+
+  test('without WebGL2 every demo is told and let go, also one added afterwards; nothing is drawn', async () => {
+    browser.webgl2 = false;
+    const shown = client({ init() {}, display() {} });
+    const far = client({ init() {}, display() {} });
+    host.add(shown);
+    host.add(far);
+    browser.show(shown.canvas, 200);
+    await browser.frames(2);
+    expect([shown.told, far.told]).toEqual([1, 1]);
+    expect(host.stats()).toEqual([]);
+    const later = client({ init() {}, display() {} });
+    host.add(later);
+    expect(later.told).toBe(1);
+    await browser.frames(2);
+    expect(shown.frames + far.frames + later.frames).toBe(0);
+    expect([shown.told, far.told]).toEqual([1, 1]);
   });
 });
