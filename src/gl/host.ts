@@ -148,7 +148,7 @@ class Host {
   private raf = 0;
   /** The demo drawn alone in the previous pass: drawn alone again, it gets the buffer at its size. */
   private drawnAlone: Slot | null = null;
-  private printHooked = false;
+  private started = false;
   /** prepareBuffers is at work (in idle tasks), and the largest size it has prepared. */
   private preparingBuffers = false;
   private preparedFor = { width: 0, height: 0 };
@@ -211,15 +211,7 @@ class Host {
       client.unavailable();
       return;
     }
-    if (!this.printHooked) {
-      addEventListener(beforeSnapshotEvent, () => this.drawForPrint());
-      this.printHooked = true;
-      void askCropsShow();
-      void gpuQuiet().then(() => {
-        this.quiet = true;
-        this.request();
-      });
-    }
+    if (!this.started) this.start();
     const slot = new Slot(client);
     this.slots.set(client, slot);
     this.byCanvas.set(client.canvas, slot);
@@ -229,6 +221,17 @@ class Host {
     this.io.observe(client.canvas);
     this.nearIo.observe(client.canvas);
     this.ro.observe(client.canvas);
+  }
+
+  /** With the page's first demo: printing hooked, and the browser asked what the first frames need. */
+  private start(): void {
+    this.started = true;
+    addEventListener(beforeSnapshotEvent, () => this.drawForPrint());
+    void askCropsShow();
+    void gpuQuiet().then(() => {
+      this.quiet = true;
+      this.request();
+    });
   }
 
   remove(client: Client): void {
@@ -341,7 +344,7 @@ class Host {
       // to scroll into view run init ahead of time, one per animation frame, once the GPU
       // process answers quickly (while it shows the loading page, a link status waits behind
       // that: 110 ms and more).
-      const ahead = this.quiet && [...this.slots.values()].find((c) => c.near && !c.visible && !c.initialized && !c.failed && c.width > 0);
+      const ahead = [...this.slots.values()].find((c) => !c.visible && this.maySetUp(c) && !c.initialized && !c.failed);
       if (ahead) {
         this.initAhead(gl, ahead);
         this.request();
@@ -362,8 +365,12 @@ class Host {
    * adds its controls.
    */
   private contextWhenWanted(): WebGL2RenderingContext | null {
-    const wanted = [...this.slots.values()].some((c) => c.width > 0 && (c.visible || (c.near && this.quiet)));
-    return wanted ? this.context() : null;
+    return [...this.slots.values()].some((c) => this.maySetUp(c)) ? this.context() : null;
+  }
+
+  /** Laid out, and on the screen, or within a screen of it once the GPU process answers quickly. */
+  private maySetUp(c: Slot): boolean {
+    return c.width > 0 && (c.visible || (c.near && this.quiet));
   }
 
   /** Playing, or drawn a moment ago (dragged): then its frames may be drawn without multisampling. */
