@@ -7,6 +7,8 @@ export interface GlDebug {
   readonly drawCalls: number;
   /** Programs linked since the page loaded (demos share one per shader pair; again after a context loss). */
   readonly links: number;
+  /** Shader pairs named by the page's demo modules not linked ahead yet; programs linked ahead no demo drew with; programs demos drew with no module named. */
+  linkAhead(): { pending: number; unused: number; unnamed: number };
   /** Demo frames handed to canvases since the page loaded. */
   readonly frames: number;
   /** WebGL contexts this page created (1 when any demo drew). */
@@ -64,6 +66,7 @@ export function installDebugHook(): void {
   window.__gl = {
     get drawCalls() { return host.drawCalls; },
     get links() { return host.links; },
+    linkAhead: () => host.linkAheadState(),
     get frames() { return host.framesDrawn; },
     get contexts() { return host.contextsCreated; },
     get path() { return host.path; },

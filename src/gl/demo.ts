@@ -9,7 +9,7 @@ import { MatrixEditor, type MatrixEditorOptions } from './matrix-panel';
 import { type Client, type GLEventListener, host } from './host';
 import { applyLink, decode, encode, type LinkPart, linkParams, type LinkValue, queryString, slug } from './link';
 import { wrapDegrees } from './pointer';
-import { ShaderError } from './shaders';
+import { ShaderError, type ShaderPair } from './shaders';
 import { prefersReducedMotion, testMode } from './testmode';
 
 /** Removes a demo from its figure and deletes its GL resources. */
@@ -18,6 +18,11 @@ export type Dispose = () => void;
 /** What a demo module exports (src/chapters/<chapter>/<name>.demo.ts). */
 export interface DemoModule {
   mount(figure: HTMLElement): Dispose;
+  /**
+   * The shader pairs the demo's init links. The page links them ahead of time, in idle time once
+   * the GPU process is quiet (host.ts), so that a figure's first frame waits for no link.
+   */
+  readonly shaders?: readonly ShaderPair[];
 }
 
 export interface DemoOptions {

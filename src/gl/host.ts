@@ -19,13 +19,14 @@
 // Before each demo's frame the host resets the GL state (see resetState), so demos cannot
 // leak state into each other. GL objects a demo creates are recorded as its own and deleted
 // when the demo is disposed; after a context loss they are re-created by calling init again.
-// Programs are the page's (one per shader pair, shaders.ts): the uniform values each demo sets
-// are recorded and put back before its frame (restoreUniforms). A still frame is drawn
+// Programs are the page's (one per shader pair, shaders.ts), linked ahead in idle time from the
+// pairs the demo modules name (linkAhead): the uniform values each demo sets are recorded and
+// put back before its frame (restoreUniforms). A still frame is drawn
 // multisampled, a frame in motion (playing, dragged) without (multisample.ts, inMotion).
 import { whenIdle } from './idle';
 import { Multisample } from './multisample';
 import { beforeSnapshotEvent } from './print';
-import { clearShaderCache, isShared } from './shaders';
+import { clearShaderCache, initShaders, isShared, type ShaderPair, startLinking } from './shaders';
 import { forcedGlPath, testMode } from './testmode';
 import { gpuQuiet } from './warmup';
 
@@ -165,6 +166,14 @@ class Host {
   /** Which demo set a shared program's uniforms last. */
   private readonly uniformsBy = new WeakMap<WebGLProgram, Slot>();
   private readonly uniformNames = new WeakMap<WebGLUniformLocation, string>();
+  /** Every shader pair the page's demos link (DemoModule.shaders), by its sources; of them, those to link ahead. */
+  private readonly pairs = new Map<string, ShaderPair>();
+  private readonly toLink = new Set<string>();
+  private readonly linkStarted = new Set<string>();
+  private linkScheduled = false;
+  /** Programs linked ahead, and those demos have drawn with: test mode asks whether the two agree. */
+  private readonly linkedAhead = new Set<WebGLProgram>();
+  private readonly usedByDemos = new Set<WebGLProgram>();
 
   /**
    * Size in device pixels of the demo being drawn right now (the shared drawing buffer is
@@ -231,7 +240,71 @@ class Host {
     void gpuQuiet().then(() => {
       this.quiet = true;
       this.request();
+      this.linkWhenIdle();
     });
+  }
+
+  /**
+   * The page's demos link these pairs (their modules say so, DemoModule.shaders; told when a
+   * module has loaded, also for a figure not mounted yet). They are linked ahead of time, in idle
+   * time once the GPU process is quiet: right after the reader scrolls, every GL call that waits
+   * for the GPU process waits behind it showing the page, and a figure that linked in its first
+   * frame asked for the link status then (SwiftShader: 40-270 ms; at rest a few ms).
+   */
+  linkAhead(pairs: readonly ShaderPair[]): void {
+    if (this.unavailable) return;
+    if (!this.started) this.start();
+    for (const pair of pairs) {
+      const key = pair.join('\0');
+      if (this.pairs.has(key)) continue;
+      this.pairs.set(key, pair);
+      this.toLink.add(key);
+    }
+    this.linkWhenIdle();
+  }
+
+  private linkWhenIdle(): void {
+    if (!this.quiet || this.linkScheduled || this.toLink.size === 0 || this.unavailable) return;
+    this.linkScheduled = true;
+    whenIdle(() => this.linkStep(), 1000, 16);
+  }
+
+  /**
+   * One idle task of linking ahead: starts every pair not started yet (the GPU process links them
+   * while the page goes on), or else asks how the first one went. A pair that fails is left to the
+   * demo's own init, which shows the driver's message.
+   */
+  private linkStep(): void {
+    this.linkScheduled = false;
+    const gl = this.context();
+    if (!gl || this.lost) return;      // after a restore the pairs are linked again (onRestored)
+    const unstarted = [...this.toLink].filter((key) => !this.linkStarted.has(key));
+    if (unstarted.length > 0) {
+      for (const key of unstarted) {
+        startLinking(gl, this.pairs.get(key)!);
+        this.linkStarted.add(key);
+      }
+      gl.flush();
+    } else {
+      const [key] = this.toLink;
+      this.toLink.delete(key!);
+      try {
+        this.linkedAhead.add(initShaders(gl, ...this.pairs.get(key!)!));
+      } catch { /* shown by the demo */ }
+    }
+    this.linkWhenIdle();
+  }
+
+  /**
+   * Test mode: pairs not linked ahead yet; programs linked ahead that no demo has drawn with; and
+   * programs demos have drawn with that no module named.
+   */
+  linkAheadState(): { pending: number; unused: number; unnamed: number } {
+    return {
+      pending: this.toLink.size,
+      unused: [...this.linkedAhead].filter((p) => !this.usedByDemos.has(p)).length,
+      unnamed: [...this.usedByDemos].filter((p) => !this.linkedAhead.has(p)).length,
+    };
   }
 
   remove(client: Client): void {
@@ -662,6 +735,9 @@ class Host {
     this.objects.clear();
     for (const k of Object.keys(this.counts) as Kind[]) this.counts[k] = 0;
     clearShaderCache(this.gl!);
+    this.linkStarted.clear();
+    this.linkedAhead.clear();
+    this.usedByDemos.clear();
     this.multisample = undefined;
     this.preparedFor = { width: 0, height: 0 };
     for (const c of this.slots.values()) {
@@ -679,6 +755,8 @@ class Host {
       c.lastTick = null;
     }
     this.request();
+    for (const key of this.pairs.keys()) this.toLink.add(key);
+    this.linkWhenIdle();
   }
 
   /** Sets <html data-ready="true"> in test mode once every visible demo has drawn (or failed). */
@@ -719,6 +797,7 @@ class Host {
     const useProgram = g.useProgram!.bind(gl);
     g.useProgram = (p: unknown) => {
       this.inUse = p as WebGLProgram | null;
+      if (this.owner && p) this.usedByDemos.add(p as WebGLProgram);
       return useProgram(p);
     };
     const getLocation = g.getUniformLocation!.bind(gl);

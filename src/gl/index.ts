@@ -8,7 +8,7 @@ export * from './exercise';
 export { figureState } from './demo';
 export type { Frame, GLEventListener } from './host';
 export { resetState } from './host';
-export { ATTRIB, MyShaders, ShaderError, initShaders } from './shaders';
+export { ATTRIB, MyShaders, PHONG_SHADERS, ShaderError, type ShaderPair, initShaders } from './shaders';
 export { VertexArray } from './vertex-array';
 export { Transform } from './transform';
 export { Texture, checkerboard, loadTextureImage, type MagFilter, type MinFilter, type Pixels, type TextureOptions, type TextureSource, type Wrap } from './texture';

@@ -42,7 +42,10 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
     if (!module) {
       module = loaders[name]!();
       modules.set(name, module);
-      module.then((m) => loaded.set(name, m), () => undefined);
+      module.then((m) => {
+        loaded.set(name, m);
+        host.linkAhead(m.shaders ?? []);
+      }, () => undefined);
     }
     return module;
   };

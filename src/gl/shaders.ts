@@ -11,6 +11,12 @@ import fShader2 from '../../public/shaders/fShader2.frag?raw';
 /** The standard shaders. 0: pass-through, 1: M, V, P with Phong shading, 2: Gouraud shading. */
 export const MyShaders = { vShader0, fShader0, vShader1, fShader1, vShader2, fShader2 } as const;
 
+/** A vertex and a fragment shader source, linked together into one program by initShaders. */
+export type ShaderPair = readonly [vertexSource: string, fragmentSource: string];
+
+/** The standard pair with Phong shading (MyShaders 1), the one most figures link. */
+export const PHONG_SHADERS: ShaderPair = [MyShaders.vShader1, MyShaders.fShader1];
+
 /** Fixed attribute locations of every shader: `layout(location = N)` (STYLE.md item 11). */
 export const ATTRIB = { position: 0, color: 1, normal: 2, texCoord: 3 } as const;
 
@@ -59,6 +65,14 @@ export function initShaders(gl: WebGL2RenderingContext, vertexSource: string, fr
     linked.checked = true;
   }
   return linked.program;
+}
+
+/**
+ * Starts compiling and linking a pair without asking the driver how it went (that waits for it):
+ * initShaders, called later with the same sources, finds the program and asks then.
+ */
+export function startLinking(gl: WebGL2RenderingContext, [vertexSource, fragmentSource]: ShaderPair): void {
+  link(gl, vertexSource, fragmentSource);
 }
 
 function link(gl: WebGL2RenderingContext, vertexSource: string, fragmentSource: string): Linked {

@@ -2,6 +2,7 @@
 // errors, unknown demos, idle pages, disposal.
 import { type Page } from '@playwright/test';
 import { canvasOf, expect, glPathParam, openDemo, openPage, pixelAt, redrawn, test, twoFrames, waitReady } from './fixtures';
+import { readingPages } from './site-pages';
 
 const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
 
@@ -369,3 +370,24 @@ test.describe('the GPU link set up in a worker', () => {
     expect(await page.evaluate(() => window.__gl!.links), 'set up ahead: its first frame links nothing').toBe(links);
   });
 });
+
+// Right after a scroll, every GL call that waits for the GPU process waits behind it showing the
+// page: so a page links the shader pairs its demo modules name (DemoModule.shaders) ahead of time,
+// once the GPU process is quiet. The pairs a module names must be those its demo links: none
+// missing (its first frame would link), none extra (a link for nothing).
+for (const path of readingPages().filter((p) => p.startsWith('kapitel/'))) {
+  test(`${path}: the shader pairs linked ahead are those its figures draw with, and no first frame links`, async ({ page }) => {
+    test.setTimeout(120_000);
+    await openPage(page, path);
+    await expect.poll(() => page.evaluate(() => window.__gl!.linkAhead().pending), { timeout: 20_000 }).toBe(0);
+    const linked = await page.evaluate(() => window.__gl!.links);
+    expect(linked).toBeGreaterThan(0);
+    const figures = page.locator('figure[data-demo]');
+    for (let i = 0; i < await figures.count(); i++) {
+      await figures.nth(i).scrollIntoViewIfNeeded();
+      await expect(figures.nth(i)).toHaveAttribute('data-frames', /^[1-9]/);
+    }
+    expect(await page.evaluate(() => window.__gl!.links), 'no figure linked in its first frame').toBe(linked);
+    expect(await page.evaluate(() => window.__gl!.linkAhead())).toEqual({ pending: 0, unused: 0, unnamed: 0 });
+  });
+}

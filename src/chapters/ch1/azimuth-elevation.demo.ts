@@ -3,9 +3,11 @@
 // z-axis; the elevation lifts it above the xz-plane. V = T(0, 0, -r) · Rx(elevation) · Ry(-azimuth).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, fitWindow, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, fitWindow, formatNumber, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { CAMERA_COLOR, drawCamera, drawObject, drawWorld, GRID_COLOR, observerProjection, observerView } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

@@ -3,8 +3,10 @@
 // (placed by V with azimuth, elevation and distance). Seen either by an outside observer, who
 // also sees the camera and its viewing volume, or through the camera itself.
 import { Mat4 } from '../../math';
-import { Demo, type Dispose, fitWindow, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, fitWindow, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 import { drawCamera, drawObject, drawWorld, observerProjection, observerView } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -3,9 +3,11 @@
 // the xy-plane, so z does not change the picture, as long as the figure stays inside the cube.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawWireBox, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawWireBox, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { observerProjection, observerView, VOLUME_COLOR } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

@@ -4,9 +4,11 @@
 // what would go wrong.
 import { Mat4, Vec3, Vec4 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawPoint, formatNumber, initShaders, Labels, MyShaders, perpendicularBasis, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawPoint, formatNumber, initShaders, Labels, MyShaders, perpendicularBasis, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { drawWorld, observerProjection, observerView } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -4,8 +4,10 @@
 // elevation (drag the picture to move it) and lighting on/off (shading level 1 / 0).
 import { Mat4, SHADING_DEFAULTS, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, fitWindow, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+  Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, fitWindow, formatNumber, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -2,8 +2,10 @@
 // x in the Objekt-System, X = M·x in the Welt-System (1.1) and x' = V·X in the Kamera-System
 // (1.2). The point does not move: only its coordinates change with the systems.
 import { Mat4, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, drawPoint, fitWindow, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, drawPoint, fitWindow, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 import { drawCamera, drawObject, drawWorld, observerProjection, observerView } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -2,7 +2,9 @@
 // pass-through shaders in the default configuration (no transformation: the coordinates are
 // clip coordinates, the window shows -1 <= x, y <= 1).
 import { Mat4 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, type ShaderPair, VertexArray } from '../../gl';
+
+export const shaders: ShaderPair[] = [[MyShaders.vShader0, MyShaders.fShader0]];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 1 });

@@ -2,7 +2,9 @@
 // azimuth and elevation (lookAt2), the projection is orthographic, and its y-bounds follow the
 // canvas's aspect ratio so that circles stay round.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 800 / 600 });

@@ -5,8 +5,10 @@
 // disappears with Gouraud; with a finer subdivision the two pictures approach each other.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawSphere, fitWindow, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawSphere, fitWindow, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, type ShaderPair, sideBySide, Transform, VertexArray,
 } from '../../gl';
+
+export const shaders: ShaderPair[] = [PHONG_SHADERS, [MyShaders.vShader2, MyShaders.fShader2]];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

@@ -4,11 +4,13 @@
 // window position: it meets the corner the GPU drew, so the computation is the GPU's.
 import { Mat4, Vec3, type Vec4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawLines, drawPoint, formatNumber, formatVector, initShaders, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawLines, drawPoint, formatNumber, formatVector, initShaders, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { followVertex } from './pipeline';
 
 const STEPS = 7;
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -3,7 +3,7 @@
 // ("interleaved"), 12 floats per vertex as our VertexArray keeps them.
 import './primitives.css';
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, fitOrtho, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, fitOrtho, formatNumber, initShaders, Labels, MyShaders, type ShaderPair, Transform, VertexArray } from '../../gl';
 import { type Mode, primitivesOf, VERTICES } from './primitives';
 
 // vShader1's transformation without the lighting outputs, plus the size of a GL_POINTS point.
@@ -18,6 +18,8 @@ void main() {
   fColor = vColor;
 }
 `;
+
+export const shaders: ShaderPair[] = [[vShaderPoints, MyShaders.fShader0]];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 9 });

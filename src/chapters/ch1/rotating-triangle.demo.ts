@@ -1,7 +1,9 @@
 // MyFirst2Da (1.8.5): the triangle of MyFirst2D turning about its centre, an animation of
 // 60 frames per second. Each frame: reset the Objekt-System, draw the axes, turn the
 // Objekt-System by phi about the z-axis, draw the triangle; phi grows by dphi per frame.
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, formatNumber, initShaders, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 1, animated: true });

@@ -4,8 +4,10 @@
 // right the rotation turns about the moved origin A.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray,
 } from '../../gl';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

@@ -1,11 +1,13 @@
 // The Cheops exercise (2.2.2): the pyramid whose apex angle phi the reader finds (exercises.ts);
 // once solved, the figure shows the construction: A, B, S, the vectors SA and SB and phi by (2.9).
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, exerciseSolvedEvent, formatNumber } from '../../gl';
+import { Demo, type Dispose, exerciseSolvedEvent, formatNumber, PHONG_SHADERS } from '../../gl';
 import { CHEOPS, pyramid } from './cheops';
 import { COLORS, formatVec, Scene } from './scene';
 
 const SCALE = 0.01;   // metres -> drawing units
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

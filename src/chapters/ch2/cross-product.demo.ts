@@ -2,8 +2,10 @@
 // of their parallelogram, and a, b, c form a right-handed system (screw rule). Swapping the factors
 // gives b x a = -(a x b). Initial state: the notes' (1, -2, 3) x (3, -2, 4) = (-2, 5, 4).
 import { EPSILON, isNegligible, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -1,8 +1,10 @@
 // Dot product and angle (2.2.2): a.b = |a| |b| cos(phi) (2.6), phi = arccos(a.b / (|a| |b|)) (2.9).
 // The sign of a.b tells acute (> 0), right (= 0, 2.7) and obtuse (< 0) angles apart.
 import { EPSILON, isNegligible, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

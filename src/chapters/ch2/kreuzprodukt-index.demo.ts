@@ -3,7 +3,7 @@
 // the second, with j and k swapped, goes against them. Initial state: the notes' example
 // (1, −2, 3) × (3, −2, 4) = (−2, 5, 4).
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatShort, formatVector } from '../../gl';
+import { Demo, type Dispose, formatShort, formatVector, PHONG_SHADERS } from '../../gl';
 import { COLORS, Scene } from './scene';
 
 /** An index of the R³. */
@@ -46,6 +46,8 @@ const ANGLE: Record<Index, number> = { 1: 90, 2: -30, 3: 210 };   // 1 at the to
 /** The unit vector at `deg` degrees from the x-axis. */
 const dir = (deg: number) => new Vec3(Math.cos((deg * Math.PI) / 180), Math.sin((deg * Math.PI) / 180), 0);
 const node = (n: Index) => CENTER.add(dir(ANGLE[n]).scale(R));
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

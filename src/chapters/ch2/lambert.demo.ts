@@ -2,11 +2,13 @@
 // lights a strip of width 1 / cos(alpha), so each unit of surface gets cos(alpha) of the energy:
 // I = a cos(alpha) (2.14) = a (l.n) for unit vectors (2.15); no light for alpha > 90 degrees.
 import { diffuseIntensity, toRadians, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, Scene } from './scene';
 
 const D = new Vec3(-3, -1.8, 0);          // the lit point on the surface (left half of the picture)
 const PLOT = { x0: 0.8, y0: -2.2, w: 4.6, h: 3.8, maxDeg: 135 };   // the diagram I(alpha), right half
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

@@ -2,7 +2,7 @@
 // e3' = -AB (negative view direction), e1' = up x e3', e2' = e3' x e1' (right-handed), all normalised.
 // Beside the outside view, an inset shows what this camera sees (V = Mat4.lookAt(A, B, up)).
 import { Mat4, Vec3 } from '../../math';
-import { beginView, Demo, type Dispose, fitPerspective } from '../../gl';
+import { beginView, Demo, type Dispose, fitPerspective, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 /** The camera basis of 2.3, or null when up is parallel to the view direction (or A = B). */
@@ -12,6 +12,8 @@ function cameraBasis(A: Vec3, B: Vec3, up: Vec3): { e1: Vec3; e2: Vec3; e3: Vec3
   if (e3.length() < 1e-9 || e1.length() < 1e-9 * e3.length() * Math.max(up.length(), 1e-9)) return null;
   return { e1: e1.normalize(), e2: e3.cross(e1).normalize(), e3: e3.normalize() };
 }
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -1,8 +1,10 @@
 // Orthogonal decomposition (2.2.3): a = a1 + a2 with a1 = (a.b / b.b) b along b and a2 = a - a1
 // perpendicular to b (2.11). Initial state: the notes' a = (5, 1, -3), b = (2, 3, 1), t = 10/14.
 import { orthogonalDecomposition, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -3,11 +3,13 @@
 // distance d = sqrt(x1² + x3²) from O; the triangle O P0 P has its right angle at P0, so
 // |x|² = d² + x2² = x1² + x2² + x3².
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, formatShort } from '../../gl';
+import { Demo, type Dispose, formatNumber, formatShort, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 /** "3²", and "(−2)²" for a negative number: a square as the readout writes it. */
 const square = (v: number) => (formatShort(v, 3).startsWith('−') ? `(${formatShort(v, 3)})²` : `${formatShort(v, 3)}²`);
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

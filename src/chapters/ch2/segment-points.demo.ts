@@ -2,8 +2,10 @@
 // (2.4), the midpoint M = (a + b) / 2 and the distance d(A, B) = |AB| (2.3), with the notes'
 // A = (2, -1, 5) and B = (5, 2, -1) as the initial state.
 import { midpoint, pointOnLine, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -2,11 +2,13 @@
 // halfway vector h = normalize(l + e), the angles epsilon (e to r) and beta (n to h), and
 // Phong's I = b (n.h)^p (2.17) with the side condition (l.n)(e.n) >= 0 (2.18).
 import { halfway, reflect, SHADING_DEFAULTS, specularIntensity, toRadians, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, Scene } from './scene';
 
 const D = new Vec3(0, -0.5, 0);   // the point on the surface
 const LEN = 2.5;                  // length of the drawn unit vectors
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

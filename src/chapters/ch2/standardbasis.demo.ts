@@ -2,7 +2,7 @@
 // of the unit vectors e1, e2, e3 with its components as coefficients. Drawn tip to tail, the arrows
 // x1 e1, x2 e2 and x3 e3 end at the tip of x. Initial state: the notes' x = (2, −5, 3) = 2 e1 − 5 e2 + 3 e3.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatShort, formatVector } from '../../gl';
+import { Demo, type Dispose, formatShort, formatVector, PHONG_SHADERS } from '../../gl';
 import { COLORS, Scene } from './scene';
 
 const BASIS = [Vec3.E1, Vec3.E2, Vec3.E3];
@@ -19,6 +19,8 @@ export function linearCombination(x: Vec3): string {
     return `${negative ? '−' : '+'} ${size} ${NAMES[n]}`;
   }).join(' ');
 }
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

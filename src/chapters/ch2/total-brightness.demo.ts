@@ -2,13 +2,15 @@
 // (Phong shading, 2.4.4). Each part can be switched off; at the pointer the demo computes the
 // three parts with the same formulas (src/math/lighting.ts) and shows them.
 import { diffuseIntensity, Mat4, SHADING_DEFAULTS, specularIntensity, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, formatNumber, VertexArray, viewPointAt } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS, VertexArray, viewPointAt } from '../../gl';
 import { Scene } from './scene';
 
 const R = 1.5;                         // radius of the sphere, centre at the origin
 const LIGHT = new Vec3(-4, 5, 6);      // light source in the Welt-System
 const COLOR: [number, number, number] = [0.85, 0.6, 0.35];
 const STACKS = 32, SLICES = 48;
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -1,7 +1,7 @@
 // Trace points (Spurpunkte, 2.1 example 3): where the line x = a + t (b - a) pierces the three
 // coordinate planes. The notes' A = (2, 5, 10), B = (6, 1, 4) give S = (26/3, -5/3, 0) in the x1x2-plane.
 import { type CoordinatePlane, pointOnLine, tracePoint, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
 import { type Color, COLORS, formatVec, Scene } from './scene';
 
 const PLANES: { plane: CoordinatePlane; name: string; condition: string; color: Color }[] = [
@@ -10,6 +10,8 @@ const PLANES: { plane: CoordinatePlane; name: string; condition: string; color: 
   { plane: 'x2x3', name: 'x₂x₃-Ebene', condition: 'x₁ = 0', color: [0.95, 0.3, 0.25] },
 ];
 const SIZE = 14;   // the planes are drawn as squares 0..SIZE
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

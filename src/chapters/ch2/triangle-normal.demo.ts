@@ -1,10 +1,12 @@
 // Normal vector of a triangle (2.3): n = AB x AC. The triangle is lit by fShader1 with this
 // normal: Lambert's law (2.15) makes it darker the more n turns away from the light.
 import { diffuseIntensity, SHADING_DEFAULTS, triangleNormal, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 const LIGHT = new Vec3(2, 4, 3);   // light source in the Welt-System
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

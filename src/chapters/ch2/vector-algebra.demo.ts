@@ -1,10 +1,12 @@
 // Vector algebra in the plane (2.1): a + b by the parallelogram rule and tip to tail,
 // the difference b - a = AB (2.2), the multiple t a, and free vectors as sets of arrows.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 type Mode = 'parallelogram' | 'tip-to-tail' | 'difference' | 'multiple';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

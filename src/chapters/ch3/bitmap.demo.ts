@@ -2,8 +2,10 @@
 // A = (a_ij), and the same matrix as numbers. Hovering a pixel or a number picks a_ij.
 import './tables.css';
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, drawOutline, drawPolygon, initShaders, MyShaders, slot, Transform, VertexArray, viewPointAt } from '../../gl';
+import { Demo, type Dispose, drawOutline, drawPolygon, initShaders, MyShaders, PHONG_SHADERS, slot, Transform, VertexArray, viewPointAt } from '../../gl';
 import { COLS, IMAGES, type ImageName, ROWS } from './images';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: COLS / ROWS });

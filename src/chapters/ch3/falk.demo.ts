@@ -4,7 +4,7 @@
 import './tables.css';
 import { approxEqual, MatrixMN, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MyShaders, note, type RGB, slot, Transform, VertexArray,
+  Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MyShaders, note, PHONG_SHADERS, type RGB, slot, Transform, VertexArray,
 } from '../../gl';
 const { canMultiply, describe, multiply, productTerms, resize } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 type Matrix = MatrixMN.Matrix;
@@ -12,6 +12,8 @@ type Matrix = MatrixMN.Matrix;
 // The example of 3.3: (2 x 2) · (2 x 3) -> 2 x 3.
 const A0 = [[-2, 3], [3, -2]];
 const B0 = [[4, -2, 2], [5, 2, -1]];
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 9 });

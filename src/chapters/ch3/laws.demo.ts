@@ -3,9 +3,11 @@
 // and BA do to the letter F.
 import { MatrixMN } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, embed2, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, slot, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, embed2, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, PHONG_SHADERS, planeView, slot, Transform, VertexArray,
 } from '../../gl';
 const { equal, multiply, power, transpose } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

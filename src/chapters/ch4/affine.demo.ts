@@ -4,12 +4,14 @@
 // origin, then T(p); the whole map is T(p) R T(-p) (the first map on the right).
 import { Mat4, rotationAboutPoint, Vec3, Vec4 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, formatVector, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, MyShaders, note, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, formatVector, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, MyShaders, note, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { drawDashed } from './draw';
 import { beginScene, orbit } from './scene';
 
 const STEPS = ['Ausgangslage', '1. T(−p): die Achse geht durch den Nullpunkt', '2. Drehung um die Achse durch den Nullpunkt', '3. T(p): die Achse zurück an ihren Ort'];
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -3,13 +3,15 @@
 // sense of a positive angle.
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, fitOrtho, formatNumber, initShaders, MAP_COLORS, MyShaders, shade, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, fitOrtho, formatNumber, initShaders, MAP_COLORS, MyShaders, PHONG_SHADERS, shade, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { circlePoints } from './draw';
 
 const AXES = { x1: 'x₁-Achse (R₁)', x2: 'x₂-Achse (R₂)', x3: 'x₃-Achse (R₃)' } as const;
 type Axis = keyof typeof AXES;
 const UNIT: Record<Axis, Vec3> = { x1: new Vec3(1, 0, 0), x2: new Vec3(0, 1, 0), x3: new Vec3(0, 0, 1) };
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

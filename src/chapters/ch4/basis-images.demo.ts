@@ -3,9 +3,11 @@
 // X are mapped by y = A x (4.2): the origin stays, lines stay lines, X' divides A'B' as X divides AB.
 import { Mat4, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawSegment, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, planeView, PointerHandles, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawSegment, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, PHONG_SHADERS, planeView, PointerHandles, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { block2, lerp } from './draw';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

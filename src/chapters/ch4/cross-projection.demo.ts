@@ -3,10 +3,12 @@
 // direction a, x -> (x · a) a, with the matrix a aᵀ. Each image is computed both ways.
 import { crossProductMatrix, projectionMatrix, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, formatVector, initShaders, MAP_COLORS, MyShaders, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, formatVector, initShaders, MAP_COLORS, MyShaders, PHONG_SHADERS, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { drawDashed } from './draw';
 import { beginScene, direction, orbit } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

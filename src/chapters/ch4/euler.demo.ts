@@ -4,7 +4,7 @@
 // -gamma, -beta, -alpha in reverse order, since (AB)^-1 = B^-1 A^-1 (3.7).
 import { eulerYZY, Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawOutline, drawPolygon, drawSegment, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, note, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawOutline, drawPolygon, drawSegment, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, note, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { beginScene, orbit } from './scene';
 
@@ -17,6 +17,8 @@ const STEPS = [
   'Rückdrehung 2: um die z-Achse mit −β',
   'Rückdrehung 3: um die y-Achse mit −α: wieder die Ausgangslage',
 ];
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -2,13 +2,15 @@
 // rotation by -phi and equals the transpose, R^-1 = Rᵀ (4.13); a scaling by 0 has no inverse.
 import { Mat3, MatrixMN, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, slot, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, PHONG_SHADERS, planeView, slot, Transform, VertexArray,
 } from '../../gl';
 import { block2, drawDashed } from './draw';
 import { rotation, scaling, shear } from './maps2d';
 const { equal, transpose } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 
 type Kind = 'drehung' | 'streckung' | 'scherung';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -4,11 +4,13 @@
 // (4.11); the trace gives the angle back (4.12).
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, PHONG_SHADERS, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { circlePoints, drawDashed } from './draw';
 import { angleFromTrace, decompose, rodrigues } from './rodrigues';
 import { beginScene, direction, orbit } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -2,9 +2,11 @@
 // columns are the rotated basis vectors e1' = (cos phi, sin phi), e2' = (-sin phi, cos phi).
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, planeView, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, PHONG_SHADERS, planeView, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { block2, circlePoints } from './draw';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

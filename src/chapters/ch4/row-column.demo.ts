@@ -4,9 +4,11 @@
 import './float32.css';
 import { Mat3, Mat4, MatrixMN, Vec3, Vec4 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, planeView, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, PHONG_SHADERS, planeView, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 const { multiply, transpose } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 9 });

@@ -5,11 +5,13 @@
 // drawn as a ghost, so the difference is in the picture, not only in the matrices.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, testMode, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, testMode, Transform, VertexArray,
 } from '../../gl';
 import { type Axis, compose, formatStep, formatSteps, type Mode, parseStep, parseSteps, productLabel, type Step, stepLabel, stepMatrix } from './motions';
 
 const STEP_MS = 700;   // duration of one animated step
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 10 });

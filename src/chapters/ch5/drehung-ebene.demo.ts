@@ -5,7 +5,7 @@
 import { Mat4, Vec3 } from '../../math';
 import {
   beginView, Demo, type Dispose, drawArrow, drawDashedLine, drawDot, drawVertices, formatNumber, formatVector, initShaders, Labels, MAP_COLORS, MatrixView,
-  MyShaders, planeView, PointerHandles, type RGB, screenFacing, shade, slot, thinArrow, Transform, VertexArray,
+  MyShaders, PHONG_SHADERS, planeView, PointerHandles, type RGB, screenFacing, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { axesOf, fromRotatedSystem, inRotatedSystem, inverseRows, lageMatrix } from './drehung-ebene';
 
@@ -13,6 +13,8 @@ const R = 4.8;               // the window: [-R, R] across the shorter side
 const AXIS = 4.4;            // half length of the drawn axes
 const POINT: RGB = [1, 0.9, 0.2];      // P, yellow as in the other figures of the chapter
 const TURNED: RGB = MAP_COLORS.violet; // Q, the point turned with S'
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

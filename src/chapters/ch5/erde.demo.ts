@@ -4,13 +4,15 @@
 // system with x' = M⁻¹ · x (5.1), and azimuth and elevation are read off there.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawCube, drawSphere, drawVertices, fitPerspective, formatNumber, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawCube, drawSphere, drawVertices, fitPerspective, formatNumber, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { lookAtSatellite, ortsMatrix, R_EARTH, satellitePosition } from './erde';
 import { circle } from './scene';
 
 const R_ASTRA = 42050;   // km from the centre of the Earth (height 35680 km)
 const KM = 1 / 1000;     // the picture is drawn in units of 1000 km
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 10 });

@@ -5,7 +5,7 @@
 // the y-axis through O, V = V · R2(δ)⁻¹, carries the telescope away from its stand.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawBox, drawCameraGlyph, fitPerspective, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawBox, drawCameraGlyph, fitPerspective, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { formatSteps, parseSteps } from './motions';
 import { drawTown } from './scene';
@@ -20,6 +20,8 @@ function parseTurn(text: string): Turn | undefined {
   const m = /^(heben|schwenken|um-o)(-?\d+(?:\.\d+)?)$/.exec(text);
   return m && Math.abs(Number(m[2])) <= 360 ? { kind: m[1] as Turn['kind'], deg: Number(m[2]) } : undefined;
 }
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

@@ -4,13 +4,15 @@
 // fixed axes of the Welt-System (drawn through the aeroplane's position, the origin).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import {
   applyStep, type Axis, formatMove, formatSteps, type Mode, type Move, parseMove, parseSteps, stepLabel, stepMatrix,
 } from './motions';
 
 const STEP = 15;   // degrees per key press
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 10 });

@@ -4,7 +4,7 @@
 // right: its picture.
 import { Mat4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawCameraGlyph, fitPerspective, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawCameraGlyph, fitPerspective, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import {
   applyCameraStep, type Axis, formatMove, formatSteps, type Mode, type Move, parseMove, parseSteps, type Step, stepLabel, stepMatrix,
@@ -12,6 +12,8 @@ import {
 import { drawTown } from './scene';
 
 const START = Mat4.lookAt2(9, 20, 15);   // the camera's initial position
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

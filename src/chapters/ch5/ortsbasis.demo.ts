@@ -3,8 +3,10 @@
 // rotation about x and one about the absolute y-axis: R = R2(ψ) · R1(χ); then M = T(A) · R.
 import { Mat4, Vec3, Vec4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawPoint, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawPoint, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 10 });

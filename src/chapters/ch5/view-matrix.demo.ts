@@ -4,11 +4,13 @@
 // Left: the camera from outside; right: its picture.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawCameraGlyph, drawCube, drawVertices, fitPerspective, formatNumber, formatVector, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawCameraGlyph, drawCube, drawVertices, fitPerspective, formatNumber, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { drawTown } from './scene';
 
 type Art = 'azel' | 'lookat';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

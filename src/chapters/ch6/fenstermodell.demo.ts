@@ -5,11 +5,13 @@
 // direction d: (-n d_x / d_z, -n d_y / d_z); edges parallel to the window stay parallel.
 import { centralProjection, EPSILON, isNegligible, Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 
 const [WX, WY] = [1.2, 0.9];                     // half width and half height of the window
 const EDGE_COLORS = [[0.95, 0.35, 0.3], [0.3, 0.85, 0.4], [0.35, 0.6, 1]] as const;
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

@@ -5,7 +5,7 @@
 // the cube [-1, 1]³ (W = P·V applied to the scene, then looked at from outside).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, drawWireBox, formatNumber, initShaders, Labels, letterbox, type Rect, Transform, VertexArray, viewingVolumeEdges, viewTitle,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, drawWireBox, formatNumber, initShaders, Labels, letterbox, type Rect, type ShaderPair, Transform, VertexArray, viewingVolumeEdges, viewTitle,
 } from '../../gl';
 import { ClipUniforms, fClip, vClip } from './clip-shader';
 import { classifyBox, type Lage, SCENE } from './frustum';
@@ -13,6 +13,8 @@ import { classifyBox, type Lage, SCENE } from './frustum';
 const BG = [0.08, 0.09, 0.12] as const;
 const I = Mat4.identity().toArray();
 const LAGE: Record<Lage, string> = { innen: 'ganz im Sichtbereich', geschnitten: 'wird geschnitten', aussen: 'ausserhalb' };
+
+export const shaders: ShaderPair[] = [[vClip, fClip]];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 9 });

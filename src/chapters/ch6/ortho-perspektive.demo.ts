@@ -3,11 +3,13 @@
 // scene's centre at the same size: the farther away the scene, the more alike they look.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawCube, drawViewingVolume, fitPerspective, formatNumber, initShaders, Labels, letterbox, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawCube, drawViewingVolume, fitPerspective, formatNumber, initShaders, Labels, letterbox, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 
 type Art = 'zentral' | 'normal';
 const [N, HW, HH] = [2, 0.8, 0.6];   // near plane and half window of the central projection
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

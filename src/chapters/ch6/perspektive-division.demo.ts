@@ -4,7 +4,7 @@
 // ray from the eye, right in the standard cube, where the ray has become parallel to the z_n-axis.
 import { Mat4, perspectiveDivide, Vec3, Vec4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawPoint, drawVertices, drawViewingVolume, drawWireBox, fitPerspective, formatVector, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawPoint, drawVertices, drawViewingVolume, drawWireBox, fitPerspective, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 
 const [L, R, B, T, N, F] = [-1, 1, -0.75, 0.75, 2, 10];
@@ -20,6 +20,8 @@ function violated(c: Vec4): string[] {
   if (c.z > c.w) out.push('z′ > w′ (hinter far)');
   return out;
 }
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

@@ -5,7 +5,7 @@
 // and below them both in one as a red/cyan anaglyph.
 import { Mat4, stereoFrustumBounds, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawBox, drawVertices, formatNumber, initShaders, Labels, letterbox, MyShaders, PointerHandles, type Rect, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawBox, drawVertices, formatNumber, initShaders, Labels, letterbox, MyShaders, PHONG_SHADERS, PointerHandles, type Rect, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { parallax } from './stereo';
 
@@ -15,6 +15,8 @@ const RIGHT = [0.3, 0.9, 1] as const;   // right camera: cyan
 const ASPECT = 4 / 3;                   // width : height of the virtual screen
 const FAR = 16;
 const VERDICT = { hinter: 'hinter der Leinwand (Δx > 0)', auf: 'auf der Leinwand (Δx = 0)', vor: 'vor der Leinwand (Δx < 0)' };
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 9 });

@@ -3,9 +3,11 @@
 // crowd just behind the near plane, and the more so the smaller near is compared with far.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawVertices, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawVertices, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { distanceForDepth, ndcDepth } from './depth';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 16 / 9 });

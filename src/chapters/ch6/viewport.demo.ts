@@ -2,10 +2,12 @@
 // canvas stands for a window of 400 x 300 pixels; the bright rectangle is the viewport
 // (x0, y0, w, h) set with gl.viewport, and the triangle, given in NDC, fills it.
 import { Mat4, Vec3, viewportTransform } from '../../math';
-import { Demo, type Dispose, drawVertices, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, drawVertices, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 
 const WIN_W = 400, WIN_H = 300;   // the window, in its own pixels
 const CORNERS = { A: new Vec3(-0.8, -0.7, 0), B: new Vec3(0.8, -0.7, 0), C: new Vec3(0, 0.8, 0) } as const;
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: WIN_W / WIN_H });

@@ -3,9 +3,11 @@
 // only products of two components, so -q gives the same matrix and the same picture.
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, fitOrtho, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, fitOrtho, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { arrowStyle, cameraSliders, drawBody, drawWorldAxes, YELLOW } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

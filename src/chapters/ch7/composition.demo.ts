@@ -4,13 +4,15 @@
 // way: at 100 % it stands exactly where R1 followed by R2 put it.
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { arrowStyle, BLUE, cameraSliders, drawBody, drawWorldAxes, RED, YELLOW } from './scene';
 
 type AxisName = 'x' | 'y' | 'z';
 const AXES: Record<AxisName, Vec3> = { x: Vec3.E1, y: Vec3.E2, z: Vec3.E3 };
 const AXIS_LABELS: Record<AxisName, string> = { x: 'x-Achse', y: 'y-Achse', z: 'z-Achse' };
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -6,7 +6,7 @@
 import { Mat4, Quaternion, Vec3 } from '../../math';
 import {
   Demo, type Dispose, drawArrow, drawDisc, drawFlatArrow, drawPoint, drawRing, drawThickLine, drawVertices, fitWindow, formatQuaternion, initShaders, Labels,
-  MyShaders, type RGB, screenFacing, shade, sideBySide, Transform, VertexArray, viewTitle,
+  MyShaders, PHONG_SHADERS, type RGB, screenFacing, shade, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { arrowStyle, BLUE, cameraSliders, GREEN, GREY, RED, rotationArc, YELLOW } from './scene';
 import { basisVector, CYCLE, crossText, next, productQuaternion, productText, type Unit, unitProduct } from './einheiten-zyklus';
@@ -16,6 +16,8 @@ const COLOR: Record<Unit, RGB> = { i: RED, j: GREEN, k: BLUE };   // i = e1, j =
 /** Where a unit sits on the circle (degrees): i at the top, then clockwise j and k. */
 const ANGLE: Record<Unit, number> = { i: 90, j: -30, k: 210 };
 const GAP = 16;   // degrees an arc stays away from a unit
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

@@ -3,9 +3,11 @@
 // a·b and b·a have the same scalar part and differ only by 2 a×b in the vector part (7.3).
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { arrowStyle, BLUE, cameraSliders, drawWorldAxes, GREEN, RED, WHITE, YELLOW } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -3,9 +3,11 @@
 // q·x·q̄ (7.12), by Rodrigues' formula (7.14) and by the matrix of q (7.16): the same numbers.
 import { Mat4, Quaternion, toRadians, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { arrowStyle, cameraSliders, drawWorldAxes, GREEN, RED, rotationArc, WHITE, YELLOW } from './scene';
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

@@ -5,7 +5,7 @@
 // interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
 import { EPSILON, isNegligible, Mat4, Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, type RGB, sideBySide, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, PHONG_SHADERS, type RGB, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import {
   angleBetween, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpEuler, type EulerAngles, type Method, nlerp, planeCoordinates,
@@ -17,6 +17,8 @@ const METHODS: Record<Method, string> = {
   slerp: 'SLERP', nlerp: 'NLERP', matrix: 'Matrix linear', euler: 'Winkel linear',
 };
 const CYAN: RGB = [0.3, 0.9, 1];
+
+export const shaders = [PHONG_SHADERS];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2, animated: true });

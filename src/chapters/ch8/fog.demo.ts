@@ -4,7 +4,7 @@
 // s over the distance z; the background is the fog colour, so far objects dissolve into it.
 import { Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, fitPerspective, formatShort, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray,
+  beginView, Demo, type Dispose, fitPerspective, formatShort, initShaders, Labels, MyShaders, type ShaderPair, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import fShaderFog from './fShaderFog.frag?raw';
 import { type FogMode, fogFactor } from './fog';
@@ -12,6 +12,8 @@ import { putCube } from './geometry';
 
 const MODES: Record<FogMode, string> = { none: 'kein Nebel', exp2: 's = exp(−(d·z)²)', linear: 'linear' };
 const Z_MAX = 160;   // the plot shows s for 0 <= z <= Z_MAX
+
+export const shaders: ShaderPair[] = [[MyShaders.vShader1, fShaderFog]];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 2 });

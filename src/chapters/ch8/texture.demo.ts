@@ -4,7 +4,7 @@
 // the edge texels. The filters decide what a pixel between texels gets: NEAREST the closest
 // texel, LINEAR a blend of the four nearest; mipmaps are smaller copies for distant surfaces.
 import {
-  checkerboard, Demo, type Dispose, fitPerspective, formatShort, initShaders, loadTextureImage, type MagFilter, type MinFilter, Texture, Transform, VertexArray, type Wrap,
+  checkerboard, Demo, type Dispose, fitPerspective, formatShort, initShaders, loadTextureImage, type MagFilter, type MinFilter, type ShaderPair, Texture, Transform, VertexArray, type Wrap,
 } from '../../gl';
 import vShaderTex from './vShaderTex.vert?raw';
 import fShaderTex from './fShaderTex.frag?raw';
@@ -18,6 +18,8 @@ const PRESETS: { label: string; corners: Corners }[] = [
   { label: '[0, 3]²', corners: [[0, 0], [3, 0], [3, 3], [0, 3]] },
   { label: '[−1, 2]²', corners: [[-1, -1], [2, -1], [2, 2], [-1, 2]] },
 ];
+
+export const shaders: ShaderPair[] = [[vShaderTex, fShaderTex]];
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, { aspect: 4 / 3 });

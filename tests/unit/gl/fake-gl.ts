@@ -458,6 +458,7 @@ export class FakeGL {
   drawElementsInstanced(...args: unknown[]): void { this.record('drawElementsInstanced', args); }
   drawRangeElements(...args: unknown[]): void { this.record('drawRangeElements', args); }
   clear(mask: number): void { this.record('clear', [mask]); }
+  flush(): void { this.record('flush', []); }
   getContextAttributes(): WebGLContextAttributes {
     this.record('getContextAttributes', []);
     return { alpha: false, antialias: false, depth: true, stencil: false, premultipliedAlpha: true, preserveDrawingBuffer: false };

@@ -405,6 +405,93 @@ describe('when the host sets up', () => {
     expect(inits).toBe(1);
   });
 
+  describe('linking the page\'s shader pairs ahead', () => {
+    const VS = '#version 300 es\nvoid main() {}\n', FS = '#version 300 es\nprecision mediump float;\nout vec4 c;\nvoid main() { c = vec4(1); }\n';
+    const OTHER_FS = FS.replace('vec4(1)', 'vec4(0)');
+    let idle: (() => void)[];
+    /** Runs the idle tasks due now; returns how many ran. */
+    const runIdle = (): number => {
+      const due = idle;
+      idle = [];
+      for (const task of due) task();
+      return due.length;
+    };
+    beforeEach(() => {
+      idle = [];
+      vi.stubGlobal('requestIdleCallback', (task: (deadline: { timeRemaining(): number }) => void) => idle.push(() => task({ timeRemaining: () => 50 })));
+    });
+
+    test('once the GPU process is quiet, in idle tasks: every pair started in one, then each asked after in one of its own; the demo\'s first frame links nothing', async () => {
+      const { initShaders } = await import('../../../src/gl/shaders');
+      host.linkAhead([[VS, FS], [VS, OTHER_FS], [VS, FS]]);
+      expect(runIdle(), 'nothing before the GPU process is quiet').toBe(0);
+      expect(browser.fakes).toHaveLength(0);
+      quiet();
+      await settle();
+      expect(runIdle()).toBe(1);
+      const gl = browser.fakes.find((f) => f.callsOf('linkProgram').length > 0)!;
+      expect(gl.callsOf('linkProgram'), 'two distinct pairs').toHaveLength(2);
+      expect(gl.callsOf('flush')).toHaveLength(1);
+      expect(gl.callsOf('getProgramParameter'), 'not asked in the task that started them: that would wait for the link').toHaveLength(0);
+      expect(host.linkAheadState().pending).toBe(2);
+      expect(runIdle()).toBe(1);
+      expect(gl.callsOf('getProgramParameter')).toHaveLength(1);
+      expect(runIdle()).toBe(1);
+      expect(gl.callsOf('getProgramParameter')).toHaveLength(2);
+      expect(runIdle(), 'done').toBe(0);
+      expect(host.linkAheadState()).toEqual({ pending: 0, unused: 2, unnamed: 0 });
+
+      gl.clearLog();
+      const demo = client({
+        init(g) { this.program = initShaders(g, VS, FS); },
+        display(g) { g.useProgram(this.program!); },
+      } as GLEventListener & { program?: WebGLProgram });
+      host.add(demo);
+      browser.show(demo.canvas, 200);
+      await browser.frames();
+      expect(demo.frames).toBe(1);
+      expect(gl.callsOf('linkProgram')).toHaveLength(0);
+      expect(gl.callsOf('getProgramParameter')).toHaveLength(0);
+      expect(host.linkAheadState(), 'the other pair: no demo has drawn with it').toEqual({ pending: 0, unused: 1, unnamed: 0 });
+    });
+
+    test('a pair that does not compile is left to the demo, whose init shows the driver\'s message', async () => {
+      const { initShaders, ShaderError } = await import('../../../src/gl/shaders');
+      host.context();
+      browser.fakes[0]!.failCompileOn = 'broken';
+      browser.fakes[0]!.compileLog = "ERROR: 0:1: 'broken' : syntax error";
+      quiet();
+      host.linkAhead([[VS, 'broken']]);
+      await settle();
+      expect(runIdle()).toBe(1);                  // started
+      expect(() => runIdle()).not.toThrow();      // asked: it failed
+      expect(host.linkAheadState()).toEqual({ pending: 0, unused: 0, unnamed: 0 });
+      const demo = client({ init(g) { initShaders(g, VS, 'broken'); }, display() {} });
+      host.add(demo);
+      browser.show(demo.canvas, 200);
+      await browser.frames();
+      expect(demo.failures).toHaveLength(1);
+      expect(demo.failures[0]).toBeInstanceOf(ShaderError);
+      expect(String(demo.failures[0])).toContain("'broken' : syntax error");
+    });
+
+    test('after a context loss the pairs are linked again once it is back', async () => {
+      quiet();
+      host.linkAhead([[VS, FS]]);
+      await settle();
+      while (runIdle() > 0) { /* start, ask */ }
+      const gl = browser.fakes[0]!;
+      const canvas = browser.offscreens.at(-1) as unknown as EventTarget;
+      expect(gl.callsOf('linkProgram')).toHaveLength(1);
+      canvas.dispatchEvent(new Event('webglcontextlost', { cancelable: true }));
+      expect(runIdle()).toBe(0);
+      canvas.dispatchEvent(new Event('webglcontextrestored'));
+      while (runIdle() > 0) { /* start, ask */ }
+      expect(gl.callsOf('linkProgram')).toHaveLength(2);
+      expect(host.linkAheadState().pending).toBe(0);
+    });
+  });
+
   test('without WebGL2 every demo is told and let go, also one added afterwards; nothing is drawn', async () => {
     browser.webgl2 = false;
     const shown = client({ init() {}, display() {} });
