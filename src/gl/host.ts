@@ -121,6 +121,8 @@ class Host {
   private canvas: OffscreenCanvas | HTMLCanvasElement | null = null;
   private gl: WebGL2RenderingContext | null = null;
   private unavailable = false;
+  /** The browser's answer to webgl2Enabled, asked once; undefined until then. */
+  private webgl2: boolean | undefined;
   /** The GPU process answers quickly (warmup.ts): demos not on the screen may set up now. */
   private quiet = false;
   /** Chosen with the context; null until the browser has answered whether bitmap crops show. */
@@ -186,7 +188,7 @@ class Host {
   /** The shared context, created on first use; null when the browser has no WebGL2. */
   context(): WebGL2RenderingContext | null {
     if (this.gl || this.unavailable) return this.gl;
-    const found = webgl2Enabled() ? createSharedContext(forcedGlPath === 'element+2d') : null;
+    const found = (this.webgl2 ??= webgl2Enabled()) ? createSharedContext(forcedGlPath === 'element+2d') : null;
     if (!found) {
       this.unavailable = true;
       for (const client of [...this.slots.keys()]) {
@@ -270,12 +272,19 @@ class Host {
   }
 
   /**
-   * One idle task of linking ahead: starts every pair not started yet (the GPU process links them
-   * while the page goes on), or else asks how the first one went. A pair that fails is left to the
-   * demo's own init, which shows the driver's message.
+   * One idle task of linking ahead: asks whether the page may have WebGL2 (where no demo has
+   * created the context yet), or starts every pair not started yet (the GPU process links them
+   * while the page goes on), or else asks how the first one went. Each of the three waits for the
+   * GPU process, and in one task they took 20-36 ms (Lighthouse's phone, which counts a task four
+   * times). A pair that fails is left to the demo's own init, which shows the driver's message.
    */
   private linkStep(): void {
     this.linkScheduled = false;
+    if (!this.gl && this.webgl2 === undefined) {
+      this.webgl2 = webgl2Enabled();
+      this.linkWhenIdle();
+      return;
+    }
     const gl = this.context();
     if (!gl || this.lost) return;      // after a restore the pairs are linked again (onRestored)
     const unstarted = [...this.toLink].filter((key) => !this.linkStarted.has(key));

@@ -421,13 +421,15 @@ describe('when the host sets up', () => {
       vi.stubGlobal('requestIdleCallback', (task: (deadline: { timeRemaining(): number }) => void) => idle.push(() => task({ timeRemaining: () => 50 })));
     });
 
-    test('once the GPU process is quiet, in idle tasks: every pair started in one, then each asked after in one of its own; the demo\'s first frame links nothing', async () => {
+    test('once the GPU process is quiet, in idle tasks: the WebGL2 probe in one, the context and every pair started in the next, then each asked after in one of its own; the demo\'s first frame links nothing', async () => {
       const { initShaders } = await import('../../../src/gl/shaders');
       host.linkAhead([[VS, FS], [VS, OTHER_FS], [VS, FS]]);
       expect(runIdle(), 'nothing before the GPU process is quiet').toBe(0);
       expect(browser.fakes).toHaveLength(0);
       quiet();
       await settle();
+      expect(runIdle()).toBe(1);
+      expect(browser.fakes, 'the first task only asks whether the page may have WebGL2').toHaveLength(0);
       expect(runIdle()).toBe(1);
       const gl = browser.fakes.find((f) => f.callsOf('linkProgram').length > 0)!;
       expect(gl.callsOf('linkProgram'), 'two distinct pairs').toHaveLength(2);
