@@ -274,9 +274,10 @@ class Host {
   /**
    * One idle task of linking ahead: asks whether the page may have WebGL2 (where no demo has
    * created the context yet), or starts every pair not started yet (the GPU process links them
-   * while the page goes on), or else asks how the first one went. Each of the three waits for the
-   * GPU process, and in one task they took 20-36 ms (Lighthouse's phone, which counts a task four
-   * times). A pair that fails is left to the demo's own init, which shows the driver's message.
+   * while the page goes on), or else asks how the first one went. The probe and the context each
+   * wait for the GPU process: in one task they took 20-36 ms (Lighthouse's phone, which counts a
+   * task at four times its length). A pair that fails is left to the demo's own init, which shows
+   * the driver's message.
    */
   private linkStep(): void {
     this.linkScheduled = false;
