@@ -807,7 +807,7 @@ class Host {
     const useProgram = g.useProgram!.bind(gl);
     g.useProgram = (p: unknown) => {
       this.inUse = p as WebGLProgram | null;
-      if (testMode && this.owner && p) this.usedByDemos.add(p as WebGLProgram);   // for linkAheadState only
+      if (this.owner && p) this.usedByDemos.add(p as WebGLProgram);
       return useProgram(p);
     };
     const getLocation = g.getUniformLocation!.bind(gl);
