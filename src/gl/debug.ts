@@ -33,6 +33,14 @@ export interface GlDebug {
   step(n: number): Promise<void>;
   /** Resolves after the next render pass. */
   nextPass(): Promise<void>;
+  /**
+   * Resolves once nothing is scheduled for two animation frames in a row: no render pass, no idle
+   * task, no figure to mount or image to load, no page phase waited for. Rejects after `timeoutMs`
+   * (default 10 s), naming what still was. A playing animation never settles.
+   */
+  settled(timeoutMs?: number): Promise<void>;
+  /** What is scheduled right now (empty when nothing). */
+  scheduled(): string[];
   /** Loses the shared context (WEBGL_lose_context); resolves once the host saw the loss. */
   loseContext(): Promise<void>;
   /** Restores it; resolves after the first pass that redrew the demos. */
@@ -59,6 +67,22 @@ function until(condition: () => boolean, what: string): Promise<void> {
   });
 }
 
+/** See GlDebug.settled. Polls once per animation frame, which schedules nothing of the host's. */
+function settled(timeoutMs: number): Promise<void> {
+  return new Promise((resolve, reject) => {
+    const t0 = performance.now();
+    let quietFrames = 0;
+    const look = (): void => {
+      const pending = host.scheduled();
+      quietFrames = pending.length === 0 ? quietFrames + 1 : 0;
+      if (quietFrames >= 2) resolve();
+      else if (performance.now() - t0 > timeoutMs) reject(new Error(`not settled after ${timeoutMs} ms: ${pending.join(', ')}`));
+      else requestAnimationFrame(look);
+    };
+    requestAnimationFrame(look);
+  });
+}
+
 export function installDebugHook(): void {
   if (!testMode || window.__gl) return;
   let loseExt: WEBGL_lose_context | null = null;
@@ -81,6 +105,8 @@ export function installDebugHook(): void {
     },
     step: (n) => host.step(n),
     nextPass: () => host.nextPass(),
+    settled: (timeoutMs = 10_000) => settled(timeoutMs),
+    scheduled: () => host.scheduled(),
     async loseContext() {
       const e = ext();
       if (!e) throw new Error('WEBGL_lose_context not available');

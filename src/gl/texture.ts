@@ -123,7 +123,7 @@ export function checkerboard(cells: number, texelsPerCell: number, a: readonly n
  * @param url - best `new URL('…', import.meta.url)`, so the path works from every page
  */
 export function loadTextureImage(url: string | URL): Promise<ImageBitmap> {
-  host.pendingMounts++;
+  const release = host.hold();
   return fetch(url)
     .then((response) => {
       if (!response.ok) throw new Error(`Texturbild ${String(url)}: HTTP ${response.status}`);
@@ -131,8 +131,5 @@ export function loadTextureImage(url: string | URL): Promise<ImageBitmap> {
     })
     // Image files store the top row first, textures start at t = 0 at the bottom: decode flipped.
     .then((blob) => createImageBitmap(blob, { imageOrientation: 'flipY' }))
-    .finally(() => {
-      host.pendingMounts--;
-      host.checkReady();
-    });
+    .finally(release);
 }
