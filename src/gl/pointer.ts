@@ -13,7 +13,6 @@
 // orthographic top view or a 2D figure: its plane). On a touch screen a touch that lands on a
 // handle keeps the page from scrolling, every other touch is left to the page and to dragOrbit.
 import { Mat4, Vec3, Vec4 } from '../math';
-import type { Demo } from './demo';
 
 /** A position in client coordinates: a PointerEvent, a MouseEvent or a Touch. */
 export interface ClientPoint {
@@ -92,19 +91,6 @@ export function canvasPointOf(canvas: HTMLCanvasElement, view: View, p: Vec3): {
   return { x: (sx / (w || 1)) * canvas.clientWidth, y: (1 - sy / (h || 1)) * canvas.clientHeight };
 }
 
-/**
- * An orbit drag past the end of a full-circle range comes back in at the other end (181° is
- * −179° on a −180..180 slider); any other range keeps the value as it is (the slider clamps).
- */
-export function wrapDegrees(value: number, min: number, max: number): number {
-  const span = max - min;
-  if (Math.abs(span - 360) > 1e-9) return value;
-  let v = value;
-  while (v > max) v -= span;
-  while (v < min) v += span;
-  return v;
-}
-
 // ------------------------------------------------------------------ handles
 
 /** One draggable point: where it is, and what happens when the reader moves it. */
@@ -147,7 +133,8 @@ export class PointerHandles {
   private readonly list: HandleOptions[] = [];
   private grabbed: { handle: HandleOptions; start: Vec3; from: ClientPoint; depth: number; pointerId: number } | null = null;
 
-  constructor(private readonly demo: Demo, private readonly options: PointerHandlesOptions) {
+  /** @param demo - the demo (anything with the canvas the handles are on) */
+  constructor(private readonly demo: { readonly canvas: HTMLCanvasElement }, private readonly options: PointerHandlesOptions) {
     const canvas = demo.canvas;
     // Capture phase: at the canvas this runs before dragOrbit's listener, whatever the order of set-up.
     canvas.addEventListener('pointerdown', (e) => this.press(e), { capture: true });

@@ -2,7 +2,8 @@
 // matrix, checked on canvases whose numbers are worked out by hand, and the azimuth wrap.
 import { describe, expect, it } from 'vitest';
 import { Mat4, Vec3 } from '../../../src/math';
-import { canvasPointOf, insideNdc, ndcAt, projectToNdc, unproject, viewPointAt, wrapDegrees } from '../../../src/gl/pointer';
+import { canvasPointOf, insideNdc, ndcAt, projectToNdc, unproject, viewPointAt } from '../../../src/gl/pointer';
+import { wrapDegrees } from '../../../src/gl/orbit-drag';
 
 /** A stand-in for a canvas: device size width x height shown in a CSS box at (left, top). */
 function fakeCanvas(width: number, height: number, box: { left: number; top: number; width: number; height: number }): HTMLCanvasElement {
