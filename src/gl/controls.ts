@@ -1,11 +1,9 @@
-// The controls of a demo: labelled slider with number field, toggle, select, radio group,
-// button, typed point fields, matrix readout and text readout (the matrix editor is in
-// matrix-panel.ts). Each control owns its value (the point fields show points their demo owns);
+// The controls of a demo: labelled slider with number field, toggle, select, radio group
+// (typed point fields are in point-fields.ts, the matrix editor in matrix-panel.ts, the live
+// readouts in readouts.ts). Each control owns its value (the point fields show points their demo owns);
 // setting `value` updates the DOM and asks the demo to redraw. Demo (demo.ts) creates them;
 // authors use `demo.slider(...)` etc., not these classes directly.
-import { Vec3 } from '../math';
 import { decimalsOf, formatNumber, parseNumber } from './format';
-import { decode, encode, type LinkPart, slug } from './link';
 
 let nextId = 0;
 /** A page-unique id for label/for pairs. */
@@ -13,7 +11,7 @@ export function uid(prefix: string): string {
   return `${prefix}-${++nextId}`;
 }
 
-function el<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
+export function el<K extends keyof HTMLElementTagNameMap>(tag: K, className?: string, text?: string): HTMLElementTagNameMap[K] {
   const e = document.createElement(tag);
   if (className) e.className = className;
   if (text !== undefined) e.textContent = text;
@@ -333,186 +331,6 @@ export class Choice<T extends string> implements Control<T> {
     this.current = v;
     this.options.onChange?.(v);
     this.changed();
-  }
-}
-
-export interface PointFieldOptions {
-  /** The point's name, e.g. 'A': the row's label; the fields are named 'A: x₁', 'A: x₂', ... */
-  name: string;
-  /** 2: fields for x₁, x₂; 3: also x₃. */
-  dims: 2 | 3;
-  /** The point now. */
-  get(): Vec3;
-  /** A coordinate was typed: the point with it (already clamped). */
-  set(p: Vec3): void;
-  /** Typed coordinates are clamped to [-limit, limit]. */
-  limit: number;
-  /** Decimals shown. */
-  decimals: number;
-}
-
-/**
- * Points typed in as numbers (the keyboard's and the exact way to move draggable points): a
- * disclosure with one row of fields per point, shown below the demo once the first point is
- * added. Text that is no number is refused and the old value stays; a number is clamped.
- */
-export class PointFields {
-  readonly element: HTMLDetailsElement;
-  private readonly rows: { show(): void }[] = [];
-
-  /** @param linkPart - receives each point as a part of the figure's link (demo.ts) */
-  constructor(summary: string, private readonly parent: HTMLElement, private readonly linkPart: (part: LinkPart) => void = () => {}) {
-    this.element = el('details', 'demo-points');
-    this.element.append(el('summary', undefined, summary));
-  }
-
-  /** A row of fields for one point; its `show()` shows that point's value again. */
-  add(options: PointFieldOptions): { show(): void } {
-    if (!this.element.isConnected) this.parent.append(this.element);
-    const row = el('div', 'demo-control');
-    row.append(el('span', 'demo-label', `${options.name}:`));
-    const inputs: HTMLInputElement[] = [];
-    for (let k = 0; k < options.dims; k++) {
-      const input = el('input', 'demo-number');
-      Object.assign(input, { type: 'text', inputMode: 'decimal', autocomplete: 'off', size: 5 });
-      input.setAttribute('aria-label', `${options.name}: x${'₁₂₃'[k]}`);
-      const commit = () => {
-        const typed = parseNumber(input.value);
-        if (typed === null) {
-          input.setAttribute('aria-invalid', 'true');
-          input.title = 'Keine Zahl – der bisherige Wert bleibt.';
-          return;
-        }
-        input.removeAttribute('aria-invalid');
-        input.title = '';
-        const p = options.get();
-        const c = [p.x, p.y, p.z];
-        c[k] = Math.min(options.limit, Math.max(-options.limit, typed));
-        options.set(new Vec3(c[0]!, c[1]!, c[2]!));
-        shown.show();
-      };
-      input.addEventListener('input', () => input.removeAttribute('aria-invalid'));
-      input.addEventListener('change', commit);
-      input.addEventListener('keydown', (e) => e.key === 'Enter' && commit());
-      inputs.push(input);
-      row.append(input);
-    }
-    const shown = {
-      show: () => {
-        const p = options.get();
-        const c = [p.x, p.y, p.z];
-        inputs.forEach((input, k) => {
-          if (input.getAttribute('aria-invalid') !== 'true') input.value = formatNumber(c[k]!, options.decimals);
-        });
-      },
-    };
-    this.rows.push(shown);
-    this.element.append(row);
-    shown.show();
-    // In a link the point is written to two decimals more than its fields show.
-    const coordinates = () => {
-      const p = options.get();
-      return [p.x, p.y, p.z].slice(0, options.dims).map((c) => +c.toFixed(options.decimals + 2));
-    };
-    const initial = encode(coordinates())!;
-    this.linkPart({
-      key: `punkt-${slug(options.name)}`,
-      initial,
-      save: () => encode(coordinates()) ?? initial,
-      load: (text) => {
-        const c = decode(text, coordinates()) as number[] | undefined;
-        if (!c) return false;
-        const clamped = c.map((x) => Math.min(options.limit, Math.max(-options.limit, x)));
-        options.set(new Vec3(clamped[0]!, clamped[1]!, clamped[2] ?? options.get().z));
-        shown.show();
-        return clamped.every((x, i) => x === c[i]);
-      },
-    });
-    return shown;
-  }
-
-  /** Shows every point's value again (after a reset); a field holding refused text keeps it. */
-  show(): void {
-    for (const row of this.rows) row.show();
-  }
-}
-
-/** Anything with 0-based `get(row, col)`: Mat3, Mat4. */
-export interface MatrixLike {
-  get(row: number, col: number): number;
-}
-
-export interface MatrixOptions {
-  /** Name shown beside the matrix, e.g. 'M' or 'V'. */
-  label: string;
-  /** Read after every frame. */
-  value(): MatrixLike;
-  /** 4 (default) or 3. */
-  size?: 3 | 4;
-  /** Decimals; default 2. */
-  decimals?: number;
-}
-
-/** A live matrix shown as a table; cells are written only when their text changes. */
-export class MatrixReadout {
-  readonly element: HTMLElement;
-  private readonly cells: HTMLTableCellElement[] = [];
-  private readonly size: number;
-
-  constructor(private readonly options: MatrixOptions) {
-    this.size = options.size ?? 4;
-    this.element = el('div', 'demo-readout demo-matrix');
-    const name = el('span', 'demo-matrix-name', options.label);
-    const table = el('table');
-    table.setAttribute('aria-label', `Matrix ${options.label}`);
-    const body = el('tbody');
-    for (let r = 0; r < this.size; r++) {
-      const row = el('tr');
-      for (let c = 0; c < this.size; c++) {
-        const cell = el('td');
-        row.append(cell);
-        this.cells.push(cell);
-      }
-      body.append(row);
-    }
-    table.append(body);
-    this.element.append(name, el('span', 'demo-matrix-eq', '='), table);
-    this.element.dataset.matrix = options.label;
-  }
-
-  update(): void {
-    const m = this.options.value();
-    const d = this.options.decimals ?? 2;
-    for (let r = 0; r < this.size; r++) {
-      for (let c = 0; c < this.size; c++) {
-        const cell = this.cells[r * this.size + c]!;
-        const text = formatNumber(m.get(r, c), d);
-        if (cell.textContent !== text) cell.textContent = text;
-      }
-    }
-  }
-}
-
-export interface ReadoutOptions {
-  label: string;
-  /** Read after every frame. */
-  value(): string;
-}
-
-/** A live line of text: "label: value". */
-export class TextReadout {
-  readonly element: HTMLElement;
-  private readonly out: HTMLOutputElement;
-
-  constructor(private readonly options: ReadoutOptions) {
-    this.element = el('div', 'demo-readout demo-text');
-    this.out = el('output');
-    this.element.append(el('span', 'demo-label', `${options.label}: `), this.out);
-  }
-
-  update(): void {
-    const text = this.options.value();
-    if (this.out.value !== text) this.out.value = text;
   }
 }
 

@@ -12,15 +12,19 @@ export { ATTRIB, MyShaders, PHONG_SHADERS, ShaderError, type ShaderPair, initSha
 export { VertexArray } from './vertex-array';
 export { Transform } from './transform';
 export { Texture, checkerboard, loadTextureImage, type MagFilter, type MinFilter, type Pixels, type TextureOptions, type TextureSource, type Wrap } from './texture';
-export { Choice, type Control, MatrixReadout, PointFields, Slider, TextReadout, Toggle, type MatrixLike, type PointFieldOptions } from './controls';
+export { Choice, type Control, Slider, Toggle } from './controls';
+export { PointFields, type PointFieldOptions } from './point-fields';
+export { MatrixReadout, TextReadout, type MatrixLike } from './readouts';
 export { formatNumber, formatQuaternion, formatShort, formatVector, parseNumber } from './format';
 export { recordPageErrors, testMode } from './testmode';
+export * from './meshes';
 export * from './shapes';
 export * from './views';
 export * from './plane';
 export { MatrixEditor, type MatrixEditorOptions, MatrixView, note, slot, type Matrix } from './matrix-panel';
 export { bandTriangles, dashSegments, discTriangles, drawDashedLine, drawDisc, drawFlatArrow, drawRing, drawThickLine, flatArrowParts, type ScreenFacing, screenFacing } from './lines';
 export { Labels, type LabelOptions } from './labels';
-export { PointerHandles, canvasPoint, canvasPointOf, insideNdc, ndcAt, projectToNdc, unproject, viewPointAt, wrapDegrees, type ClientPoint, type HandleOptions, type PointerHandlesOptions, type View, type ViewportRect } from './pointer';
+export { type DragOrbitOptions, wrapDegrees } from './orbit-drag';
+export { PointerHandles, canvasPoint, canvasPointOf, insideNdc, ndcAt, projectToNdc, unproject, viewPointAt, type ClientPoint, type HandleOptions, type PointerHandlesOptions, type View, type ViewportRect } from './pointer';
 
 installDebugHook();

@@ -2,7 +2,7 @@
 // the thin arrow of those figures, the letter F (nothing symmetric about it, so every reflection
 // and turn shows), the image of the coordinate grid, and a 2 x 2 matrix embedded in a Mat3.
 import { Mat3, Vec3 } from '../math';
-import type { ArrowOptions, RGB } from './shapes';
+import type { ArrowOptions, RGB } from './meshes';
 
 /** The colours of the map figures: images of e1, e2, e3 red, green, blue as the axes of chapter 1. */
 export const MAP_COLORS = {

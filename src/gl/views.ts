@@ -5,7 +5,7 @@
 // (x, y) is its lower-left corner. "aspect" is width / height everywhere, as in DemoOptions.
 import { Mat4, Vec3 } from '../math';
 import type { Labels } from './labels';
-import type { RGB } from './shapes';
+import type { RGB } from './meshes';
 import type { Transform } from './transform';
 
 /** A rectangle of the canvas in device pixels, lower-left corner (x, y) as in gl.viewport. */

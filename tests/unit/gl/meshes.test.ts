@@ -1,4 +1,4 @@
-// The pure builders of src/gl/shapes.ts: geometry checked by properties a hand sketch gives
+// The pure builders of src/gl/meshes.ts: geometry checked by properties a hand sketch gives
 // (tips, radii, outward normals, counter-clockwise faces), and the viewing volume against the
 // bounds the projection matrix was built from.
 import { describe, expect, it } from 'vitest';
@@ -6,7 +6,7 @@ import { Mat4, Vec3 } from '../../../src/math';
 import {
   arcPoints, arrowMesh, circlePoints, boxEdges, boxMesh, coneMesh, cylinderMesh, gridLines, type Mesh, perpendicularBasis, sphereMesh,
   viewingVolumeEdges,
-} from '../../../src/gl/shapes';
+} from '../../../src/gl/meshes';
 
 /** Every triangle's winding normal (B-A)x(C-A) points the way of its vertex normals. */
 function expectCounterClockwiseOutside(mesh: Mesh): void {

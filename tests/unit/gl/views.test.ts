@@ -1,7 +1,7 @@
 import { describe, expect, it } from 'vitest';
 import { Mat3, Vec3, Vec4 } from '../../../src/math';
 import { fitOrtho, fitPerspective, fitWindow, letterbox, planeView, sideBySide } from '../../../src/gl/views';
-import { arrowMesh } from '../../../src/gl/shapes';
+import { arrowMesh } from '../../../src/gl/meshes';
 import { embed2, mappedGridLines, thinArrow } from '../../../src/gl/plane';
 import { formatVector } from '../../../src/gl/format';
 
