@@ -21,7 +21,8 @@ export const chromiumArgs = [
   '--disable-quic',
   '--no-first-run',
   // Each new browser context opens a window whose address bar loads its suggestion popup, a
-  // WebUI page of its own: on 2 cores it took 0.6 s of CPU beside every page being loaded.
+  // WebUI page of its own, which takes the CPU from every page being loaded (bench/RESULTS.md,
+  // 2026-12-17).
   '--disable-features=WebUIOmniboxPopup,WebUIOmniboxFullPopup,WebUIOmniboxAimPopup,PreloadTopChromeWebUI',
 ];
 

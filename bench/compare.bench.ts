@@ -3,9 +3,10 @@
 //   npx vite build --outDir /tmp/old (at the old commit), npx vite build (new), then
 //   BENCH_PORT=4621 node --import tsx bench/compare.bench.ts /tmp/old dist --rounds=3
 // Per figure the median over the rounds of its first frame after scrolling into view, and for
-// the two animations of issue 13 the frame intervals over 3 s (the same measurements as
-// site.bench.ts). Prints figures, never passes or fails. --only=pages or --only=animation;
-// --settle=MS waits that long after a page is ready before its first figure is scrolled to.
+// the two animations with targets (docs/architecture.md) the frame intervals over 3 s (the same
+// measurements as site.bench.ts). Prints figures, never passes or fails. --only=pages or
+// --only=animation; --settle=MS waits that long after a page is ready before its first figure is
+// scrolled to.
 import { spawn, type ChildProcess } from 'node:child_process';
 import { existsSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';

@@ -1,6 +1,6 @@
 // First frames and animations in Firefox (Mesa llvmpipe under Xvfb, the browser-engines suite's
-// setup: tests/e2e/engines/drivers.ts), beside the Chromium figures of site.bench.ts. Issue 13
-// sets no target for Firefox; this prints the figures. Never fails.
+// setup: tests/e2e/engines/drivers.ts), beside the Chromium figures of site.bench.ts. Firefox
+// has no target of its own (docs/architecture.md, Benchmarks); this prints the figures. Never fails.
 //   npm run bench:firefox [-- --only=kapitel/8.html]   (Firefox ESR, Xvfb; the build in dist/)
 // - first frame: each figure of every chapter scrolled into view in turn (test mode), the
 //   runtime's own clock from "became visible" to "frame on its canvas" (window.__gl.stats());

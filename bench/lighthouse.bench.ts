@@ -1,10 +1,10 @@
 // Lighthouse 12.2.3 (its default mobile preset: simulated slow 4G, 4x CPU slowdown, a 412 px phone
 // screen) on every page of the built site, with Debian's Chromium + SwiftShader. Prints the scores
-// and the main metrics with their targets (issue 13: performance ≥ 90, accessibility 100,
-// best practices 100 on every chapter page) and says which are met; never fails.
+// and the main metrics with their targets (docs/architecture.md, Benchmarks: performance ≥ 90,
+// accessibility 100, best practices 100 on every chapter page) and says which are met; never fails.
 //   npm run bench:lighthouse [-- --only=kapitel/2.html] [--runs=N] [--compare=DIR]
 // --runs: each page N times; --compare: an older build beside dist/, the two taking turns page
-// by page (a single run scatters by 10-15 points: both builds meet the same moments).
+// by page (a single run scatters widely, bench/RESULTS.md: both builds meet the same moments).
 import { spawn } from 'node:child_process';
 import { resolve } from 'node:path';
 import * as chromeLauncher from 'chrome-launcher';

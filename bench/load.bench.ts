@@ -1,6 +1,7 @@
 // Page load of the built site in headless Chromium + SwiftShader (this machine), every page cold
 // (a new browser context each load), median of 5 loads, served on loopback like an offline host.
-// Prints the figures with their targets (issue 13) and says which are met; never fails.
+// Prints the figures with their targets (docs/architecture.md, Benchmarks) and says which are
+// met; never fails.
 //   npm run bench:load                      the build in dist/
 //   npm run bench:load -- --compare=DIR     and an older build beside it, loads interleaved
 // Measured per page: HTML bytes, elements, first contentful paint, DOMContentLoaded, the longest

@@ -8,14 +8,14 @@
 // - animated demos: each alone in the gallery, in normal mode (time runs, autoplay on); the
 //   intervals between frames the demo actually drew (its data-frames counter, sampled every
 //   animation frame) over ~3 s, median and p95; and the CPU ms the runtime spends per frame
-//   (test mode with __gl.motion on, 120 single steps). Budget: p95 frame within 16.7 ms; issue 13's
-//   targets: p95 20 ms for the rotating triangle, 25 ms for SLERP.
+//   (test mode with __gl.motion on, 120 single steps). Budget: p95 frame within 16.7 ms; the
+//   targets (docs/architecture.md, Benchmarks): p95 20 ms for the rotating triangle, 25 ms for SLERP.
 // - idle: every page in normal mode with the reader doing nothing for 3 s after load and after
 //   scrolling to the end; GL draw calls per second, counted by wrapping
 //   WebGL2RenderingContext.drawArrays/drawElements before any page script runs. Budget: 0 with
 //   prefers-reduced-motion (no animation runs by itself); the default column shows what visible
 //   autoplaying animations cost.
-// - the book's files (issue 17): the search index (entries, kB raw and gzipped), what the service
+// - the book's files: the search index (entries, kB raw and gzipped), what the service
 //   worker precaches (files and MB, read from dist/sw.js), the PDF edition (MB and pages, read with
 //   pdf.js; npm run bench builds it with npm run build when a browser is there).
 // Run one part alone: npm run bench:site -- --only=files, --only=pages (the first three tables) or --only=animation.
@@ -39,7 +39,7 @@ const root = `http://127.0.0.1:${port}/lehrbuch/`;
 // BENCH_DIST=dir measures another build (e.g. the old one, built with vite build --outDir).
 const dist = process.env.BENCH_DIST ?? 'dist';
 
-/** Issue 13's targets for the p95 frame interval (ms) of these animations. */
+/** The targets for the p95 frame interval (ms) of these animations (docs/architecture.md, Benchmarks). */
 const ANIMATION_TARGETS: Record<string, number> = { 'ch1/rotating-triangle': 20, 'ch7/slerp': 25 };
 
 /** Counts GL draw calls of every context in the page, installed before any page script. */

@@ -1,4 +1,4 @@
-// Minimal static server for the built site, used by the e2e tests and `npm run serve`.
+// Minimal static server for the built site, used by the e2e tests, the benchmarks and serve-site.mts.
 // Serves dist/ under a sub-path (default /lehrbuch/) the way an offline host would,
 // and sends a strict Content-Security-Policy so the tests prove the pages need nothing else.
 // Text files go out gzip-compressed when the browser asks for it, as every common static host

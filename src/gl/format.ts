@@ -16,8 +16,8 @@ export function formatNumber(value: number, decimals = 2): string {
  * The digits of `x` ≥ 0 rounded to `decimals` decimals, without the point, at least
  * `decimals + 1` of them: roundedDigits(1.005, 2) === '101'. Like Intl.NumberFormat (and unlike
  * toFixed, which rounds the binary value 1.00499…), it rounds the shortest decimal that reads
- * back as x, half away from zero. By hand, because the first Intl.NumberFormat of a page costs
- * Chromium 30–35 ms on the bench machine (its locale data loads), before a figure shows a number.
+ * back as x, half away from zero. By hand, because the first Intl.NumberFormat of a page makes
+ * Chromium load its locale data before a figure can show a number (measured: bench/RESULTS.md).
  */
 function roundedDigits(x: number, decimals: number): string {
   const [mantissa = '0', exponent = '0'] = x.toExponential().split('e');

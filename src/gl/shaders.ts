@@ -17,7 +17,7 @@ export type ShaderPair = readonly [vertexSource: string, fragmentSource: string]
 /** The standard pair with Phong shading (MyShaders 1), the one most figures link. */
 export const PHONG_SHADERS: ShaderPair = [MyShaders.vShader1, MyShaders.fShader1];
 
-/** Fixed attribute locations of every shader: `layout(location = N)` (STYLE.md item 11). */
+/** Fixed attribute locations of every shader: `layout(location = N)` (docs/architecture.md, Conventions). */
 export const ATTRIB = { position: 0, color: 1, normal: 2, texCoord: 3 } as const;
 
 /** A shader failed to compile or a program failed to link; the message carries the driver log and the source lines. */
@@ -26,8 +26,8 @@ export class ShaderError extends Error {
 }
 
 // Compiled shaders and linked programs, shared by all demos of a page: most demos use the same
-// sources, and linking costs SwiftShader 20-180 ms. A shared program's uniforms are set by
-// several demos; the host puts back each demo's own values before its frame (host.ts).
+// sources, and linking is slow in SwiftShader (bench/RESULTS.md). A shared program's uniforms
+// are set by several demos; the host puts back each demo's own values before its frame (host.ts).
 // Compile and link status are asked once, after linking (a failed link names the shader that
 // did not compile): each query waits for the driver. Cleared on context loss.
 interface Linked { program: WebGLProgram; vs: WebGLShader; fs: WebGLShader; checked: boolean }

@@ -1,6 +1,6 @@
 // The notes' class VertexArray (1.8.2): a CPU-side array of vertices with their attributes,
 // a GL buffer it is copied into, and the draw calls. Vertices are interleaved,
-// 12 floats each, read by the shaders at fixed locations (STYLE.md item 11):
+// 12 floats each, read by the shaders at fixed locations (docs/architecture.md, Conventions):
 //   position x y z (location 0, w = 1) | colour r g b a (1) | normal x y z (2) | texcoord u v (3)
 import { ATTRIB } from './shaders';
 

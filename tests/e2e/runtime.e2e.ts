@@ -290,8 +290,8 @@ test('every figure\'s picture has its place kept before the demo mounts, at the 
 });
 
 // warmup.ts: a worker creates the page's first WebGL context, so the page's own costs the main
-// thread 10-50 ms instead of 0.3-1 s. Where there is no worker, or it does not load, the figures
-// mount without it.
+// thread far less (bench/RESULTS.md, 2026-12-15). Where there is no worker, or it does not load,
+// the figures mount without it.
 test.describe('the GPU link set up in a worker', () => {
   const open = async (page: Page) => {
     await page.goto(`kapitel/1.html?test${glPathParam()}#fig-coordinate-systems`);

@@ -130,7 +130,7 @@ interface DocumentParts {
 /**
  * A page with formulas asks for their fonts at once, beside its stylesheet. Found only through the
  * stylesheet, each font arrived after the first layout, and its arrival laid out every formula
- * again: a second style and layout pass of 100-300 ms on a chapter page (traced on kapitel/2).
+ * again: a second style and layout pass of a whole chapter page (traced: bench/RESULTS.md).
  * Vite turns the source paths into the built font files, the ones the stylesheets load. Temml's
  * small font (its primes and script capitals, Temml-Local.css) only where a page has those, so
  * that no preload goes unused.

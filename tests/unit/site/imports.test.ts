@@ -1,4 +1,4 @@
-// The layers of DESIGN.md, read from the import lines: src/chapters -> src/gl -> src/math.
+// The layers of docs/architecture.md, read from the import lines: src/chapters -> src/gl -> src/math.
 // A chapter folder imports only its own files and the barrels '../../gl' and '../../math';
 // src/gl knows nothing of the chapters and the site; src/math knows nothing of the rest.
 import { readdirSync, readFileSync } from 'node:fs';
