@@ -65,7 +65,7 @@ export async function buildPdf(opts: PdfOptions): Promise<PdfResult> {
   const executablePath = opts.executablePath ?? browserPath();
   if (!executablePath) throw new Error('no browser: set CHROMIUM_PATH or install chromium');
   const { base, server } = await serveSite(dir);
-  // The figures size their canvases by the device-pixel box (src/gl/host.ts), which follows the
+  // The figures size their canvases by the device-pixel box (src/gl/host/layout.ts), which follows the
   // browser's own scale, not the page's emulated one: both are set.
   const browser = await chromium.launch({ executablePath, args: [...chromiumArgs, `--force-device-scale-factor=${scale}`] });
   try {

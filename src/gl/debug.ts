@@ -13,7 +13,7 @@ export interface GlDebug {
   readonly frames: number;
   /** WebGL contexts this page created (1 when any demo drew). */
   readonly contexts: number;
-  /** How frames reach the figures (host.ts GlPath); null before the first demo starts. */
+  /** How frames reach the figures (host/presenter.ts GlPath); null before the first demo starts. */
   readonly path: string | null;
   /** True while the shared context is lost. */
   readonly lost: boolean;
@@ -26,7 +26,7 @@ export interface GlDebug {
   resources(): Record<string, number>;
   /**
    * Draw playing and dragged demos as outside test mode: in motion, without multisampling, and
-   * multisampled again once at rest (host.ts). Off by default, so test pictures are still ones.
+   * multisampled again once at rest (host/slot.ts). Off by default, so test pictures are still ones.
    */
   motion(on: boolean): void;
   /** Advance every playing animation by n frames of 1/60 s; resolves after they drew. */

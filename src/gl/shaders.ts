@@ -27,7 +27,7 @@ export class ShaderError extends Error {
 
 // Compiled shaders and linked programs, shared by all demos of a page: most demos use the same
 // sources, and linking is slow in SwiftShader (bench/RESULTS.md). A shared program's uniforms
-// are set by several demos; the host puts back each demo's own values before its frame (host.ts).
+// are set by several demos; the host puts back each demo's own values before its frame (host/ledger.ts).
 // Compile and link status are asked once, after linking (a failed link names the shader that
 // did not compile): each query waits for the driver. Cleared on context loss.
 interface Linked { program: WebGLProgram; vs: WebGLShader; fs: WebGLShader; checked: boolean }

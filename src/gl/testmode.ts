@@ -13,7 +13,7 @@ export function prefersReducedMotion(): boolean {
 
 /**
  * Test mode only: `?glpath=element+2d` or `?glpath=offscreen+2d` forces the way the shared
- * context reaches the figures that another engine takes (host.ts), so Chromium runs each path
+ * context reaches the figures that another engine takes (host/presenter.ts), so Chromium runs each path
  * under the screenshot baselines. Unknown values are ignored.
  */
 export const forcedGlPath: 'element+2d' | 'offscreen+2d' | null = (() => {

@@ -1,13 +1,13 @@
-// The first WebGL context of a page costs Chromium 0.3-1.1 s of the main thread in SwiftShader
-// (it sets up the page's link to the GPU process; every later context costs 10-50 ms). Created
-// in a worker first, that time passes beside the page, which stays responsive: the figures mount
-// once the worker has answered (mount.ts). Measured by bench/load.bench.ts (longest task).
+// The first WebGL context of a page costs Chromium a long task of the main thread in SwiftShader
+// (it sets up the page's link to the GPU process; every later context costs far less; figures in
+// bench/RESULTS.md, 2026-12-15). Created in a worker first, that time passes beside the page,
+// which stays responsive: the figures mount once the worker has answered (mount.ts, phases.ts).
 //
-// While the page loads, the GPU process is busy showing it (in SwiftShader, 15-35 ms a picture),
-// and every GL call that waits for an answer (a context, a link status) waits behind that: a
-// figure set up then took one task of 220-310 ms on a phone (Lighthouse, kapitel/3). The same
-// worker tells when the GPU process answers quickly again (warmup.worker.ts); figures not yet on
-// the screen set up only then (host.ts).
+// While the page loads, the GPU process is busy showing it, and every GL call that waits for an
+// answer (a context, a link status) waits behind that: a figure set up then took one long task on
+// a phone (Lighthouse, kapitel/3; RESULTS.md, 2026-12-22). The same worker tells when the GPU
+// process answers quickly again (warmup.worker.ts); figures not yet on the screen set up only then
+// (host/index.ts).
 
 /** Longest wait for the worker's context: where it hangs or is refused, the page goes on without it. */
 const WAIT_MS = 3000;

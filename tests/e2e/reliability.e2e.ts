@@ -103,7 +103,7 @@ for (const path of readingPages()) {
   // drawing and free of NaN; every figure draws again after WEBGL_lose_context and restore; and
   // again after a real GPU-process crash, after which Chromium restores the context (on an
   // OffscreenCanvas it then hands out empty bitmaps from createImageBitmap(canvas), which is
-  // why the runtime takes frames by transferToImageBitmap, see host.ts). Chromium restarts a
+  // why the runtime takes frames by transferToImageBitmap, see src/gl/host/presenter.ts). Chromium restarts a
   // crashed GPU process only a few times per browser, so each page gets a browser of its own.
   test(`${path}: clean under a sub-path with a strict CSP; every canvas draws, also after garbage input, a context loss and a GPU-process crash`, async ({ playwright, launchOptions, baseURL }) => {
     expect(new URL(baseURL!).pathname).toBe('/lehrbuch/');

@@ -2,7 +2,7 @@
 // figure compared with Chromium's picture of the same page (Playwright, SwiftShader, strictly
 // checked by the chapter suites):
 // - no script error, console error or warning, CSP violation or failed request; valid MathML;
-// - the runtime took the path the engine's features lead to (host.ts GlPath);
+// - the runtime took the path the engine's features lead to (host/presenter.ts GlPath);
 // - every figure draws (not one uniform colour) and matches Chromium's picture in layout
 //   (layout.ts), its labels stand where Chromium's stand and by their points;
 // - a slider moved by the keyboard redraws its figure (the page's first figure with a slider);

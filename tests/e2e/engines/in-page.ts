@@ -27,7 +27,7 @@ export async function ready(): Promise<void> {
   }
 }
 
-/** The runtime path the page took (host.ts GlPath); null before any figure drew. */
+/** The runtime path the page took (host/presenter.ts GlPath); null before any figure drew. */
 export function glPath(): string | null {
   return window.__gl?.path ?? null;
 }

@@ -6,7 +6,7 @@
 // the last value of each uniform. Misuse that a real context reports with an error code
 // (a uniform for a program that is not in use, a draw reading past the end of a buffer, ...)
 // lands in `errors`, so a test can require it to be empty. The fixed-function state that
-// resetState (host.ts) restores is kept in `state`, one entry per piece of state, starting at
+// resetState (host/reset-state.ts) restores is kept in `state`, one entry per piece of state, starting at
 // WebGL's defaults (`FakeGL.defaultState()`), so a test can compare it after a reset.
 
 export type FakeKind = 'buffer' | 'vertexArray' | 'shader' | 'program' | 'texture' | 'framebuffer' | 'renderbuffer' | 'sampler' | 'query';
