@@ -21,11 +21,19 @@ function pageEntries(): Record<string, string> {
 export default defineConfig({
   // Relative base: dist/ works when copied under any sub-path of any static server.
   base: './',
+  // A multi-page site: a missing page is a 404 in `vite` and `vite preview`, as on a static host,
+  // not the start page in its place.
+  appType: 'mpa',
   // serviceWorker() last: it precaches what every other plugin wrote (build only, never in dev).
   plugins: [sitePages(), serviceWorker()],
   build: {
     target: 'es2022',
-    rollupOptions: { input: pageEntries() },
+    rolldownOptions: {
+      input: pageEntries(),
+      // Rolldown's notice that plugin hooks took longer than the bundling counts the search index
+      // and the service worker, which are this build's own work, not a slow plugin to replace.
+      checks: { bundlerTimings: false },
+    },
   },
   test: {
     include: ['tests/unit/**/*.test.ts'],
