@@ -5,16 +5,20 @@
 // pixel, so each canvas, and the image the print hook copies it into, has `scale` times its
 // printed size); formulas stay text (MathML in the math font); section, equation and figure
 // numbers and cross-references are links inside the PDF; outline from the headings, tagged,
-// page numbers in the footer.
+// page numbers in the footer. Printed into its directory, it is then linked from the pages,
+// which the build wrote saying it is not there (src/site/build/pdf-link.ts).
 //
 //   node --import tsx scripts/pdf.mts [--dir=dist] [--out=<dir>/mathe-3d-grafik.pdf] [--scale=2] [--if-browser]
 //
 // --if-browser: without a browser (CHROMIUM_PATH or /usr/bin/chromium) say so and exit 0 (npm run build).
-import { existsSync, readFileSync, statSync } from 'node:fs';
+import { existsSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from '@playwright/test';
 import { chromiumArgs, chromiumExecutable } from '../playwright.config.ts';
+import { bookPdf } from '../src/site/build/book.ts';
+import { withPdfLinks } from '../src/site/build/pdf-link.ts';
+import { generateServiceWorker } from '../src/site/build/service-worker.ts';
 import { serveSite } from './serve-site.mts';
 
 export interface PdfOptions {
@@ -58,7 +62,7 @@ const footer = `<div style="width:100%; font:8pt sans-serif; color:#444; text-al
 export async function buildPdf(opts: PdfOptions): Promise<PdfResult> {
   const t0 = performance.now();
   const dir = resolve(opts.dir);
-  const out = resolve(opts.out ?? join(dir, 'mathe-3d-grafik.pdf'));
+  const out = resolve(opts.out ?? join(dir, bookPdf));
   const scale = opts.scale ?? 2;
   const log = opts.log ?? (() => {});
   if (!existsSync(join(dir, 'buch.html'))) throw new Error(`${dir}/buch.html is missing: build the site first (npx vite build)`);
@@ -118,6 +122,29 @@ export async function buildPdf(opts: PdfOptions): Promise<PdfResult> {
   }
 }
 
+/**
+ * Links <dir>/mathe-3d-grafik.pdf from the pages of the built site in `dir`: each page's note that
+ * there is no PDF becomes the download link, and the service worker is generated again, since the
+ * pages it precaches changed. Returns how many pages changed (none when they linked it already).
+ */
+export async function linkPdf(dir: string): Promise<number> {
+  const pdf = join(dir, bookPdf);
+  if (!existsSync(pdf) || readFileSync(pdf).subarray(0, 5).toString('latin1') !== '%PDF-') {
+    throw new Error(`${pdf} is missing or not a PDF: print it first (npm run pdf)`);
+  }
+  let pages = 0;
+  for (const file of readdirSync(dir, { recursive: true, encoding: 'utf8' })) {
+    if (!file.endsWith('.html')) continue;
+    const path = join(dir, file);
+    const { html, count } = withPdfLinks(readFileSync(path, 'utf8'));
+    if (count === 0) continue;
+    writeFileSync(path, html);
+    pages++;
+  }
+  if (pages > 0) await generateServiceWorker(dir);
+  return pages;
+}
+
 /** Pages of a PDF as Chromium (Skia) writes it: its page objects, each `/Type /Page`. */
 export function pageCount(pdf: Buffer): number {
   return pdf.toString('latin1').match(/\/Type\s*\/Page(?![a-zA-Z])/g)?.length ?? 0;
@@ -127,12 +154,14 @@ async function main(): Promise<void> {
   const args = Object.fromEntries(process.argv.slice(2).map((a) => a.replace(/^--/, '').split('=')).map(([k, v]) => [k, v ?? 'true']));
   const dir = args.dir ?? 'dist';
   if (args['if-browser'] === 'true' && !browserPath()) {
-    console.log(`PDF: no browser (CHROMIUM_PATH or /usr/bin/chromium), ${dir}/mathe-3d-grafik.pdf not written`);
+    console.log(`PDF: not printed, no browser (set CHROMIUM_PATH or install chromium); the pages say there is no PDF`);
     return;
   }
   const scale = args.scale === undefined ? undefined : Number(args.scale);
   const r = await buildPdf({ dir, out: args.out, scale, log: (line) => console.log(line) });
-  console.log(`PDF: ${r.file}, ${(r.bytes / 1024 / 1024).toFixed(1)} MB, ${r.pages} pages, ${r.figures} figures, ${(r.ms / 1000).toFixed(1)} s`);
+  // printed elsewhere (--out), it is not the PDF beside the pages
+  const linked = r.file === resolve(dir, bookPdf) ? await linkPdf(dir) : 0;
+  console.log(`PDF: ${r.file}, ${(r.bytes / 1024 / 1024).toFixed(1)} MB, ${r.pages} pages, ${r.figures} figures, ${(r.ms / 1000).toFixed(1)} s${linked > 0 ? `, linked from ${linked} pages` : ''}`);
 }
 
 if (process.argv[1] && resolve(process.argv[1]) === fileURLToPath(import.meta.url)) {

@@ -4,9 +4,10 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { chapterById, chapters, extraPages, siteTitle, type ChapterInfo } from '../pages.ts';
 import type { ExerciseInfo, TocEntry } from './chapter.ts';
-import { bookMain, bookPdf } from './book.ts';
+import { bookMain } from './book.ts';
 import { escapeHtml, parseAttributes, SiteBuildError } from './html.ts';
 import { renderMath } from './math.ts';
+import { pdfOffer } from './pdf-link.ts';
 import { letterOf, resolveLinks, type Site } from './site.ts';
 
 /** What the tiny shell file (index.html, kapitel/1.html, …) says about its page. */
@@ -211,7 +212,7 @@ function chapterPage(info: ChapterInfo, shell: Shell, page: string, site: Site, 
     href,
     crumbs: [{ text: 'Start', href: href('index.html') }, { text: `Kapitel ${info.number}` }],
     toc,
-    main: `<header class="chapter-head"><p class="chapter-nr">Kapitel ${info.number}</p><h1>${escapeHtml(info.title)}</h1>${pdfLink(href, `kapitel-${info.number}`)}</header>
+    main: `<header class="chapter-head"><p class="chapter-nr">Kapitel ${info.number}</p><h1>${escapeHtml(info.title)}</h1>${pdfOffer(href, `kapitel-${info.number}`)}</header>
 <article class="chapter-text">
 ${content}
 </article>
@@ -240,16 +241,6 @@ function stripLinks(html: string): string {
 const startIntro = `<h1>${escapeHtml(siteTitle)}</h1>
 <p class="lead">Wie wird aus ein paar Zahlen ein räumliches Bild auf dem Bildschirm? Diese Ausgabe der Vorlesung von E.&nbsp;Gutknecht erklärt die Mathematik dahinter – Koordinatensysteme, Vektoren, Matrizen, Projektionen und Quaternionen – und zeigt sie an der Arbeit, so wie OpenGL und WebGL sie verwenden.</p>`;
 
-/**
- * "Als PDF herunterladen": the whole book as one PDF (written by `npm run pdf` from buch.html).
- * From a chapter, the link names the chapter's place in it (a named destination of the PDF,
- * `#nameddest=kapitel-3`), where a PDF viewer opens it.
- */
-function pdfLink(href: (t: string) => string, place?: string): string {
-  const target = href(bookPdf) + (place ? `#nameddest=${place}` : '');
-  return `<p class="pdf-download"><a href="${target}" download>Als PDF herunterladen</a> <span class="pdf-what">(das ganze Buch, A4, jede Abbildung im Anfangszustand)</span></p>`;
-}
-
 function startMain(site: Site, href: (t: string) => string): string {
   const items = chapters.map((info) => {
     const chapter = site.chapters.find((c) => c.info.id === info.id);
@@ -266,7 +257,7 @@ function startMain(site: Site, href: (t: string) => string): string {
 <p class="interactive-note"><strong>Zum Anfassen:</strong> Jede Abbildung ist ein lebendes WebGL-Bild. Schieberegler, Schalter, Pfeiltasten und Ziehen mit Maus oder Finger verändern die Szene, und die Matrizen und Zahlen daneben rechnen sofort mit. Unter jeder Abbildung steht der kurze TypeScript-Code, der sie zeichnet. Mit „Link kopieren“ geben Sie eine Abbildung genau so weiter, wie Sie sie eingestellt haben.</p>
 <p class="continue-reading" hidden></p>
 <p>Vorausgesetzt wird Schulmathematik; alles Weitere wird im Text entwickelt. Zum Lesen genügt ein aktueller Browser mit WebGL2.</p>
-${pdfLink(href)}
+${pdfOffer(href)}
 <h2>Kapitel</h2>
 <ol class="chapter-list">
 ${items.join('\n')}
