@@ -14,6 +14,7 @@
 import { existsSync, readdirSync, readFileSync, statSync, writeFileSync } from 'node:fs';
 import { join, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { parseArgs } from 'node:util';
 import { chromium } from '@playwright/test';
 import { chromiumArgs, chromiumExecutable } from '../playwright.config.ts';
 import { bookPdf } from '../src/site/build/book.ts';
@@ -68,6 +69,7 @@ export async function buildPdf(opts: PdfOptions): Promise<PdfResult> {
   if (!existsSync(join(dir, 'buch.html'))) throw new Error(`${dir}/buch.html is missing: build the site first (npx vite build)`);
   const executablePath = opts.executablePath ?? browserPath();
   if (!executablePath) throw new Error('no browser: set CHROMIUM_PATH or install chromium');
+  log(`PDF: printing ${join(opts.dir, 'buch.html')} with Chromium (a while: every figure is drawn at print resolution)`);
   const { base, server } = await serveSite(dir);
   // The figures size their canvases by the device-pixel box (src/gl/host.ts), which follows the
   // browser's own scale, not the page's emulated one: both are set.
@@ -151,9 +153,11 @@ export function pageCount(pdf: Buffer): number {
 }
 
 async function main(): Promise<void> {
-  const args = Object.fromEntries(process.argv.slice(2).map((a) => a.replace(/^--/, '').split('=')).map(([k, v]) => [k, v ?? 'true']));
-  const dir = args.dir ?? 'dist';
-  if (args['if-browser'] === 'true' && !browserPath()) {
+  const { values: args } = parseArgs({
+    options: { dir: { type: 'string', default: 'dist' }, out: { type: 'string' }, scale: { type: 'string' }, 'if-browser': { type: 'boolean', default: false } },
+  });
+  const dir = args.dir;
+  if (args['if-browser'] && !browserPath()) {
     console.log(`PDF: not printed, no browser (set CHROMIUM_PATH or install chromium); the pages say there is no PDF`);
     return;
   }
