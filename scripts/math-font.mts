@@ -15,7 +15,8 @@ import { loadSite } from '../src/site/build/site.ts';
 const source = process.env.LM_MATH_OTF ?? '/usr/share/texmf/fonts/opentype/public/lm-math/latinmodern-math.otf';
 const target = 'src/site/fonts/latinmodern-math.woff2';
 
-const site = loadSite({ root: process.cwd(), missingDemo: 'omit', warn: () => {} });
+// Only the formulas count here: no figure's place is needed, so no demo module is loaded.
+const site = loadSite({ root: process.cwd(), missingDemo: 'omit', warn: () => {}, demoAspects: new Map() });
 const points = siteMathCodePoints(site, readFileSync('src/chapters/literatur.html', 'utf8'));
 for (let cp = 0x20; cp < 0x7f; cp++) points.add(cp); // ASCII always: a new formula rarely needs a new cut
 const list = join(mkdtempSync(join(tmpdir(), 'math-font-')), 'unicodes.txt');

@@ -9,25 +9,13 @@ import { MatrixEditor, type MatrixEditorOptions } from './matrix-panel';
 import { type Client, type GLEventListener, host } from './host';
 import { applyLink, decode, encode, type LinkPart, linkParams, type LinkValue, queryString, slug } from './link';
 import { wrapDegrees } from './pointer';
-import { ShaderError, type ShaderPair } from './shaders';
+import type { Dispose, FigureHeader } from './figure';
+import { ShaderError } from './shaders';
 import { prefersReducedMotion, testMode } from './testmode';
 
-/** Removes a demo from its figure and deletes its GL resources. */
-export type Dispose = () => void;
-
-/** What a demo module exports (src/chapters/<chapter>/<name>.demo.ts). */
-export interface DemoModule {
-  mount(figure: HTMLElement): Dispose;
-  /**
-   * The shader pairs the demo's init links. The page links them ahead of time, in idle time once
-   * the GPU process is quiet (host.ts), so that a figure's first frame waits for no link.
-   */
-  readonly shaders?: readonly ShaderPair[];
-}
+export type { DemoModule, Dispose } from './figure';
 
 export interface DemoOptions {
-  /** Width / height of the canvas; default 4 / 3. The canvas is as wide as the figure. */
-  aspect?: number;
   /** The demo is an animation: it gets a play/pause button and `frame.dt` advances while playing. */
   animated?: boolean;
   /** Start playing on load (default true). Never in test mode or with prefers-reduced-motion. */
@@ -75,7 +63,7 @@ export const NO_WEBGL_MESSAGE =
  */
 export class Demo implements Client {
   readonly canvas: HTMLCanvasElement;
-  /** Width / height of the canvas. */
+  /** Width / height of the canvas: the header's. */
   readonly aspect: number;
   /** The notes' GLEventListener given to `start` (the host calls it). */
   listener: GLEventListener = { init() {}, display() {} };
@@ -103,11 +91,15 @@ export class Demo implements Client {
   private started = false;
   private readonly options: DemoOptions;
 
-  constructor(figure: HTMLElement, options: DemoOptions = {}) {
+  /**
+   * @param header - the module's header (figure.ts): the canvas is as wide as the figure and
+   *   `header.aspect` times as wide as high, as the page kept its place
+   */
+  constructor(figure: HTMLElement, header: FigureHeader, options: DemoOptions = {}) {
     this.figure = figure;
     this.options = options;
-    const aspect = options.aspect ?? 4 / 3;
-    if (!(aspect > 0) || !Number.isFinite(aspect)) throw new RangeError(`Demo: aspect must be a positive number, got ${aspect}`);
+    const aspect = header.aspect;
+    if (!(aspect > 0) || !Number.isFinite(aspect)) throw new RangeError(`Demo: the header's aspect must be a positive number, got ${aspect}`);
 
     this.body = div('demo-body');
     this.stage = div('demo-stage');

@@ -1,7 +1,8 @@
 // The GL runtime: everything a demo module imports. Contract and example: README.md.
 import { installDebugHook } from './debug';
 
-export { Demo, type DemoModule, type DemoOptions, type Dispose, NO_WEBGL_MESSAGE } from './demo';
+export { Demo, type DemoOptions, NO_WEBGL_MESSAGE } from './demo';
+export { type DemoModule, type Dispose, type FigureHeader, figureHeader, headerProblem } from './figure';
 export { mountFigures } from './mount';
 export { type ExerciseModule, mountExercises } from './exercise-view';
 export * from './exercise';
@@ -14,7 +15,7 @@ export { Transform } from './transform';
 export { Texture, checkerboard, loadTextureImage, type MagFilter, type MinFilter, type Pixels, type TextureOptions, type TextureSource, type Wrap } from './texture';
 export { Choice, type Control, MatrixReadout, PointFields, Slider, TextReadout, Toggle, type MatrixLike, type PointFieldOptions } from './controls';
 export { formatNumber, formatQuaternion, formatShort, formatVector, parseNumber } from './format';
-export { recordPageErrors, testMode } from './testmode';
+export { prefersReducedMotion, recordPageErrors, testMode } from './testmode';
 export * from './shapes';
 export * from './views';
 export * from './plane';

@@ -44,7 +44,7 @@ export function mountFigures(root: ParentNode, loaders: Record<string, () => Pro
       modules.set(name, module);
       module.then((m) => {
         loaded.set(name, m);
-        host.linkAhead(m.shaders ?? []);
+        host.linkAhead(Object.values(m.header.shaders));
       }, () => undefined);
     }
     return module;

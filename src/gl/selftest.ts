@@ -1,7 +1,8 @@
 // Demos that test the runtime itself, shown only by the gallery (demos.html?demo=test/...).
 import { Vec3 } from '../math';
-import { Demo, type DemoModule } from './demo';
-import { initShaders, MyShaders } from './shaders';
+import { Demo } from './demo';
+import { type DemoModule, figureHeader } from './figure';
+import { initShaders, MyShaders, PHONG_SHADERS } from './shaders';
 import { Transform } from './transform';
 import { VertexArray } from './vertex-array';
 
@@ -15,9 +16,12 @@ void main() {
 }
 `;
 
+// The broken pair is not in the header: linked ahead, it would fail before the demo shows why.
+const brokenShaderHeader = figureHeader({ aspect: 1, shaders: {} });
 const brokenShader: DemoModule = {
+  header: brokenShaderHeader,
   mount(figure) {
-    const demo = new Demo(figure, { aspect: 1 });
+    const demo = new Demo(figure, brokenShaderHeader);
     return demo.start({
       init(gl) {
         initShaders(gl, BROKEN_VERTEX_SHADER, MyShaders.fShader0);
@@ -27,19 +31,22 @@ const brokenShader: DemoModule = {
   },
 };
 
+const shaderPairsHeader = figureHeader({
+  aspect: 3,
+  shaders: { passThrough: [MyShaders.vShader0, MyShaders.fShader0], phong: PHONG_SHADERS, gouraud: [MyShaders.vShader2, MyShaders.fShader2] },
+});
+
 /**
  * The three standard shader pairs side by side on the same coarse lit quad (two triangles,
  * specular highlight between the vertices): pass-through, Phong (1), Gouraud (2). Gouraud
  * loses the highlight that Phong shows (2.4.4).
  */
 const shaderPairs: DemoModule = {
+  header: shaderPairsHeader,
   mount(figure) {
-    const demo = new Demo(figure, { aspect: 3 });
-    const pairs = [
-      [MyShaders.vShader0, MyShaders.fShader0],
-      [MyShaders.vShader1, MyShaders.fShader1],
-      [MyShaders.vShader2, MyShaders.fShader2],
-    ] as const;
+    const demo = new Demo(figure, shaderPairsHeader);
+    const { passThrough, phong, gouraud } = shaderPairsHeader.shaders;
+    const pairs = [passThrough, phong, gouraud];
     let parts: { vArray: VertexArray; transform: Transform }[] = [];
     return demo.start({
       init(gl) {
@@ -72,9 +79,11 @@ const shaderPairs: DemoModule = {
 };
 
 /** Every control type driving the clear colour: toggle (red), select (green), radio (blue), button (all). */
+const controlsHeader = figureHeader({ aspect: 2, shaders: {} });
 const controls: DemoModule = {
+  header: controlsHeader,
   mount(figure) {
-    const demo = new Demo(figure, { aspect: 2 });
+    const demo = new Demo(figure, controlsHeader);
     const red = demo.toggle({ label: 'Rot', value: false });
     const green = demo.select({ label: 'Grün', options: { off: 'aus', half: 'halb', on: 'an' }, value: 'off' });
     const blue = demo.radio({ label: 'Blau', options: { off: 'aus', on: 'an' }, value: 'on' });

@@ -3,14 +3,14 @@
 // z-axis; the elevation lifts it above the xz-plane. V = T(0, 0, -r) · Rx(elevation) · Ry(-azimuth).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, fitWindow, formatNumber, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, figureHeader, fitWindow, formatNumber, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { CAMERA_COLOR, drawCamera, drawObject, drawWorld, GRID_COLOR, observerProjection, observerView } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 40, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
   const elevation = demo.slider({ label: 'Elevation', min: -89, max: 89, value: 30, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
   const r = demo.slider({ label: 'Distanz r', min: 2, max: 5, step: 0.1, value: 4 });
@@ -30,7 +30,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

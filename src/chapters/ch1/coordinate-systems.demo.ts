@@ -3,13 +3,13 @@
 // (placed by V with azimuth, elevation and distance). Seen either by an outside observer, who
 // also sees the camera and its viewing volume, or through the camera itself.
 import { Mat4 } from '../../math';
-import { Demo, type Dispose, fitWindow, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, figureHeader, fitWindow, formatNumber, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 import { drawCamera, drawObject, drawWorld, observerProjection, observerView } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const view = demo.radio({ label: 'Ansicht', options: { observer: 'Beobachter von aussen', camera: 'Blick der Kamera' }, value: 'observer' });
   const phi = demo.slider({ label: 'Objekt: Drehung φ um y', min: -180, max: 180, value: 30, unit: '°' });
   const tx = demo.slider({ label: 'Objekt: Verschiebung x', min: -3, max: 3, step: 0.1, value: 1.5 });
@@ -38,7 +38,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

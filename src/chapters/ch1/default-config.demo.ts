@@ -3,14 +3,14 @@
 // the xy-plane, so z does not change the picture, as long as the figure stays inside the cube.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawWireBox, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawWireBox, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { observerProjection, observerView, VOLUME_COLOR } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const z = demo.slider({ label: 'z der Figur', min: -1.5, max: 1.5, step: 0.05, value: 0 });
   const tilt = demo.slider({ label: 'Neigung um die x-Achse', min: -80, max: 80, value: 0, unit: '°' });
   const labels = new Labels(demo.overlay);
@@ -44,7 +44,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 2048);
       transform = new Transform(gl, program);
     },

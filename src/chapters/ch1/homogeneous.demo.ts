@@ -4,14 +4,14 @@
 // what would go wrong.
 import { Mat4, Vec3, Vec4 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawPoint, formatNumber, initShaders, Labels, MyShaders, perpendicularBasis, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawPoint, figureHeader, formatNumber, initShaders, Labels, perpendicularBasis, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { drawWorld, observerProjection, observerView } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const a1 = demo.slider({ label: 'a₁', min: -3, max: 3, step: 0.1, value: 2 });
   const a2 = demo.slider({ label: 'a₂', min: -3, max: 3, step: 0.1, value: 1 });
   const a3 = demo.slider({ label: 'a₃', min: -3, max: 3, step: 0.1, value: -1 });
@@ -61,7 +61,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 2048);
       transform = new Transform(gl, program);
     },

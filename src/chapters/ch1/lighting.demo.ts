@@ -4,13 +4,13 @@
 // elevation (drag the picture to move it) and lighting on/off (shading level 1 / 0).
 import { Mat4, SHADING_DEFAULTS, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, fitWindow, formatNumber, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, figureHeader, fitWindow, formatNumber, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const shading = demo.toggle({ label: 'Beleuchtung', value: true });
   const ambient = demo.slider({ label: 'ambient', min: 0, max: 1, step: 0.05, value: SHADING_DEFAULTS.ambient });
   const diffuse = demo.slider({ label: 'diffuse', min: 0, max: 1, step: 0.05, value: SHADING_DEFAULTS.diffuse });
@@ -37,7 +37,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 10000);
       transform = new Transform(gl, program);
     },

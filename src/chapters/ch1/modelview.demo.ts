@@ -2,13 +2,13 @@
 // x in the Objekt-System, X = M·x in the Welt-System (1.1) and x' = V·X in the Kamera-System
 // (1.2). The point does not move: only its coordinates change with the systems.
 import { Mat4, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, drawPoint, fitWindow, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, drawPoint, figureHeader, fitWindow, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 import { drawCamera, drawObject, drawWorld, observerProjection, observerView } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const px = demo.slider({ label: 'P: x', min: -1, max: 2, step: 0.1, value: 1 });
   const py = demo.slider({ label: 'P: y', min: -1, max: 2, step: 0.1, value: 0.8 });
   const pz = demo.slider({ label: 'P: z', min: -1, max: 2, step: 0.1, value: 1 });
@@ -38,7 +38,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

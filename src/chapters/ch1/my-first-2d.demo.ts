@@ -2,12 +2,12 @@
 // pass-through shaders in the default configuration (no transformation: the coordinates are
 // clip coordinates, the window shows -1 <= x, y <= 1).
 import { Mat4 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, type ShaderPair, VertexArray } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, initShaders, MyShaders, VertexArray } from '../../gl';
 
-export const shaders: ShaderPair[] = [[MyShaders.vShader0, MyShaders.fShader0]];
+export const header = figureHeader({ aspect: 1, shaders: { passThrough: [MyShaders.vShader0, MyShaders.fShader0] } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 1 });
+  const demo = new Demo(figure, header);
   const s = demo.slider({ label: 'Seitenlänge s', min: 0.2, max: 2, step: 0.05, value: 1.2 });
   const corners = () => {
     const h = 0.5 * s.value * Math.sqrt(3);   // height of the equilateral triangle
@@ -41,7 +41,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader0, MyShaders.fShader0);
+      const program = initShaders(gl, ...header.shaders.passThrough);
       vArray = new VertexArray(gl, program, 2048);
     },
     display(gl) {

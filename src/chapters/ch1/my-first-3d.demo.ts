@@ -2,12 +2,12 @@
 // azimuth and elevation (lookAt2), the projection is orthographic, and its y-bounds follow the
 // canvas's aspect ratio so that circles stay round.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, initShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 800 / 600, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 800 / 600 });
+  const demo = new Demo(figure, header);
   const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
   const elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: 10, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
   demo.dragOrbit({ azimuth: azimut, elevation });
@@ -46,7 +46,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 2048);
       transform = new Transform(gl, program);
     },

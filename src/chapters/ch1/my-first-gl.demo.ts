@@ -1,9 +1,11 @@
 // MyFirstGL (1.8): the smallest program, an empty window in its clear colour. Like the notes'
 // program, init asks for the versions of OpenGL (here: WebGL) and of the shading language.
-import { Demo, type Dispose, formatNumber } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber } from '../../gl';
+
+export const header = figureHeader({ aspect: 800 / 600, shaders: {} });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 800 / 600 });
+  const demo = new Demo(figure, header);
   const red = demo.slider({ label: 'Rot', min: 0, max: 1, step: 0.05, value: 0 });
   const green = demo.slider({ label: 'Grün', min: 0, max: 1, step: 0.05, value: 0 });
   const blue = demo.slider({ label: 'Blau', min: 0, max: 1, step: 0.05, value: 1 });

@@ -3,14 +3,14 @@
 // box; right: the camera's picture, where everything outside the box is cut off (clipping).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawBox, drawSphere, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawBox, drawSphere, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { drawCamera, drawWorld, observerProjection } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const xleft = demo.slider({ label: 'xleft', min: -5, max: -0.2, step: 0.1, value: -2 });
   const xright = demo.slider({ label: 'xright', min: 0.2, max: 5, step: 0.1, value: 2 });
   const ybottom = demo.slider({ label: 'ybottom', min: -5, max: -0.2, step: 0.1, value: -2 });
@@ -52,7 +52,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

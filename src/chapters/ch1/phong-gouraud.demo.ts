@@ -5,13 +5,13 @@
 // disappears with Gouraud; with a finer subdivision the two pictures approach each other.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawSphere, fitWindow, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, type ShaderPair, sideBySide, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawSphere, figureHeader, fitWindow, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, type ShaderPair, sideBySide, Transform, VertexArray,
 } from '../../gl';
 
-export const shaders: ShaderPair[] = [PHONG_SHADERS, [MyShaders.vShader2, MyShaders.fShader2]];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS, gouraud: [MyShaders.vShader2, MyShaders.fShader2] } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const slices = demo.slider({ label: 'Unterteilung (Sektoren)', min: 4, max: 48, value: 10 });
   const specExp = demo.slider({ label: 'specExp', min: 1, max: 200, value: 80 });
   const lightAz = demo.slider({ label: 'Licht: Azimut', min: -90, max: 90, value: 36, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
@@ -29,15 +29,15 @@ export function mount(figure: HTMLElement): Dispose {
   let phong: { vArray: VertexArray; transform: Transform };
   let gouraud: { vArray: VertexArray; transform: Transform };
 
-  function make(gl: WebGL2RenderingContext, vs: string, fs: string) {
-    const program = initShaders(gl, vs, fs);
+  function make(gl: WebGL2RenderingContext, shaders: ShaderPair) {
+    const program = initShaders(gl, ...shaders);
     return { vArray: new VertexArray(gl, program, 6 * 48 * 32), transform: new Transform(gl, program) };
   }
 
   return demo.start({
     init(gl) {
-      phong = make(gl, MyShaders.vShader1, MyShaders.fShader1);
-      gouraud = make(gl, MyShaders.vShader2, MyShaders.fShader2);
+      phong = make(gl, header.shaders.phong);
+      gouraud = make(gl, header.shaders.gouraud);
     },
     display(gl, frame) {
       gl.clearColor(0.3, 0.3, 0.33, 1);

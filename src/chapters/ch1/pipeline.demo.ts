@@ -4,16 +4,16 @@
 // window position: it meets the corner the GPU drew, so the computation is the GPU's.
 import { Mat4, Vec3, type Vec4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawLines, drawPoint, formatNumber, formatVector, initShaders, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawLines, drawPoint, figureHeader, formatNumber, formatVector, initShaders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { followVertex } from './pipeline';
 
 const STEPS = 7;
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const ax = demo.slider({ label: 'A: x', min: -3, max: 3, step: 0.1, value: 1 });
   const ay = demo.slider({ label: 'A: y', min: -3, max: 3, step: 0.1, value: 1.2 });
   const az = demo.slider({ label: 'A: z', min: -3, max: 3, step: 0.1, value: 0.5 });
@@ -74,7 +74,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 1024);
       transform = new Transform(gl, program);
     },

@@ -3,7 +3,7 @@
 // ("interleaved"), 12 floats per vertex as our VertexArray keeps them.
 import './primitives.css';
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, fitOrtho, formatNumber, initShaders, Labels, MyShaders, type ShaderPair, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, figureHeader, fitOrtho, formatNumber, initShaders, Labels, MyShaders, Transform, VertexArray } from '../../gl';
 import { type Mode, primitivesOf, VERTICES } from './primitives';
 
 // vShader1's transformation without the lighting outputs, plus the size of a GL_POINTS point.
@@ -19,10 +19,10 @@ void main() {
 }
 `;
 
-export const shaders: ShaderPair[] = [[vShaderPoints, MyShaders.fShader0]];
+export const header = figureHeader({ aspect: 16 / 9, shaders: { points: [vShaderPoints, MyShaders.fShader0] } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 9 });
+  const demo = new Demo(figure, header);
   const mode = demo.select<Mode>({
     label: 'Grundfigur',
     options: {
@@ -41,7 +41,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, vShaderPoints, MyShaders.fShader0);
+      const program = initShaders(gl, ...header.shaders.points);
       vArray = new VertexArray(gl, program, 16);
       transform = new Transform(gl, program);
       vArray.setNormal(0, 0, 1);

@@ -1,12 +1,12 @@
 // MyFirst2Da (1.8.5): the triangle of MyFirst2D turning about its centre, an animation of
 // 60 frames per second. Each frame: reset the Objekt-System, draw the axes, turn the
 // Objekt-System by phi about the z-axis, draw the triangle; phi grows by dphi per frame.
-import { Demo, type Dispose, formatNumber, initShaders, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, initShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 1, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 1, animated: true });
+  const demo = new Demo(figure, header, { animated: true });
   const phi = demo.slider({ label: 'Drehwinkel φ', min: 0, max: 360, step: 1, value: 0, unit: '°', decimals: 0 });
   const dphi = demo.slider({ label: 'Zunahme Δφ', min: -5, max: 5, step: 0.05, value: 1, unit: '° pro Frame', keys: ['ArrowDown', 'ArrowUp'] });
   const s = 1.2;                          // side of the triangle
@@ -33,7 +33,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 2048);
       transform = new Transform(gl, program);
     },

@@ -4,13 +4,13 @@
 // right the rotation turns about the moved origin A.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray,
 } from '../../gl';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 40, unit: '°' });
   const d = demo.slider({ label: 'Verschiebung d', min: -2, max: 2, step: 0.1, value: 1.2 });
   const labels = new Labels(demo.overlay);
@@ -44,7 +44,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 2048);
       transform = new Transform(gl, program);
     },

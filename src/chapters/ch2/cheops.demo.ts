@@ -1,16 +1,16 @@
 // The Cheops exercise (2.2.2): the pyramid whose apex angle phi the reader finds (exercises.ts);
 // once solved, the figure shows the construction: A, B, S, the vectors SA and SB and phi by (2.9).
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, exerciseSolvedEvent, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, exerciseSolvedEvent, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { CHEOPS, pyramid } from './cheops';
 import { COLORS, formatVec, Scene } from './scene';
 
 const SCALE = 0.01;   // metres -> drawing units
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 2, center: new Vec3(0, 0.6, 0), azimuth: 30, elevation: 15 });
   const { S, A, B } = pyramid(CHEOPS.h, CHEOPS.a);
   const SA = A.subtract(S), SB = B.subtract(S);
@@ -36,7 +36,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   const stop = demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

@@ -2,13 +2,13 @@
 // of their parallelogram, and a, b, c form a right-handed system (screw rule). Swapping the factors
 // gives b x a = -(a x b). Initial state: the notes' (1, -2, 3) x (3, -2, 4) = (-2, 5, 4).
 import { EPSILON, isNegligible, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 6.5, center: new Vec3(1.2, 0, 4.2), azimuth: -58, elevation: 8, snap: 0.5, limit: 7 });
   const a = scene.handle('a', new Vec3(1, -2, 3));
   const b = scene.handle('b', new Vec3(3, -2, 4));
@@ -45,7 +45,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

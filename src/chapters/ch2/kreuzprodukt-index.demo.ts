@@ -3,7 +3,7 @@
 // the second, with j and k swapped, goes against them. Initial state: the notes' example
 // (1, −2, 3) × (3, −2, 4) = (−2, 5, 4).
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatShort, formatVector, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatShort, formatVector, PHONG_SHADERS } from '../../gl';
 import { COLORS, Scene } from './scene';
 
 /** An index of the R³. */
@@ -47,10 +47,10 @@ const ANGLE: Record<Index, number> = { 1: 90, 2: -30, 3: 210 };   // 1 at the to
 const dir = (deg: number) => new Vec3(Math.cos((deg * Math.PI) / 180), Math.sin((deg * Math.PI) / 180), 0);
 const node = (n: Index) => CENTER.add(dir(ANGLE[n]).scale(R));
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '2d', extent: 3 });
   const component = demo.radio<'c1' | 'c2' | 'c3'>({ label: 'Komponente', options: { c1: 'c₁', c2: 'c₂', c3: 'c₃' }, value: 'c1' });
   const coordinate = (label: string, value: number) => demo.slider({ label, min: -5, max: 5, step: 1, value });
@@ -69,7 +69,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

@@ -2,16 +2,16 @@
 // lights a strip of width 1 / cos(alpha), so each unit of surface gets cos(alpha) of the energy:
 // I = a cos(alpha) (2.14) = a (l.n) for unit vectors (2.15); no light for alpha > 90 degrees.
 import { diffuseIntensity, toRadians, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, Scene } from './scene';
 
 const D = new Vec3(-3, -1.8, 0);          // the lit point on the surface (left half of the picture)
 const PLOT = { x0: 0.8, y0: -2.2, w: 4.6, h: 3.8, maxDeg: 135 };   // the diagram I(alpha), right half
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '2d', extent: 6 });
   const alpha = demo.slider({ label: 'Einfallswinkel α', min: 0, max: 135, step: 1, value: 40, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
   const a = demo.slider({ label: 'Reflexionskonstante a', min: 0, max: 1, step: 0.05, value: 1 });
@@ -31,7 +31,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

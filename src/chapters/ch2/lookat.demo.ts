@@ -2,7 +2,7 @@
 // e3' = -AB (negative view direction), e1' = up x e3', e2' = e3' x e1' (right-handed), all normalised.
 // Beside the outside view, an inset shows what this camera sees (V = Mat4.lookAt(A, B, up)).
 import { Mat4, Vec3 } from '../../math';
-import { beginView, Demo, type Dispose, fitPerspective, PHONG_SHADERS } from '../../gl';
+import { beginView, Demo, type Dispose, figureHeader, fitPerspective, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 /** The camera basis of 2.3, or null when up is parallel to the view direction (or A = B). */
@@ -13,10 +13,10 @@ function cameraBasis(A: Vec3, B: Vec3, up: Vec3): { e1: Vec3; e2: Vec3; e3: Vec3
   return { e1: e1.normalize(), e2: e3.cross(e1).normalize(), e3: e3.normalize() };
 }
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 6, center: new Vec3(1.5, 1.5, 1.5), azimuth: 60, elevation: 25, snap: 0.25, limit: 6 });
   const A = scene.handle('A', new Vec3(3, 3, 5));
   const B = scene.handle('B', new Vec3(0, 0.5, 0));
@@ -65,7 +65,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

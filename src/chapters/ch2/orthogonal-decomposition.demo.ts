@@ -1,13 +1,13 @@
 // Orthogonal decomposition (2.2.3): a = a1 + a2 with a1 = (a.b / b.b) b along b and a2 = a - a1
 // perpendicular to b (2.11). Initial state: the notes' a = (5, 1, -3), b = (2, 3, 1), t = 10/14.
 import { orthogonalDecomposition, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 6, center: new Vec3(1.5, 0.5, 0), azimuth: 25, elevation: 20, snap: 0.5, limit: 6 });
   const a = scene.handle('a', new Vec3(5, 1, -3));
   const b = scene.handle('b', new Vec3(2, 3, 1));
@@ -29,7 +29,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

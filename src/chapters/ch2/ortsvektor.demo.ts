@@ -3,16 +3,16 @@
 // distance d = sqrt(x1² + x3²) from O; the triangle O P0 P has its right angle at P0, so
 // |x|² = d² + x2² = x1² + x2² + x3².
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, formatShort, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, formatShort, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 /** "3²", and "(−2)²" for a negative number: a square as the readout writes it. */
 const square = (v: number) => (formatShort(v, 3).startsWith('−') ? `(${formatShort(v, 3)})²` : `${formatShort(v, 3)}²`);
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 5.5, center: new Vec3(1.5, 1, 2), azimuth: -45, elevation: 25, snap: 0.5, limit: 5 });
   const P = scene.handle('P', new Vec3(3, 2, 4));
   const construction = demo.toggle({ label: 'Konstruktion nach Pythagoras', value: true });
@@ -35,7 +35,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

@@ -7,7 +7,7 @@
 import { Mat4, Vec3 } from '../../math';
 import {
   arcPoints, type ClientPoint, type Demo, drawDashedLine, drawDisc, drawFlatArrow, drawLines, drawRing, drawSegment, drawThickLine,
-  formatNumber, initShaders, Labels, MyShaders, PointerHandles, type PointFields, type ScreenFacing, screenFacing, type Slider, Transform,
+  formatNumber, initShaders, Labels, PointerHandles, type PointFields, type ScreenFacing, screenFacing, type ShaderPair, type Slider, Transform,
   VertexArray,
 } from '../../gl';
 
@@ -129,9 +129,9 @@ export class Scene {
     return h;
   }
 
-  /** Listener init: program, VertexArray and Transform. */
-  init(gl: WebGL2RenderingContext, maxVerts = 8192): void {
-    const program = (this.program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1));
+  /** Listener init: program (of the pair the demo's header names, `header.shaders.phong`), VertexArray and Transform. */
+  init(gl: WebGL2RenderingContext, shaders: ShaderPair, maxVerts = 8192): void {
+    const program = (this.program = initShaders(gl, ...shaders));
     this.vArray = new VertexArray(gl, program, maxVerts);
     this.transform = new Transform(gl, program);
   }

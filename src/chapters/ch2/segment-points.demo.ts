@@ -2,13 +2,13 @@
 // (2.4), the midpoint M = (a + b) / 2 and the distance d(A, B) = |AB| (2.3), with the notes'
 // A = (2, -1, 5) and B = (5, 2, -1) as the initial state.
 import { midpoint, pointOnLine, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 7, center: new Vec3(2.5, 0.5, 2), azimuth: 35, elevation: 20, snap: 0.5, limit: 8 });
   const A = scene.handle('A', new Vec3(2, -1, 5));
   const B = scene.handle('B', new Vec3(5, 2, -1));
@@ -30,7 +30,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

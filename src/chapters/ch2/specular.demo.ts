@@ -2,16 +2,16 @@
 // halfway vector h = normalize(l + e), the angles epsilon (e to r) and beta (n to h), and
 // Phong's I = b (n.h)^p (2.17) with the side condition (l.n)(e.n) >= 0 (2.18).
 import { halfway, reflect, SHADING_DEFAULTS, specularIntensity, toRadians, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, Scene } from './scene';
 
 const D = new Vec3(0, -0.5, 0);   // the point on the surface
 const LEN = 2.5;                  // length of the drawn unit vectors
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '2d', extent: 5 });
   const lightDeg = demo.slider({ label: 'Licht: Winkel zur Normalen', min: -85, max: 85, value: -45, unit: '°' });
   const eyeDeg = demo.slider({ label: 'Auge: Winkel zur Normalen', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
@@ -44,7 +44,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

@@ -2,7 +2,7 @@
 // of the unit vectors e1, e2, e3 with its components as coefficients. Drawn tip to tail, the arrows
 // x1 e1, x2 e2 and x3 e3 end at the tip of x. Initial state: the notes' x = (2, −5, 3) = 2 e1 − 5 e2 + 3 e3.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatShort, formatVector, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatShort, formatVector, PHONG_SHADERS } from '../../gl';
 import { COLORS, Scene } from './scene';
 
 const BASIS = [Vec3.E1, Vec3.E2, Vec3.E3];
@@ -20,10 +20,10 @@ export function linearCombination(x: Vec3): string {
   }).join(' ');
 }
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 6.5, center: new Vec3(1, -2, 1.5), azimuth: 50, elevation: 20 });
   const x1 = demo.slider({ label: 'x₁', min: -6, max: 6, step: 0.5, value: 2 });
   const x2 = demo.slider({ label: 'x₂', min: -6, max: 6, step: 0.5, value: -5 });
@@ -38,7 +38,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

@@ -2,7 +2,7 @@
 // (Phong shading, 2.4.4). Each part can be switched off; at the pointer the demo computes the
 // three parts with the same formulas (src/math/lighting.ts) and shows them.
 import { diffuseIntensity, Mat4, SHADING_DEFAULTS, specularIntensity, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS, VertexArray, viewPointAt } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS, VertexArray, viewPointAt } from '../../gl';
 import { Scene } from './scene';
 
 const R = 1.5;                         // radius of the sphere, centre at the origin
@@ -10,10 +10,10 @@ const LIGHT = new Vec3(-4, 5, 6);      // light source in the Welt-System
 const COLOR: [number, number, number] = [0.85, 0.6, 0.35];
 const STACKS = 32, SLICES = 48;
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 2.4, azimuth: 20, elevation: 15 });
   const ambientOn = demo.toggle({ label: 'ambient', value: true });
   const diffuseOn = demo.toggle({ label: 'diffus', value: true });
@@ -82,7 +82,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
       // The sphere once, into its own VertexArray: normals = position / R.
       sphere = new VertexArray(gl, scene.program, STACKS * SLICES * 6);
       sphere.setColor(...COLOR);

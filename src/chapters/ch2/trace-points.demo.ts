@@ -1,7 +1,7 @@
 // Trace points (Spurpunkte, 2.1 example 3): where the line x = a + t (b - a) pierces the three
 // coordinate planes. The notes' A = (2, 5, 10), B = (6, 1, 4) give S = (26/3, -5/3, 0) in the x1x2-plane.
 import { type CoordinatePlane, pointOnLine, tracePoint, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { type Color, COLORS, formatVec, Scene } from './scene';
 
 const PLANES: { plane: CoordinatePlane; name: string; condition: string; color: Color }[] = [
@@ -11,10 +11,10 @@ const PLANES: { plane: CoordinatePlane; name: string; condition: string; color: 
 ];
 const SIZE = 14;   // the planes are drawn as squares 0..SIZE
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 12, center: new Vec3(4, 3.5, 4.5), azimuth: 40, elevation: 25 });
   const coordinate = (label: string, value: number) => demo.slider({ label, min: -10, max: 10, step: 0.5, value });
   const a = [coordinate('A: x₁', 2), coordinate('A: x₂', 5), coordinate('A: x₃', 10)];
@@ -47,7 +47,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

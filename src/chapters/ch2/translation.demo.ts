@@ -2,17 +2,17 @@
 // The arrows from the corners of a house to their images are all parallel and equally long: they are
 // representatives of the free vector v, and the one starting at O is its Ortsvektor.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 /** The outline of the house, corner by corner; the roof's ridge is the marked point X. */
 const HOUSE = [new Vec3(-4, -3.5, 0), new Vec3(-2.4, -3.5, 0), new Vec3(-2.4, -2.3, 0), new Vec3(-3.2, -1.5, 0), new Vec3(-4, -2.3, 0)];
 const X = HOUSE[3]!;
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '2d', extent: 5, snap: 0.1, limit: 4.5 });
   const v = scene.handle('v', new Vec3(4.5, 1.5, 0));
 
@@ -25,7 +25,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

@@ -1,15 +1,15 @@
 // Normal vector of a triangle (2.3): n = AB x AC. The triangle is lit by fShader1 with this
 // normal: Lambert's law (2.15) makes it darker the more n turns away from the light.
 import { diffuseIntensity, SHADING_DEFAULTS, triangleNormal, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 const LIGHT = new Vec3(2, 4, 3);   // light source in the Welt-System
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '3d', extent: 4.5, center: new Vec3(1, 1, 0.5), azimuth: 30, elevation: 25, snap: 0.25, limit: 4 });
   const A = scene.handle('A', new Vec3(0, 0, 1.5));
   const B = scene.handle('B', new Vec3(3, 0.5, 1));
@@ -39,7 +39,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

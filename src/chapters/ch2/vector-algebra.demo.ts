@@ -1,15 +1,15 @@
 // Vector algebra in the plane (2.1): a + b by the parallelogram rule and tip to tail,
 // the difference b - a = AB (2.2), the multiple t a, and free vectors as sets of arrows.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
 import { COLORS, formatVec, Scene } from './scene';
 
 type Mode = 'parallelogram' | 'tip-to-tail' | 'difference' | 'multiple';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '2d', extent: 5, snap: 0.1, limit: 4.5 });
   const a = scene.handle('a', new Vec3(3, 1, 0));
   const b = scene.handle('b', new Vec3(1, 2.5, 0));
@@ -36,7 +36,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

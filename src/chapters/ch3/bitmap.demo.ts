@@ -2,13 +2,13 @@
 // A = (a_ij), and the same matrix as numbers. Hovering a pixel or a number picks a_ij.
 import './tables.css';
 import { Mat4, Vec3 } from '../../math';
-import { Demo, type Dispose, drawOutline, drawPolygon, initShaders, MyShaders, PHONG_SHADERS, slot, Transform, VertexArray, viewPointAt } from '../../gl';
+import { Demo, type Dispose, drawOutline, drawPolygon, figureHeader, initShaders, PHONG_SHADERS, slot, Transform, VertexArray, viewPointAt } from '../../gl';
 import { COLS, IMAGES, type ImageName, ROWS } from './images';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: COLS / ROWS, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: COLS / ROWS });
+  const demo = new Demo(figure, header);
   const bild = demo.radio<ImageName>({ label: 'Bild', options: { buchstabe: 'Buchstabe A', verlauf: 'Verlauf', kreis: 'Kreis' }, value: 'buchstabe' });
   let picked = { i: 1, j: 3 };   // 0-based row and column of the marked pixel
   demo.onReset(() => (picked = { i: 1, j: 3 }));
@@ -74,7 +74,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 256);
       transform = new Transform(gl, program);
       transform.ortho(gl, 0, COLS, 0, ROWS, -1, 1);   // one unit per pixel

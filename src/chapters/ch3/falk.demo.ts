@@ -4,7 +4,7 @@
 import './tables.css';
 import { approxEqual, MatrixMN, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawOutline, drawPolygon, formatNumber, initShaders, MyShaders, note, PHONG_SHADERS, type RGB, slot, Transform, VertexArray,
+  Demo, type Dispose, drawOutline, drawPolygon, figureHeader, formatNumber, initShaders, note, PHONG_SHADERS, type RGB, slot, Transform, VertexArray,
 } from '../../gl';
 const { canMultiply, describe, multiply, productTerms, resize } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 type Matrix = MatrixMN.Matrix;
@@ -13,10 +13,10 @@ type Matrix = MatrixMN.Matrix;
 const A0 = [[-2, 3], [3, -2]];
 const B0 = [[4, -2, 2], [5, 2, -1]];
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 16 / 9, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 9 });
+  const demo = new Demo(figure, header);
   const sizeSlider = (label: string, value: number) => demo.slider({ label, min: 1, max: 4, value, onChange: () => resizeEditors() });
   const m = sizeSlider('Zeilen von A', 2);
   const n = sizeSlider('Spalten von A', 2);
@@ -146,7 +146,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 1024);
       transform = new Transform(gl, program);
     },

@@ -3,14 +3,14 @@
 // and BA do to the letter F.
 import { MatrixMN } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, embed2, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, PHONG_SHADERS, planeView, slot, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, embed2, figureHeader, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, note, PHONG_SHADERS, planeView, slot, Transform, VertexArray,
 } from '../../gl';
 const { equal, multiply, power, transpose } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   // The readouts are updated at once, not only with the next frame: they may be in view while the canvas is not.
   const changed = () => {
     showLaws();
@@ -59,7 +59,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

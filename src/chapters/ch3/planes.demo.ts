@@ -3,7 +3,7 @@
 // (3.8); if A is singular they do not meet in one point.
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawOutline, drawPolygon, drawSegment, fitOrtho, formatNumber, formatVector, initShaders, MAP_COLORS, MatrixView, MyShaders, note, PHONG_SHADERS, type RGB, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawOutline, drawPolygon, drawSegment, figureHeader, fitOrtho, formatNumber, formatVector, initShaders, MAP_COLORS, MatrixView, note, PHONG_SHADERS, type RGB, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { planeInCube, planeLineInCube, solve } from './planes';
 
@@ -16,10 +16,10 @@ const b_SINGULAR = [[1], [1], [3]];
 const PLANE_COLORS: RGB[] = [[1, 0.3, 0.3], [0.3, 0.9, 0.3], [0.4, 0.6, 1]];
 const H = 3;   // the planes are drawn inside the cube [-H, H]^3
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   // The readouts are updated at once, not only with the next frame: they may be in view while the canvas is not.
   const changed = () => {
     showSolution();
@@ -74,7 +74,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

@@ -4,17 +4,17 @@
 // origin, then T(p); the whole map is T(p) R T(-p) (the first map on the right).
 import { Mat4, rotationAboutPoint, Vec3, Vec4 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, formatVector, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, MyShaders, note, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawVertices, figureHeader, formatNumber, formatVector, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, note, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { drawDashed } from './draw';
 import { beginScene, orbit } from './scene';
 
 const STEPS = ['Ausgangslage', '1. T(−p): die Achse geht durch den Nullpunkt', '2. Drehung um die Achse durch den Nullpunkt', '3. T(p): die Achse zurück an ihren Ort'];
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const mode = demo.radio({ label: 'Beispiel', options: { translation: 'Translation von Punkt und Normale', achse: 'Drehung um eine Achse durch p' }, value: 'translation', onChange: () => show() });
   const v1 = demo.slider({ label: 'v₁', min: -2, max: 2, step: 0.1, value: 1.2 });
   const v2 = demo.slider({ label: 'v₂', min: -2, max: 2, step: 0.1, value: 0.8 });
@@ -64,7 +64,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

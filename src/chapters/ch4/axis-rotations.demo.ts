@@ -3,7 +3,7 @@
 // sense of a positive angle.
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, fitOrtho, formatNumber, initShaders, MAP_COLORS, MyShaders, PHONG_SHADERS, shade, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, figureHeader, fitOrtho, formatNumber, initShaders, MAP_COLORS, PHONG_SHADERS, shade, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { circlePoints } from './draw';
 
@@ -11,10 +11,10 @@ const AXES = { x1: 'x₁-Achse (R₁)', x2: 'x₂-Achse (R₂)', x3: 'x₃-Achse
 type Axis = keyof typeof AXES;
 const UNIT: Record<Axis, Vec3> = { x1: new Vec3(1, 0, 0), x2: new Vec3(0, 1, 0), x3: new Vec3(0, 0, 1) };
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const axis = demo.radio<Axis>({ label: 'Drehachse', options: AXES, value: 'x2' });
   const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 50, unit: '°' });
   const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
@@ -30,7 +30,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

@@ -3,14 +3,14 @@
 // X are mapped by y = A x (4.2): the origin stays, lines stay lines, X' divides A'B' as X divides AB.
 import { Mat4, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawSegment, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, PHONG_SHADERS, planeView, PointerHandles, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawSegment, drawVertices, embed2, figureHeader, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, PHONG_SHADERS, planeView, PointerHandles, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { block2, lerp } from './draw';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const coord = (label: string, value: number) => demo.slider({ label, min: -3, max: 3, step: 0.05, value });
   // The example of 4.2: T(e1) = (2, 1), T(e2) = (-1, 1).
   const e1x = coord('T(e₁) x', 2), e1y = coord('T(e₁) y', 1);
@@ -50,7 +50,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

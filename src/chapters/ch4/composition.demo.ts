@@ -2,17 +2,17 @@
 // map on the right. Left: first A, then B (B·A); right: first B, then A (A·B).
 import { Mat3, MatrixMN, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, embed2, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, PHONG_SHADERS, planeView, type RGB, slot, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, embed2, figureHeader, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, note, PHONG_SHADERS, planeView, type RGB, slot, Transform, VertexArray,
 } from '../../gl';
 import { type MapName, NAMED_MAPS } from './maps2d';
 const { equal, multiply } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 
 const OPTIONS = Object.fromEntries(Object.entries(NAMED_MAPS).map(([k, v]) => [k, v.label])) as Record<MapName, string>;
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const pickA = demo.select<MapName>({ label: 'Abbildung A', options: OPTIONS, value: 'drehung' });
   const pickB = demo.select<MapName>({ label: 'Abbildung B', options: OPTIONS, value: 'streckung' });
   const A = () => NAMED_MAPS[pickA.value].matrix;
@@ -54,7 +54,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

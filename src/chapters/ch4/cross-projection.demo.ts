@@ -3,15 +3,15 @@
 // direction a, x -> (x · a) a, with the matrix a aᵀ. Each image is computed both ways.
 import { crossProductMatrix, projectionMatrix, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, formatVector, initShaders, MAP_COLORS, MyShaders, PHONG_SHADERS, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, figureHeader, formatVector, initShaders, MAP_COLORS, PHONG_SHADERS, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { drawDashed } from './draw';
 import { beginScene, direction, orbit } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const map = demo.radio({ label: 'Abbildung', options: { kreuz: 'Vektorprodukt a × x', projektion: 'Projektion (x · a) a' }, value: 'kreuz' });
   const aAz = demo.slider({ label: 'a: Azimut', min: -180, max: 180, value: 60, unit: '°' });
   const aEl = demo.slider({ label: 'a: Elevation', min: -90, max: 90, value: 30, unit: '°' });
@@ -36,7 +36,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

@@ -4,7 +4,7 @@
 // -gamma, -beta, -alpha in reverse order, since (AB)^-1 = B^-1 A^-1 (3.7).
 import { eulerYZY, Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawOutline, drawPolygon, drawSegment, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, note, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawOutline, drawPolygon, drawSegment, figureHeader, formatNumber, formatVector, initShaders, MAP_COLORS, note, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { beginScene, orbit } from './scene';
 
@@ -18,10 +18,10 @@ const STEPS = [
   'Rückdrehung 3: um die y-Achse mit −α: wieder die Ausgangslage',
 ];
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const alpha = demo.slider({ label: 'α (y-Achse)', min: -180, max: 180, value: 40, unit: '°' });
   const beta = demo.slider({ label: 'β (z-Achse)', min: -180, max: 180, value: 35, unit: '°' });
   const gamma = demo.slider({ label: 'γ (y-Achse)', min: -180, max: 180, value: 60, unit: '°' });
@@ -52,7 +52,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

@@ -2,7 +2,7 @@
 // rotation by -phi and equals the transpose, R^-1 = Rᵀ (4.13); a scaling by 0 has no inverse.
 import { Mat3, MatrixMN, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, embed2, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, PHONG_SHADERS, planeView, slot, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, embed2, figureHeader, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, note, PHONG_SHADERS, planeView, slot, Transform, VertexArray,
 } from '../../gl';
 import { block2, drawDashed } from './draw';
 import { rotation, scaling, shear } from './maps2d';
@@ -10,10 +10,10 @@ const { equal, transpose } = MatrixMN;   // m x n matrices as rows (src/math/mat
 
 type Kind = 'drehung' | 'streckung' | 'scherung';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const kind = demo.radio<Kind>({ label: 'Abbildung A', options: { drehung: 'Drehung', streckung: 'Streckung in x', scherung: 'Scherung' }, value: 'drehung', onChange: () => showSliders() });
   const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 40, unit: '°' });
   const k = demo.slider({ label: 'Faktor', min: -2, max: 2, step: 0.1, value: 1.5 });
@@ -64,7 +64,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

@@ -4,16 +4,16 @@
 // (4.11); the trace gives the angle back (4.12).
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawVertices, formatNumber, formatVector, initShaders, MAP_COLORS, MyShaders, PHONG_SHADERS, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawVertices, figureHeader, formatNumber, formatVector, initShaders, MAP_COLORS, PHONG_SHADERS, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { circlePoints, drawDashed } from './draw';
 import { angleFromTrace, decompose, rodrigues } from './rodrigues';
 import { beginScene, direction, orbit } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const aAz = demo.slider({ label: 'Achse: Azimut', min: -180, max: 180, value: 45, unit: '°' });
   const aEl = demo.slider({ label: 'Achse: Elevation', min: -90, max: 90, step: 0.01, value: 35, unit: '°' });
   const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 100, unit: '°' });
@@ -38,7 +38,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

@@ -2,14 +2,14 @@
 // columns are the rotated basis vectors e1' = (cos phi, sin phi), e2' = (-sin phi, cos phi).
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, PHONG_SHADERS, planeView, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, figureHeader, formatNumber, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, PHONG_SHADERS, planeView, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { block2, circlePoints } from './draw';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
   const R = () => Mat3.rotateZ(phi.value);   // (4.5) as the upper left block
   const view = new MatrixView('R(φ)', 4, () => block2(R()));
@@ -26,7 +26,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

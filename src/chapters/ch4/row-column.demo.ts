@@ -4,14 +4,14 @@
 import './float32.css';
 import { Mat3, Mat4, MatrixMN, Vec3, Vec4 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, formatNumber, initShaders, MAP_COLORS, mappedGridLines, MatrixView, MyShaders, note, PHONG_SHADERS, planeView, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, figureHeader, formatNumber, initShaders, MAP_COLORS, mappedGridLines, MatrixView, note, PHONG_SHADERS, planeView, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 const { multiply, transpose } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 16 / 9, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 9 });
+  const demo = new Demo(figure, header);
   const phi = demo.slider({ label: 'Drehwinkel φ (z-Achse)', min: -180, max: 180, value: 30, unit: '°' });
   const k = demo.slider({ label: 'Streckung in x', min: 0.2, max: 2, step: 0.1, value: 1.5 });
   const x1 = demo.slider({ label: 'x₁', min: -2, max: 2, step: 0.1, value: 1 });
@@ -106,7 +106,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

@@ -5,16 +5,16 @@
 // drawn as a ghost, so the difference is in the picture, not only in the matrices.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, testMode, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, figureHeader, fitPerspective, formatVector, initShaders, Labels, PHONG_SHADERS, testMode, Transform, VertexArray,
 } from '../../gl';
 import { type Axis, compose, formatStep, formatSteps, type Mode, parseStep, parseSteps, productLabel, type Step, stepLabel, stepMatrix } from './motions';
 
 const STEP_MS = 700;   // duration of one animated step
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 16 / 10, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 10 });
+  const demo = new Demo(figure, header);
   const mode = demo.radio<Mode>({
     label: 'Schritte ausführen', value: 'absolut',
     options: { absolut: 'absolut (M = R·M, Linksmultiplikation)', relativ: 'relativ (M = M·R, Rechtsmultiplikation)' },
@@ -87,7 +87,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

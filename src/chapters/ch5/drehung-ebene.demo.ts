@@ -4,8 +4,8 @@
 // (Q = R(phi) · x) has in S' the coordinates P has in S: the observer in S' sees P turned by -phi.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawArrow, drawDashedLine, drawDot, drawVertices, formatNumber, formatVector, initShaders, Labels, MAP_COLORS, MatrixView,
-  MyShaders, PHONG_SHADERS, planeView, PointerHandles, type RGB, screenFacing, shade, slot, thinArrow, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawArrow, drawDashedLine, drawDot, drawVertices, figureHeader, formatNumber, formatVector, initShaders, Labels, MAP_COLORS, MatrixView,
+  PHONG_SHADERS, planeView, PointerHandles, type RGB, screenFacing, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { axesOf, fromRotatedSystem, inRotatedSystem, inverseRows, lageMatrix } from './drehung-ebene';
 
@@ -14,10 +14,10 @@ const AXIS = 4.4;            // half length of the drawn axes
 const POINT: RGB = [1, 0.9, 0.2];      // P, yellow as in the other figures of the chapter
 const TURNED: RGB = MAP_COLORS.violet; // Q, the point turned with S'
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const phi = demo.slider({ label: 'Drehwinkel φ von S′', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
   const px = demo.slider({ label: 'P: x', min: -4, max: 4, step: 0.1, value: 3 });
   const py = demo.slider({ label: 'P: y', min: -4, max: 4, step: 0.1, value: 1 });
@@ -65,7 +65,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 1024);
       transform = new Transform(gl, program);
     },

@@ -4,7 +4,7 @@
 // system with x' = M⁻¹ · x (5.1), and azimuth and elevation are read off there.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawCube, drawSphere, drawVertices, fitPerspective, formatNumber, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawCube, drawSphere, drawVertices, figureHeader, fitPerspective, formatNumber, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { lookAtSatellite, ortsMatrix, R_EARTH, satellitePosition } from './erde';
 import { circle } from './scene';
@@ -12,10 +12,10 @@ import { circle } from './scene';
 const R_ASTRA = 42050;   // km from the centre of the Earth (height 35680 km)
 const KM = 1 / 1000;     // the picture is drawn in units of 1000 km
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 16 / 10, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 10 });
+  const demo = new Demo(figure, header);
   const alpha = demo.slider({ label: 'Länge α von P (Ost)', min: -180, max: 180, step: 0.01, value: 8.55, unit: '°' });
   const beta = demo.slider({ label: 'Breite β von P (Nord)', min: -90, max: 90, step: 0.01, value: 47.38, unit: '°' });
   const alphaA = demo.slider({ label: 'Länge α_A von Astra', min: -180, max: 180, step: 0.1, value: 19.2, unit: '°' });
@@ -42,7 +42,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 8192);
       transform = new Transform(gl, program);
     },

@@ -5,7 +5,7 @@
 // the y-axis through O, V = V · R2(δ)⁻¹, carries the telescope away from its stand.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawBox, drawCameraGlyph, fitPerspective, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawBox, drawCameraGlyph, figureHeader, fitPerspective, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { formatSteps, parseSteps } from './motions';
 import { drawTown } from './scene';
@@ -21,10 +21,10 @@ function parseTurn(text: string): Turn | undefined {
   return m && Math.abs(Number(m[2])) <= 360 ? { kind: m[1] as Turn['kind'], deg: Number(m[2]) } : undefined;
 }
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   // The telescope's state is the turns taken so far, in the link e.g. `heben10_schwenken-15_um-o15`.
   let turns: Turn[] = [];
   let V = START;
@@ -91,7 +91,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

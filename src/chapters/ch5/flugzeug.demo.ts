@@ -4,7 +4,7 @@
 // fixed axes of the Welt-System (drawn through the aeroplane's position, the origin).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, figureHeader, fitPerspective, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import {
   applyStep, type Axis, formatMove, formatSteps, type Mode, type Move, parseMove, parseSteps, stepLabel, stepMatrix,
@@ -12,10 +12,10 @@ import {
 
 const STEP = 15;   // degrees per key press
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 16 / 10, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 10 });
+  const demo = new Demo(figure, header);
   const mode = demo.radio<Mode>({
     label: 'Drehungen', value: 'relativ',
     options: { relativ: 'relativ, wie ein Pilot (M = M·R)', absolut: 'absolut, um die Welt-Achsen (M = R·M)' },
@@ -79,7 +79,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

@@ -4,7 +4,7 @@
 // right: its picture.
 import { Mat4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawCameraGlyph, fitPerspective, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawCameraGlyph, figureHeader, fitPerspective, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import {
   applyCameraStep, type Axis, formatMove, formatSteps, type Mode, type Move, parseMove, parseSteps, type Step, stepLabel, stepMatrix,
@@ -13,10 +13,10 @@ import { drawTown } from './scene';
 
 const START = Mat4.lookAt2(9, 20, 15);   // the camera's initial position
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const mode = demo.radio<Mode>({
     label: 'Bewegung', value: 'relativ',
     options: { relativ: 'relativ zur Kamera (V = S⁻¹·V)', absolut: 'absolut im Welt-System (V = V·S⁻¹)' },
@@ -73,7 +73,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

@@ -3,13 +3,13 @@
 // rotation about x and one about the absolute y-axis: R = R2(ψ) · R1(χ); then M = T(A) · R.
 import { Mat4, Vec3, Vec4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawPoint, drawVertices, fitPerspective, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawPoint, drawVertices, figureHeader, fitPerspective, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 16 / 10, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 10 });
+  const demo = new Demo(figure, header);
   const a1 = demo.slider({ label: 'A: a₁', min: -3, max: 3, step: 0.1, value: 2 });
   const a2 = demo.slider({ label: 'A: a₂', min: -3, max: 3, step: 0.1, value: 0.5 });
   const a3 = demo.slider({ label: 'A: a₃', min: -3, max: 3, step: 0.1, value: -1 });
@@ -35,7 +35,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

@@ -4,16 +4,16 @@
 // Left: the camera from outside; right: its picture.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawCameraGlyph, drawCube, drawVertices, fitPerspective, formatNumber, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawCameraGlyph, drawCube, drawVertices, figureHeader, fitPerspective, formatNumber, formatVector, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { drawTown } from './scene';
 
 type Art = 'azel' | 'lookat';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const art = demo.radio<Art>({
     label: 'Kamera platzieren mit', options: { lookat: 'LookAt (A, B, up)', azel: 'Azimut und Elevation' }, value: 'lookat', onChange: () => showControls(),
   });
@@ -64,7 +64,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

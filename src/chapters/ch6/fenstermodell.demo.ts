@@ -5,16 +5,16 @@
 // direction d: (-n d_x / d_z, -n d_y / d_z); edges parallel to the window stay parallel.
 import { centralProjection, EPSILON, isNegligible, Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawVertices, fitPerspective, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawVertices, figureHeader, fitPerspective, formatNumber, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 
 const [WX, WY] = [1.2, 0.9];                     // half width and half height of the window
 const EDGE_COLORS = [[0.95, 0.35, 0.3], [0.3, 0.85, 0.4], [0.35, 0.6, 1]] as const;
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const cx = demo.slider({ label: 'Würfel: x', min: -3, max: 3, step: 0.1, value: 0.7 });
   const cy = demo.slider({ label: 'Würfel: y', min: -2, max: 2, step: 0.1, value: -0.6 });
   const cz = demo.slider({ label: 'Würfel: z', min: -12, max: -3, step: 0.1, value: -5 });
@@ -50,7 +50,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 1024);
       transform = new Transform(gl, program);
     },

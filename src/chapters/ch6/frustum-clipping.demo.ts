@@ -5,7 +5,7 @@
 // the cube [-1, 1]³ (W = P·V applied to the scene, then looked at from outside).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, drawWireBox, formatNumber, initShaders, Labels, letterbox, type Rect, type ShaderPair, Transform, VertexArray, viewingVolumeEdges, viewTitle,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, drawWireBox, figureHeader, formatNumber, initShaders, Labels, letterbox, type Rect, Transform, VertexArray, viewingVolumeEdges, viewTitle,
 } from '../../gl';
 import { ClipUniforms, fClip, vClip } from './clip-shader';
 import { classifyBox, type Lage, SCENE } from './frustum';
@@ -14,10 +14,10 @@ const BG = [0.08, 0.09, 0.12] as const;
 const I = Mat4.identity().toArray();
 const LAGE: Record<Lage, string> = { innen: 'ganz im Sichtbereich', geschnitten: 'wird geschnitten', aussen: 'ausserhalb' };
 
-export const shaders: ShaderPair[] = [[vClip, fClip]];
+export const header = figureHeader({ aspect: 16 / 9, shaders: { clip: [vClip, fClip] } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 9 });
+  const demo = new Demo(figure, header);
   const left = demo.slider({ label: 'left', min: -3, max: -0.2, step: 0.05, value: -1 });
   const right = demo.slider({ label: 'right', min: 0.2, max: 3, step: 0.05, value: 1 });
   const bottom = demo.slider({ label: 'bottom', min: -2, max: -0.2, step: 0.05, value: -0.75 });
@@ -49,7 +49,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, vClip, fClip);
+      const program = initShaders(gl, ...header.shaders.clip);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
       clip = new ClipUniforms(gl, program);

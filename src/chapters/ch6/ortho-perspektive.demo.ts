@@ -3,16 +3,16 @@
 // scene's centre at the same size: the farther away the scene, the more alike they look.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawCube, drawViewingVolume, fitPerspective, formatNumber, initShaders, Labels, letterbox, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawCube, drawViewingVolume, figureHeader, fitPerspective, formatNumber, initShaders, Labels, letterbox, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 
 type Art = 'zentral' | 'normal';
 const [N, HW, HH] = [2, 0.8, 0.6];   // near plane and half window of the central projection
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const art = demo.radio<Art>({ label: 'Projektion', options: { zentral: 'Zentralprojektion (perspective)', normal: 'Normalprojektion (ortho)' }, value: 'zentral' });
   const dist = demo.slider({ label: 'Abstand D der Szene', min: 5, max: 40, step: 0.5, value: 8 });
   const far = () => dist.value + 8;
@@ -38,7 +38,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

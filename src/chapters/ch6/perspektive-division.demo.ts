@@ -4,7 +4,7 @@
 // ray from the eye, right in the standard cube, where the ray has become parallel to the z_n-axis.
 import { Mat4, perspectiveDivide, Vec3, Vec4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawPoint, drawVertices, drawViewingVolume, drawWireBox, fitPerspective, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawPoint, drawVertices, drawViewingVolume, drawWireBox, figureHeader, fitPerspective, formatVector, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 
 const [L, R, B, T, N, F] = [-1, 1, -0.75, 0.75, 2, 10];
@@ -21,10 +21,10 @@ function violated(c: Vec4): string[] {
   return out;
 }
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const px = demo.slider({ label: 'P: x', min: -6, max: 6, step: 0.1, value: 0.8 });
   const py = demo.slider({ label: 'P: y', min: -4, max: 4, step: 0.1, value: 0.5 });
   const pz = demo.slider({ label: 'P: z', min: -14, max: -0.5, step: 0.1, value: -5 });
@@ -52,7 +52,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 2048);
       transform = new Transform(gl, program);
     },

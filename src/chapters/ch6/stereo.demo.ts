@@ -5,7 +5,7 @@
 // and below them both in one as a red/cyan anaglyph.
 import { Mat4, stereoFrustumBounds, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawBox, drawVertices, formatNumber, initShaders, Labels, letterbox, MyShaders, PHONG_SHADERS, PointerHandles, type Rect, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawBox, drawVertices, figureHeader, formatNumber, initShaders, Labels, letterbox, PHONG_SHADERS, PointerHandles, type Rect, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { parallax } from './stereo';
 
@@ -16,10 +16,10 @@ const ASPECT = 4 / 3;                   // width : height of the virtual screen
 const FAR = 16;
 const VERDICT = { hinter: 'hinter der Leinwand (Δx > 0)', auf: 'auf der Leinwand (Δx = 0)', vor: 'vor der Leinwand (Δx < 0)' };
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 16 / 9, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 9 });
+  const demo = new Demo(figure, header);
   const px = demo.slider({ label: 'P: x', min: -3, max: 3, step: 0.05, value: 0.6 });
   const pz = demo.slider({ label: 'P: z', min: -12, max: -0.5, step: 0.05, value: -7 });
   const e = demo.slider({ label: 'halber Kameraabstand e', min: 0.05, max: 1, step: 0.05, value: 0.4 });
@@ -86,7 +86,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 1024);
       transform = new Transform(gl, program);
     },

@@ -3,14 +3,14 @@
 // crowd just behind the near plane, and the more so the smaller near is compared with far.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawVertices, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawVertices, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { distanceForDepth, ndcDepth } from './depth';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 16 / 9, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 16 / 9 });
+  const demo = new Demo(figure, header);
   const near = demo.slider({ label: 'near', min: 0.1, max: 10, step: 0.1, value: 1 });
   const far = demo.slider({ label: 'far', min: 11, max: 100, step: 1, value: 50 });
   const half = () => distanceForDepth(0, near.value, far.value);
@@ -26,7 +26,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 2048);
       transform = new Transform(gl, program);
     },

@@ -2,15 +2,15 @@
 // canvas stands for a window of 400 x 300 pixels; the bright rectangle is the viewport
 // (x0, y0, w, h) set with gl.viewport, and the triangle, given in NDC, fills it.
 import { Mat4, Vec3, viewportTransform } from '../../math';
-import { Demo, type Dispose, drawVertices, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, drawVertices, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 
 const WIN_W = 400, WIN_H = 300;   // the window, in its own pixels
 const CORNERS = { A: new Vec3(-0.8, -0.7, 0), B: new Vec3(0.8, -0.7, 0), C: new Vec3(0, 0.8, 0) } as const;
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: WIN_W / WIN_H, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: WIN_W / WIN_H });
+  const demo = new Demo(figure, header);
   const x0 = demo.slider({ label: 'x₀', min: 0, max: 380, step: 5, value: 60 });
   const y0 = demo.slider({ label: 'y₀', min: 0, max: 280, step: 5, value: 40 });
   const w = demo.slider({ label: 'Breite w', min: 20, max: 400, step: 5, value: 240 });
@@ -29,7 +29,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 1024);
       transform = new Transform(gl, program);
     },

@@ -3,14 +3,14 @@
 // only products of two components, so -q gives the same matrix and the same picture.
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, fitOrtho, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatQuaternion, formatShort, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { arrowStyle, cameraSliders, drawBody, drawWorldAxes, YELLOW } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const phi = demo.slider({ label: 'Drehwinkel φ', min: 0, max: 360, step: 1, value: 60, unit: '°' });
   const n1 = demo.slider({ label: 'Achse n₁', min: -1, max: 1, step: 0.05, value: 1 });
   const n2 = demo.slider({ label: 'Achse n₂', min: -1, max: 1, step: 0.05, value: 0 });
@@ -38,7 +38,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

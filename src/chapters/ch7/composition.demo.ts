@@ -4,7 +4,7 @@
 // way: at 100 % it stands exactly where R1 followed by R2 put it.
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { arrowStyle, BLUE, cameraSliders, drawBody, drawWorldAxes, RED, YELLOW } from './scene';
 
@@ -12,10 +12,10 @@ type AxisName = 'x' | 'y' | 'z';
 const AXES: Record<AxisName, Vec3> = { x: Vec3.E1, y: Vec3.E2, z: Vec3.E3 };
 const AXIS_LABELS: Record<AxisName, string> = { x: 'x-Achse', y: 'y-Achse', z: 'z-Achse' };
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const axis1 = demo.select({ label: 'R₁ um die', options: AXIS_LABELS, value: 'x' });
   const phi1 = demo.slider({ label: 'φ₁', min: -180, max: 180, value: 60, unit: '°' });
   const axis2 = demo.select({ label: 'R₂ um die', options: AXIS_LABELS, value: 'z' });
@@ -44,7 +44,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

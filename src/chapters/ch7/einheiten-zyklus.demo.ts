@@ -5,8 +5,8 @@
 // which is the vector part of the quaternion product (7.3 for pure quaternions).
 import { Mat4, Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDisc, drawFlatArrow, drawPoint, drawRing, drawThickLine, drawVertices, fitWindow, formatQuaternion, initShaders, Labels,
-  MyShaders, PHONG_SHADERS, type RGB, screenFacing, shade, sideBySide, Transform, VertexArray, viewTitle,
+  Demo, type Dispose, drawArrow, drawDisc, drawFlatArrow, drawPoint, drawRing, drawThickLine, drawVertices, figureHeader, fitWindow, formatQuaternion, initShaders, Labels,
+  PHONG_SHADERS, type RGB, screenFacing, shade, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { arrowStyle, BLUE, cameraSliders, GREEN, GREY, RED, rotationArc, YELLOW } from './scene';
 import { basisVector, CYCLE, crossText, next, productQuaternion, productText, type Unit, unitProduct } from './einheiten-zyklus';
@@ -17,10 +17,10 @@ const COLOR: Record<Unit, RGB> = { i: RED, j: GREEN, k: BLUE };   // i = e1, j =
 const ANGLE: Record<Unit, number> = { i: 90, j: -30, k: 210 };
 const GAP = 16;   // degrees an arc stays away from a unit
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const first = demo.radio<Unit>({ label: 'Erster Faktor', options: UNITS, value: 'j' });
   const second = demo.radio<Unit>({ label: 'Zweiter Faktor', options: UNITS, value: 'k' });
   const { azimut, elevation } = cameraSliders(demo, 35, 20);
@@ -127,7 +127,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

@@ -3,14 +3,14 @@
 // a·b and b·a have the same scalar part and differ only by 2 a×b in the vector part (7.3).
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { arrowStyle, BLUE, cameraSliders, drawWorldAxes, GREEN, RED, WHITE, YELLOW } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const part = (name: string, i: number, value: number) =>
     demo.slider({ label: `${name}${['₀', '₁', '₂', '₃'][i]}`, min: -10, max: 10, step: 0.1, value, decimals: 3 });
   const aS = [3, 1, 4, 5].map((v, i) => part('a', i, v));
@@ -46,7 +46,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

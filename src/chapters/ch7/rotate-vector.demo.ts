@@ -3,14 +3,14 @@
 // q·x·q̄ (7.12), by Rodrigues' formula (7.14) and by the matrix of q (7.16): the same numbers.
 import { Mat4, Quaternion, toRadians, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, figureHeader, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { arrowStyle, cameraSliders, drawWorldAxes, GREEN, RED, rotationArc, WHITE, YELLOW } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const qs = [0.866, 0.5, 0, 0].map((value, i) =>
     demo.slider({ label: `q${['₀', '₁', '₂', '₃'][i]}`, min: -1, max: 1, step: 0.001, value }));
   const xs = [0, 1.5, 0].map((value, i) => demo.slider({ label: `x${['₁', '₂', '₃'][i]}`, min: -2, max: 2, step: 0.1, value }));
@@ -50,7 +50,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

@@ -5,7 +5,7 @@
 // interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
 import { EPSILON, isNegligible, Mat4, Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, PHONG_SHADERS, type RGB, sideBySide, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, figureHeader, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, PHONG_SHADERS, type RGB, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import {
   angleBetween, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpEuler, type EulerAngles, type Method, nlerp, planeCoordinates,
@@ -18,10 +18,10 @@ const METHODS: Record<Method, string> = {
 };
 const CYAN: RGB = [0.3, 0.9, 1];
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2, animated: true });
+  const demo = new Demo(figure, header, { animated: true });
   const t = demo.slider({ label: 't', min: 0, max: 1, step: 0.01, value: 0.3 });
   const method = demo.radio({ label: 'Interpolation', options: METHODS, value: 'slerp' });
   const ghosts = demo.toggle({ label: 'Lagen 0 und 1 zeigen', value: false });
@@ -129,7 +129,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

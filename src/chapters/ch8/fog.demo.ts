@@ -4,7 +4,7 @@
 // s over the distance z; the background is the fog colour, so far objects dissolve into it.
 import { Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, fitPerspective, formatShort, initShaders, Labels, MyShaders, type ShaderPair, sideBySide, Transform, VertexArray,
+  beginView, Demo, type Dispose, figureHeader, fitPerspective, formatShort, initShaders, Labels, MyShaders, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import fShaderFog from './fShaderFog.frag?raw';
 import { type FogMode, fogFactor } from './fog';
@@ -13,10 +13,10 @@ import { putCube } from './geometry';
 const MODES: Record<FogMode, string> = { none: 'kein Nebel', exp2: 's = exp(−(d·z)²)', linear: 'linear' };
 const Z_MAX = 160;   // the plot shows s for 0 <= z <= Z_MAX
 
-export const shaders: ShaderPair[] = [[MyShaders.vShader1, fShaderFog]];
+export const header = figureHeader({ aspect: 2, shaders: { fog: [MyShaders.vShader1, fShaderFog] } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const mode = demo.radio({ label: 'Nebel', options: MODES, value: 'exp2' });
   const d = demo.slider({ label: 'Nebeldichte d', min: 0, max: 0.05, step: 0.001, value: 0.015 });
   const end = demo.slider({ label: 'linear: s = 0 bei z', min: 10, max: 300, step: 5, value: 120 });
@@ -116,7 +116,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      program = initShaders(gl, MyShaders.vShader1, fShaderFog);
+      program = initShaders(gl, ...header.shaders.fog);
       vArray = new VertexArray(gl, program, 512);
       transform = new Transform(gl, program);
     },

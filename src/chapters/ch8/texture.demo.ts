@@ -4,7 +4,7 @@
 // the edge texels. The filters decide what a pixel between texels gets: NEAREST the closest
 // texel, LINEAR a blend of the four nearest; mipmaps are smaller copies for distant surfaces.
 import {
-  checkerboard, Demo, type Dispose, fitPerspective, formatShort, initShaders, loadTextureImage, type MagFilter, type MinFilter, type ShaderPair, Texture, Transform, VertexArray, type Wrap,
+  checkerboard, Demo, type Dispose, figureHeader, fitPerspective, formatShort, initShaders, loadTextureImage, type MagFilter, type MinFilter, Texture, Transform, VertexArray, type Wrap,
 } from '../../gl';
 import vShaderTex from './vShaderTex.vert?raw';
 import fShaderTex from './fShaderTex.frag?raw';
@@ -19,10 +19,10 @@ const PRESETS: { label: string; corners: Corners }[] = [
   { label: '[−1, 2]²', corners: [[-1, -1], [2, -1], [2, 2], [-1, 2]] },
 ];
 
-export const shaders: ShaderPair[] = [[vShaderTex, fShaderTex]];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { texture: [vShaderTex, fShaderTex] } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const picture = demo.radio({ label: 'Textur', options: { checker: 'Schachbrett (erzeugt)', photo: 'Bild haus.png' }, value: 'checker' });
   const body = demo.radio({ label: 'Körper', options: { square: 'Quadrat', cube: 'Würfel' }, value: 'square' });
   const wrap = demo.radio({ label: 'Wrap-Modus', options: WRAPS, value: 'REPEAT' });
@@ -58,7 +58,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   const listener = {
     init(gl: WebGL2RenderingContext) {
-      program = initShaders(gl, vShaderTex, fShaderTex);
+      program = initShaders(gl, ...header.shaders.texture);
       vArray = new VertexArray(gl, program, 64);
       transform = new Transform(gl, program);
       textures = { checker: new Texture(gl, board), photo: new Texture(gl, photo!) };

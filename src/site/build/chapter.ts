@@ -75,7 +75,7 @@ export interface ChapterOptions {
   readonly chapterNumber: number;
   /** Source of a demo module by name ('ch1/my-first-3d'), or undefined if the file does not exist. */
   readonly demoSource: (demo: string) => string | undefined;
-  /** Width : height of the demo's picture where its source tells (aspect.ts); its place is kept free until it mounts. */
+  /** Width : height of the demo's picture, from its module's header (headers.ts); its place is kept free until it mounts. */
   readonly demoAspect?: (demo: string) => number | undefined;
   /** Text of a file of the project by its path from the root ('public/shaders/fShader1.frag'), or undefined if it does not exist. */
   readonly listingSource?: (path: string) => string | undefined;

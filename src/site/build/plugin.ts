@@ -1,7 +1,9 @@
 // Vite plugin: every HTML page of the site is a tiny shell (`<body data-page="ch1">` + the module
 // script); this plugin builds the full document around it in dev and build (see src/site/README.md).
 import { relative, sep } from 'node:path';
-import type { Plugin } from 'vite';
+import { createServerModuleRunner, type Plugin, type ViteDevServer } from 'vite';
+import type { ModuleRunner } from 'vite/module-runner';
+import { type DemoAspects, loadDemoAspects } from './headers.ts';
 import { readShell, renderPage } from './shell.ts';
 import { searchEntries } from './search-index.ts';
 import { loadSite, type Site } from './site.ts';
@@ -13,18 +15,32 @@ export function sitePages(): Plugin {
   let root = process.cwd();
   let command: 'build' | 'serve' = 'build';
   let cached: Site | undefined;
+  let dev: ViteDevServer | undefined;
+  let devRunner: ModuleRunner | undefined;
+  // The demo modules' headers: loaded once for a build; in dev through the dev server, again after a change.
+  let headers: Promise<DemoAspects> | undefined;
   const warned = new Set<string>();
   const warn = (message: string): void => {
     if (warned.has(message)) return;
     warned.add(message);
     console.warn(`[site] ${message}`);
   };
+  const aspects = (): Promise<DemoAspects> => {
+    if (command === 'serve' && dev) {
+      // While a demo is being written it may not load: its page still shows, the figure's place not kept.
+      const runner = (devRunner ??= createServerModuleRunner(dev.environments.ssr, { hmr: false }));
+      headers ??= loadDemoAspects(root, { importModule: (path) => runner.import(path), onError: (e) => warn(e.message) });
+    }
+    headers ??= loadDemoAspects(root);
+    return headers;
+  };
   // In dev every request reads the texts afresh; a build reads them once.
-  const site = (): Site => {
-    if (command === 'serve') return loadSite({ root, missingDemo: 'placeholder', warn });
+  const site = async (): Promise<Site> => {
+    const demoAspects = await aspects();
+    if (command === 'serve') return loadSite({ root, missingDemo: 'placeholder', warn, demoAspects });
     // A shipped build never lacks a figure: a figure without its demo fails the build.
     // SITE_ALLOW_MISSING_DEMOS=1 leaves such figures out instead, while a chapter is being written.
-    cached ??= loadSite({ root, missingDemo: process.env.SITE_ALLOW_MISSING_DEMOS ? 'omit' : 'error', warn });
+    cached ??= loadSite({ root, missingDemo: process.env.SITE_ALLOW_MISSING_DEMOS ? 'omit' : 'error', warn, demoAspects });
     return cached;
   };
 
@@ -34,14 +50,17 @@ export function sitePages(): Plugin {
       root = config.root;
       command = config.command;
     },
-    buildStart() {
+    async buildStart() {
       cached = undefined;
+      if (command !== 'build') return;
+      headers = undefined;
+      await aspects();     // a module without a valid header fails the build here, named
     },
     transformIndexHtml: {
       order: 'pre',
-      handler(html, ctx) {
+      async handler(html, ctx) {
         const page = relative(root, ctx.filename).split(sep).join('/');
-        return renderPage(readShell(html, page), page, site());
+        return renderPage(readShell(html, page), page, await site());
       },
     },
     // The search index, from the pages as built (after Vite has written their final HTML).
@@ -56,10 +75,16 @@ export function sitePages(): Plugin {
       },
     },
     configureServer(server) {
+      dev = server;
       // Chapter texts, demo sources and the files of listings (shaders, src/gl, src/math) are read
       // by this plugin, not imported: reload on change.
       const reload = (file: string): void => {
         const rel = relative(root, file).split(sep).join('/');
+        if (/^src\/.*\.ts$|\.(vert|frag)$/.test(rel)) {
+          // a header may take its sources from any module the demo imports
+          headers = undefined;
+          devRunner?.clearCache();
+        }
         if (/^src\/chapters\/([^/]+\/text|literatur)\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/(site|gl|math)\/.*\.ts$/.test(rel)
           || /\.(vert|frag)$/.test(rel)) {
           server.ws.send({ type: 'full-reload' });

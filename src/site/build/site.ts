@@ -3,8 +3,8 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { posix, resolve } from 'node:path';
 import { chapters, type ChapterInfo } from '../pages.ts';
-import { demoAspect, numericConstant } from './aspect.ts';
 import { processChapter, type ChapterResult } from './chapter.ts';
+import type { DemoAspects } from './headers.ts';
 import { escapeHtml, formatAttributes, parseAttributes, SiteBuildError, slugify } from './html.ts';
 import { quelltextPage, type QuelltextPage } from './quelltext.ts';
 
@@ -45,6 +45,8 @@ export interface SiteOptions {
   readonly root: string;
   readonly missingDemo: 'omit' | 'placeholder' | 'error';
   readonly warn: (message: string) => void;
+  /** The aspect of each demo's picture, from its module's header (headers.ts `loadDemoAspects`). */
+  readonly demoAspects: DemoAspects;
 }
 
 /** Read and process every chapter text; collect the glossary. */
@@ -70,10 +72,7 @@ export function loadSite(opts: SiteOptions): Site {
       warn: opts.warn,
       demoSource: (demo) => demoFile(root, demo),
       listingSource: projectFile,
-      demoAspect: (demo) => {
-        const source = demoFile(root, demo);
-        return source === undefined ? undefined : demoAspect(source, (name) => chapterConstant(root, demo, source, name));
-      },
+      demoAspect: (demo) => opts.demoAspects.get(demo),
     });
     loaded.push({ info, textFile, result });
   }
@@ -83,15 +82,6 @@ export function loadSite(opts: SiteOptions): Site {
 function demoFile(root: string, demo: string): string | undefined {
   const path = resolve(root, `src/chapters/${demo}.demo.ts`);
   return existsSync(path) ? readFileSync(path, 'utf8') : undefined;
-}
-
-/** A numeric constant of the demo's file or of a module of its chapter it imports from. */
-function chapterConstant(root: string, demo: string, source: string, name: string): number | undefined {
-  const own = numericConstant(source, name);
-  if (own !== undefined) return own;
-  const from = new RegExp(`import\\s*\\{[^}]*\\b${name}\\b[^}]*\\}\\s*from\\s*'\\./([\\w-]+)'`).exec(source)?.[1];
-  const path = from && resolve(root, `src/chapters/${demo.split('/')[0]}/${from}.ts`);
-  return path && existsSync(path) ? numericConstant(readFileSync(path, 'utf8'), name) : undefined;
 }
 
 const collator = new Intl.Collator('de', { sensitivity: 'base', numeric: true });

@@ -199,7 +199,7 @@ describe('Demo controls', () => {
   });
 
   test('every control is listed by name, in order, with its value; Zurücksetzen resets them all', () => {
-    const demo = new Demo(figure);
+    const demo = new Demo(figure, { aspect: 4 / 3, shaders: {} });
     const az = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 30 });
     const lit = demo.toggle({ label: 'Licht', value: true });
     const shading = demo.radio({ label: 'Schattierung', options: { phong: 'Phong', gouraud: 'Gouraud' }, value: 'phong' });
@@ -221,7 +221,7 @@ describe('Demo controls', () => {
   });
 
   test('two controls of one demo may not share a name', () => {
-    const demo = new Demo(figure);
+    const demo = new Demo(figure, { aspect: 4 / 3, shaders: {} });
     demo.slider({ label: 'A', min: 0, max: 1, step: 0.1, value: 0 });
     expect(() => demo.matrixEditor({ label: 'A', value: [[1]] })).toThrow("Demo: two controls are named 'A'");
   });

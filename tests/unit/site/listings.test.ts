@@ -7,6 +7,7 @@ import { processChapter, type ChapterOptions } from '../../../src/site/build/cha
 import { highlightGlsl, highlightLines, highlightTs, languageOf } from '../../../src/site/build/highlight.ts';
 import { decodeEntities } from '../../../src/site/build/html.ts';
 import { lineCount, listingCode, parseMarks } from '../../../src/site/build/listing.ts';
+import { loadDemoAspects } from '../../../src/site/build/headers.ts';
 import { membersOf, quelltextPage, sourceFiles } from '../../../src/site/build/quelltext.ts';
 import { readShell, renderPage } from '../../../src/site/build/shell.ts';
 import { loadSite, resolveLinks, type Site } from '../../../src/site/build/site.ts';
@@ -14,7 +15,7 @@ import { chapters } from '../../../src/site/pages.ts';
 
 const root = resolve(__dirname, '../../..');
 const read = (path: string): string => readFileSync(resolve(root, path), 'utf8');
-const site = loadSite({ root, missingDemo: 'error', warn: () => {} });
+const site = loadSite({ root, missingDemo: 'error', warn: () => {}, demoAspects: await loadDemoAspects(root) });
 
 /** The text of an HTML fragment as a browser gives it (textContent): tags dropped, entities decoded. */
 const textOf = (html: string): string => decodeEntities(html.replace(/<[^>]*>/g, ''));

@@ -12,7 +12,8 @@ const hex = (cp: number) => `U+${cp.toString(16).toUpperCase().padStart(4, '0')}
 
 describe('math font', () => {
   it('has a glyph for every character of every formula of the site', () => {
-    const site = loadSite({ root: process.cwd(), missingDemo: 'omit', warn: () => {} });
+    // Only the formulas count here: no figure's place is needed, so no demo module is loaded.
+    const site = loadSite({ root: process.cwd(), missingDemo: 'omit', warn: () => {}, demoAspects: new Map() });
     const points = siteMathCodePoints(site, readFileSync('src/chapters/literatur.html', 'utf8'));
     expect(points.size).toBeGreaterThan(150);
     const missing = [...points].filter((cp) => !font.hasGlyphForCodePoint(cp)).map(hex);
