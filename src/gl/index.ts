@@ -22,6 +22,7 @@ export * from './plane';
 export { MatrixEditor, type MatrixEditorOptions, MatrixView, note, slot, type Matrix } from './matrix-panel';
 export { bandTriangles, dashSegments, discTriangles, drawDashedLine, drawDisc, drawFlatArrow, drawRing, drawThickLine, flatArrowParts, type ScreenFacing, screenFacing } from './lines';
 export { Labels, type LabelOptions } from './labels';
+export { type OrbitOptions, type OrbitSliders, orbitSliders } from './orbit';
 export { PointerHandles, canvasPoint, canvasPointOf, insideNdc, ndcAt, projectToNdc, unproject, viewPointAt, wrapDegrees, type ClientPoint, type HandleOptions, type PointerHandlesOptions, type View, type ViewportRect } from './pointer';
 
 installDebugHook();

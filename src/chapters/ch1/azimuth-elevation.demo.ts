@@ -3,7 +3,7 @@
 // z-axis; the elevation lifts it above the xz-plane. V = T(0, 0, -r) · Rx(elevation) · Ry(-azimuth).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, figureHeader, fitWindow, formatNumber, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, figureHeader, fitWindow, formatNumber, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { CAMERA_COLOR, drawCamera, drawObject, drawWorld, GRID_COLOR, observerProjection, observerView } from './scene';
 
@@ -11,18 +11,16 @@ export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS 
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, header);
-  const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 40, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Elevation', min: -89, max: 89, value: 30, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 40, elevation: 30, elevationRange: [-89, 89] });
   const r = demo.slider({ label: 'Distanz r', min: 2, max: 5, step: 0.1, value: 4 });
-  demo.dragOrbit({ azimuth: azimut, elevation });
   const labels = new Labels(demo.overlay);
 
-  const V = () => Mat4.lookAt2(r.value, azimut.value, elevation.value);
+  const V = () => Mat4.lookAt2(r.value, azimuth.value, elevation.value);
   // The camera's position: the origin of the Kamera-System in world coordinates, V^-1 (0, 0, 0).
   const eye = () => V().inverse().transform(Vec3.ZERO);
   demo.readout({ label: 'Kamera-Position', value: () => formatVector(eye(), 2) });
   demo.matrix({ label: 'V', value: V });
-  demo.describe(() => `Kamera auf der Kugel mit Radius ${formatNumber(r.value, 1)} unter Azimut ${formatNumber(azimut.value, 0)}° und Elevation ${formatNumber(elevation.value, 0)}°; rechts ihr Bild`);
+  demo.describe(() => `Kamera auf der Kugel mit Radius ${formatNumber(r.value, 1)} unter Azimut ${formatNumber(azimuth.value, 0)}° und Elevation ${formatNumber(elevation.value, 0)}°; rechts ihr Bild`);
 
   let vArray: VertexArray;
   let transform: Transform;

@@ -3,7 +3,7 @@
 // (placed by V with azimuth, elevation and distance). Seen either by an outside observer, who
 // also sees the camera and its viewing volume, or through the camera itself.
 import { Mat4 } from '../../math';
-import { Demo, type Dispose, figureHeader, fitWindow, formatNumber, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, figureHeader, fitWindow, formatNumber, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 import { drawCamera, drawObject, drawWorld, observerProjection, observerView } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
@@ -14,15 +14,14 @@ export function mount(figure: HTMLElement): Dispose {
   const phi = demo.slider({ label: 'Objekt: Drehung φ um y', min: -180, max: 180, value: 30, unit: '°' });
   const tx = demo.slider({ label: 'Objekt: Verschiebung x', min: -3, max: 3, step: 0.1, value: 1.5 });
   const tz = demo.slider({ label: 'Objekt: Verschiebung z', min: -3, max: 3, step: 0.1, value: 0.5 });
-  const azimut = demo.slider({ label: 'Kamera: Azimut', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Kamera: Elevation', min: -89, max: 89, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 20, elevationRange: [-89, 89], labels: ['Kamera: Azimut', 'Kamera: Elevation'], drag: false });
   const dist = demo.slider({ label: 'Kamera: Distanz', min: 3, max: 10, step: 0.1, value: 6 });
   const labels = new Labels(demo.overlay);
   let size = { width: 4, height: 3 };              // the canvas, set by reshape
 
   // M: the Objekt-System is moved to (tx, 0, tz) and turned about its own y-axis.
   const modelMatrix = () => Mat4.translate(tx.value, 0, tz.value).postMultiply(Mat4.rotate(phi.value, 0, 1, 0));
-  const viewMatrix = () => Mat4.lookAt2(dist.value, azimut.value, elevation.value);
+  const viewMatrix = () => Mat4.lookAt2(dist.value, azimuth.value, elevation.value);
   const cameraProjection = () => {
     const b = fitWindow(size, 3.5);
     return Mat4.ortho(b.left, b.right, b.bottom, b.top, 0.5, 12);
@@ -34,7 +33,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'V', value: viewMatrix });
   demo.describe(() => `${view.value === 'observer' ? 'Blick von aussen auf' : 'Blick der Kamera auf'} Welt-, Objekt- und Kamera-System; `
     + `Objekt-System um ${formatNumber(phi.value, 0)}° gedreht und nach (${formatNumber(tx.value, 1)}; 0; ${formatNumber(tz.value, 1)}) verschoben; `
-    + `Kamera mit Azimut ${formatNumber(azimut.value, 0)}°, Elevation ${formatNumber(elevation.value, 0)}°, Distanz ${formatNumber(dist.value, 1)}`);
+    + `Kamera mit Azimut ${formatNumber(azimuth.value, 0)}°, Elevation ${formatNumber(elevation.value, 0)}°, Distanz ${formatNumber(dist.value, 1)}`);
 
   return demo.start({
     init(gl) {

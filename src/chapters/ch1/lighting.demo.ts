@@ -4,7 +4,7 @@
 // elevation (drag the picture to move it) and lighting on/off (shading level 1 / 0).
 import { Mat4, SHADING_DEFAULTS, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, figureHeader, fitWindow, formatNumber, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawBox, drawPoint, drawSegment, drawSphere, figureHeader, fitWindow, formatNumber, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
@@ -16,9 +16,7 @@ export function mount(figure: HTMLElement): Dispose {
   const diffuse = demo.slider({ label: 'diffuse', min: 0, max: 1, step: 0.05, value: SHADING_DEFAULTS.diffuse });
   const specular = demo.slider({ label: 'specular', min: 0, max: 1, step: 0.05, value: SHADING_DEFAULTS.specular });
   const specExp = demo.slider({ label: 'specExp', min: 1, max: 200, step: 1, value: SHADING_DEFAULTS.specExp });
-  const lightAz = demo.slider({ label: 'Licht: Azimut', min: -180, max: 180, value: 40, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const lightEl = demo.slider({ label: 'Licht: Elevation', min: -89, max: 89, value: 35, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-  demo.dragOrbit({ azimuth: lightAz, elevation: lightEl });
+  const { azimuth: lightAz, elevation: lightEl } = orbitSliders(demo, { azimuth: 40, elevation: 35, elevationRange: [-89, 89], labels: ['Licht: Azimut', 'Licht: Elevation'] });
   const labels = new Labels(demo.overlay);
 
   // The light on a sphere of radius 4 around the origin, placed like a camera (azimuth from the z-axis).

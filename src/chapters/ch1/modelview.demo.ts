@@ -2,7 +2,7 @@
 // x in the Objekt-System, X = M·x in the Welt-System (1.1) and x' = V·X in the Kamera-System
 // (1.2). The point does not move: only its coordinates change with the systems.
 import { Mat4, Vec3, Vec4 } from '../../math';
-import { Demo, type Dispose, drawPoint, figureHeader, fitWindow, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, drawPoint, figureHeader, fitWindow, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 import { drawCamera, drawObject, drawWorld, observerProjection, observerView } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
@@ -14,13 +14,12 @@ export function mount(figure: HTMLElement): Dispose {
   const pz = demo.slider({ label: 'P: z', min: -1, max: 2, step: 0.1, value: 1 });
   const phi = demo.slider({ label: 'Objekt: Drehung φ um y', min: -180, max: 180, value: 30, unit: '°' });
   const tx = demo.slider({ label: 'Objekt: Verschiebung x', min: -3, max: 3, step: 0.1, value: 1.5 });
-  const azimut = demo.slider({ label: 'Kamera: Azimut', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Kamera: Elevation', min: -89, max: 89, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 20, elevationRange: [-89, 89], labels: ['Kamera: Azimut', 'Kamera: Elevation'], drag: false });
   const labels = new Labels(demo.overlay);
   let size = { width: 4, height: 3 };              // the canvas, set by reshape
 
   const M = () => Mat4.translate(tx.value, 0, 0).postMultiply(Mat4.rotate(phi.value, 0, 1, 0));
-  const V = () => Mat4.lookAt2(6, azimut.value, elevation.value);
+  const V = () => Mat4.lookAt2(6, azimuth.value, elevation.value);
   const x = () => new Vec4(px.value, py.value, pz.value, 1);   // homogeneous, w = 1
   const X = () => M().transform(x());                           // (1.1)
   const xEye = () => V().transform(X());                        // (1.2)

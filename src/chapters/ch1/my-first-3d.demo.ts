@@ -2,15 +2,13 @@
 // azimuth and elevation (lookAt2), the projection is orthographic, and its y-bounds follow the
 // canvas's aspect ratio so that circles stay round.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, initShaders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
+import { Demo, type Dispose, figureHeader, formatNumber, initShaders, orbitSliders, PHONG_SHADERS, Transform, VertexArray } from '../../gl';
 
 export const header = figureHeader({ aspect: 800 / 600, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, header);
-  const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: 10, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-  demo.dragOrbit({ azimuth: azimut, elevation });
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 10 });
   const dist = 8;                              // distance of the camera from the origin
   const xleft = -3, xright = 3;                // viewing volume
   const znear = -10, zfar = 100;
@@ -21,7 +19,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.matrix({ label: 'M', value: () => transform.getM() });
   demo.matrix({ label: 'V', value: () => transform.getV() });
   demo.matrix({ label: 'P', value: () => transform.getP() });
-  demo.describe(() => `Dreieck mit rotem Lichtstrahl, Azimut ${formatNumber(azimut.value, 0)}°, Elevation ${formatNumber(elevation.value, 0)}°`);
+  demo.describe(() => `Dreieck mit rotem Lichtstrahl, Azimut ${formatNumber(azimuth.value, 0)}°, Elevation ${formatNumber(elevation.value, 0)}°`);
 
   function zeichneStrecke(gl: WebGL2RenderingContext, A: Vec3, B: Vec3, color: Vec3) {
     vArray.rewindBuffer(gl);
@@ -60,7 +58,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);                                  // visibility test with the depth buffer
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      transform.lookAt2(gl, dist, azimut.value, elevation.value);   // Kamera-System
+      transform.lookAt2(gl, dist, azimuth.value, elevation.value);   // Kamera-System
       transform.setLightPosition(gl, -1, 2.7, -1);               // light source
       vArray.setColor(0.7, 0.7, 0.7);
       vArray.drawAxis(gl, 5, 5, 5);

@@ -1,5 +1,5 @@
 // The vector figures of chapter 2 share one set-up: an orthographic camera on the xy-plane (2D)
-// or orbiting the origin (3D, demo.dragOrbit), points the reader drags (PointerHandles of
+// or orbiting the origin (3D, orbitSliders), points the reader drags (PointerHandles of
 // src/gl/pointer.ts) or types in, and the chapter's colours. The drawing is src/gl's: thick
 // camera-facing lines, flat arrows, dots and rings of src/gl/lines.ts, so that they stay visible
 // where WebGL lines are only one pixel wide; everything through VertexArray and Transform with
@@ -7,7 +7,7 @@
 import { Mat4, Vec3 } from '../../math';
 import {
   arcPoints, type ClientPoint, type Demo, drawDashedLine, drawDisc, drawFlatArrow, drawLines, drawRing, drawSegment, drawThickLine,
-  formatNumber, initShaders, Labels, PointerHandles, type PointFields, type ScreenFacing, screenFacing, type ShaderPair, type Slider, Transform,
+  formatNumber, initShaders, Labels, type OrbitSliders, orbitSliders, PointerHandles, type PointFields, type ScreenFacing, screenFacing, type ShaderPair, Transform,
   VertexArray,
 } from '../../gl';
 
@@ -75,8 +75,8 @@ export class Scene {
   readonly handles: Handle[] = [];
   /** Called with the pointer while it moves over the canvas without dragging; null when it leaves. */
   onHover: ((p: ClientPoint | null) => void) | null = null;
-  readonly azimuth: Slider | null = null;
-  readonly elevation: Slider | null = null;
+  /** The 3D camera's azimuth and elevation sliders; null in 2D. */
+  private readonly orbit: OrbitSliders | null;
   program!: WebGLProgram;
   vArray!: VertexArray;
   transform!: Transform;
@@ -94,17 +94,16 @@ export class Scene {
   constructor(private readonly demo: Demo, private readonly options: SceneOptions) {
     this.snap = options.snap ?? 0.1;
     this.limit = options.limit ?? options.extent;
-    if (options.mode === '3d') {
-      this.azimuth = demo.slider({ label: 'Azimut', min: -180, max: 180, value: options.azimuth ?? 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-      this.elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: options.elevation ?? 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-    }
+    // The drag that orbits comes after the handles, which take a press on a point first.
+    const orbit = options.mode === '3d' ? orbitSliders(demo, { azimuth: options.azimuth ?? 30, elevation: options.elevation ?? 20, drag: false }) : null;
     this.labels = new Labels(demo.overlay);
     // Points are dragged parallel to the screen, by as much as the pointer moves; a press beside them orbits (3D).
     this.pointer = new PointerHandles(demo, {
       view: () => ({ matrix: this.P.postMultiply(this.V) }),
       onHover: (p) => this.onHover?.(p),
     });
-    if (this.azimuth && this.elevation) demo.dragOrbit({ azimuth: this.azimuth, elevation: this.elevation });
+    if (orbit) demo.dragOrbit(orbit);
+    this.orbit = orbit;
     // The draggable points can also be typed in (keyboard, exact values): a disclosure below the demo.
     this.fields = demo.pointFields('Punkte als Zahlen eingeben');
     demo.onReset(() => {
@@ -145,7 +144,7 @@ export class Scene {
     this.halfHeight = h;
     const c = this.options.center ?? Vec3.ZERO;
     this.V = this.options.mode === '3d'
-      ? Mat4.lookAt2(50, this.azimuth!.value, this.elevation!.value).postMultiply(Mat4.translate(c.negate()))
+      ? Mat4.lookAt2(50, this.orbit!.azimuth.value, this.orbit!.elevation.value).postMultiply(Mat4.translate(c.negate()))
       : Mat4.translate(c.negate());
     this.P = Mat4.ortho(-e, e, -h, h, -100, 100);
     this.transform.setV(gl, this.V);

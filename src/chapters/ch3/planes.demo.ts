@@ -3,7 +3,7 @@
 // (3.8); if A is singular they do not meet in one point.
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawOutline, drawPolygon, drawSegment, figureHeader, fitOrtho, formatNumber, formatVector, initShaders, MAP_COLORS, MatrixView, note, PHONG_SHADERS, type RGB, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawOutline, drawPolygon, drawSegment, figureHeader, fitOrtho, formatNumber, formatVector, initShaders, MAP_COLORS, MatrixView, note, orbitSliders, PHONG_SHADERS, type RGB, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { planeInCube, planeLineInCube, solve } from './planes';
 
@@ -32,9 +32,7 @@ export function mount(figure: HTMLElement): Dispose {
   editors.append(editA.element, editb.element);
   slot(figure, 'controls').prepend(editors);
   demo.button({ label: 'singuläres Beispiel', onClick: () => { editA.value = A_SINGULAR; editb.value = b_SINGULAR; } });
-  const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 35, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-  demo.dragOrbit({ azimuth: azimut, elevation });
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 35, elevation: 20 });
 
   const system = () => {
     const [r0, r1, r2] = editA.value as [number[], number[], number[]];
@@ -46,7 +44,7 @@ export function mount(figure: HTMLElement): Dispose {
   const verdict = note();
   slot(figure, 'readouts').append(inverseView.element, verdict);
   demo.readout({ label: 'det A', value: () => formatNumber(system().A.determinant(), 3) });
-  const view = () => `gesehen unter Azimut ${formatNumber(azimut.value, 0)}° und Elevation ${formatNumber(elevation.value, 0)}°`;
+  const view = () => `gesehen unter Azimut ${formatNumber(azimuth.value, 0)}° und Elevation ${formatNumber(elevation.value, 0)}°`;
   demo.describe(() => {
     const s = system().solution;
     return s.kind === 'unique'
@@ -86,7 +84,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      transform.lookAt2(gl, 10, azimut.value, elevation.value);
+      transform.lookAt2(gl, 10, azimuth.value, elevation.value);
       for (const [e, color] of [[new Vec3(4, 0, 0), MAP_COLORS.e1], [new Vec3(0, 4, 0), MAP_COLORS.e2], [new Vec3(0, 0, 4), MAP_COLORS.e3]] as const) {
         drawArrow(gl, vArray, new Vec3(0, 0, 0), e, thinArrow(shade(color, 0.6)));
       }

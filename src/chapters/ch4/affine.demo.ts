@@ -4,10 +4,10 @@
 // origin, then T(p); the whole map is T(p) R T(-p) (the first map on the right).
 import { Mat4, rotationAboutPoint, Vec3, Vec4 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawVertices, figureHeader, formatNumber, formatVector, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, note, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawVertices, figureHeader, formatNumber, formatVector, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, note, orbitSliders, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { drawDashed } from './draw';
-import { beginScene, orbit } from './scene';
+import { beginScene } from './scene';
 
 const STEPS = ['Ausgangslage', '1. T(−p): die Achse geht durch den Nullpunkt', '2. Drehung um die Achse durch den Nullpunkt', '3. T(p): die Achse zurück an ihren Ort'];
 
@@ -21,7 +21,7 @@ export function mount(figure: HTMLElement): Dispose {
   const v3 = demo.slider({ label: 'v₃', min: -2, max: 2, step: 0.1, value: -0.5 });
   const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 90, unit: '°' });
   const step = demo.slider({ label: 'Schritt', min: 0, max: 3, value: 3 });
-  const view = orbit(demo, 30, 25);
+  const view = orbitSliders(demo, { azimuth: 30, elevation: 25 });
   function show() {
     for (const s of [v1, v2, v3]) s.element.style.display = mode.value === 'translation' ? '' : 'none';
     for (const s of [phi, step]) s.element.style.display = mode.value === 'achse' ? '' : 'none';

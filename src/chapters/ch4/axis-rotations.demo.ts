@@ -3,7 +3,7 @@
 // sense of a positive angle.
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, figureHeader, fitOrtho, formatNumber, initShaders, MAP_COLORS, PHONG_SHADERS, shade, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, figureHeader, fitOrtho, formatNumber, initShaders, MAP_COLORS, orbitSliders, PHONG_SHADERS, shade, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { circlePoints } from './draw';
 
@@ -17,9 +17,7 @@ export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, header);
   const axis = demo.radio<Axis>({ label: 'Drehachse', options: AXES, value: 'x2' });
   const phi = demo.slider({ label: 'Drehwinkel φ', min: -180, max: 180, value: 50, unit: '°' });
-  const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-  demo.dragOrbit({ azimuth: azimut, elevation });
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 20 });
   const R = () => ({ x1: Mat3.rotateX, x2: Mat3.rotateY, x3: Mat3.rotateZ })[axis.value](phi.value);
   demo.matrix({ label: 'R', size: 3, decimals: 3, value: () => R() });
   demo.describe(() => `Drehung um die ${AXES[axis.value]} um ${formatNumber(phi.value, 0)}°`);
@@ -41,7 +39,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      transform.lookAt2(gl, 5, azimut.value, elevation.value);
+      transform.lookAt2(gl, 5, azimuth.value, elevation.value);
       const M = R();
       const colors = [MAP_COLORS.e1, MAP_COLORS.e2, MAP_COLORS.e3];
       for (let j = 0; j < 3; j++) {

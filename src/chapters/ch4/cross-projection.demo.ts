@@ -3,10 +3,10 @@
 // direction a, x -> (x · a) a, with the matrix a aᵀ. Each image is computed both ways.
 import { crossProductMatrix, projectionMatrix, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, figureHeader, formatVector, initShaders, MAP_COLORS, PHONG_SHADERS, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, figureHeader, formatVector, initShaders, MAP_COLORS, orbitSliders, PHONG_SHADERS, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { drawDashed } from './draw';
-import { beginScene, direction, orbit } from './scene';
+import { beginScene, direction } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
@@ -18,7 +18,7 @@ export function mount(figure: HTMLElement): Dispose {
   const x1 = demo.slider({ label: 'x₁', min: -2, max: 2, step: 0.1, value: 1.5 });
   const x2 = demo.slider({ label: 'x₂', min: -2, max: 2, step: 0.1, value: 0.3 });
   const x3 = demo.slider({ label: 'x₃', min: -2, max: 2, step: 0.1, value: -0.5 });
-  const view = orbit(demo, 25, 20);
+  const view = orbitSliders(demo, { azimuth: 25, elevation: 20 });
   const a = () => direction(aAz.value, aEl.value);
   const x = () => new Vec3(x1.value, x2.value, x3.value);
   const matrix = () => (map.value === 'kreuz' ? crossProductMatrix(a()) : projectionMatrix(a()));   // (4.6) / a aᵀ

@@ -4,9 +4,9 @@
 // -gamma, -beta, -alpha in reverse order, since (AB)^-1 = B^-1 A^-1 (3.7).
 import { eulerYZY, Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawOutline, drawPolygon, drawSegment, figureHeader, formatNumber, formatVector, initShaders, MAP_COLORS, note, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawOutline, drawPolygon, drawSegment, figureHeader, formatNumber, formatVector, initShaders, MAP_COLORS, note, orbitSliders, PHONG_SHADERS, shade, slot, thinArrow, Transform, VertexArray,
 } from '../../gl';
-import { beginScene, orbit } from './scene';
+import { beginScene } from './scene';
 
 const STEPS = [
   'Ausgangslage',
@@ -26,7 +26,7 @@ export function mount(figure: HTMLElement): Dispose {
   const beta = demo.slider({ label: 'β (z-Achse)', min: -180, max: 180, value: 35, unit: '°' });
   const gamma = demo.slider({ label: 'γ (y-Achse)', min: -180, max: 180, value: 60, unit: '°' });
   const step = demo.slider({ label: 'Schritt', min: 0, max: 6, value: 3 });
-  const view = orbit(demo, 35, 25);
+  const view = orbitSliders(demo, { azimuth: 35, elevation: 25 });
   // Each step turns about a fixed axis, so its matrix multiplies from the left (4.7).
   const turns = () => [
     Mat3.rotateY(alpha.value), Mat3.rotateZ(beta.value), Mat3.rotateY(gamma.value),

@@ -4,11 +4,11 @@
 // (4.11); the trace gives the angle back (4.12).
 import { Mat3, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDot, drawVertices, figureHeader, formatNumber, formatVector, initShaders, MAP_COLORS, PHONG_SHADERS, thinArrow, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawDot, drawVertices, figureHeader, formatNumber, formatVector, initShaders, MAP_COLORS, orbitSliders, PHONG_SHADERS, thinArrow, Transform, VertexArray,
 } from '../../gl';
 import { circlePoints, drawDashed } from './draw';
 import { angleFromTrace, decompose, rodrigues } from './rodrigues';
-import { beginScene, direction, orbit } from './scene';
+import { beginScene, direction } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
@@ -20,7 +20,7 @@ export function mount(figure: HTMLElement): Dispose {
   const x1 = demo.slider({ label: 'x₁', min: -2, max: 2, step: 0.1, value: 1.6 });
   const x2 = demo.slider({ label: 'x₂', min: -2, max: 2, step: 0.1, value: 0.2 });
   const x3 = demo.slider({ label: 'x₃', min: -2, max: 2, step: 0.1, value: -0.4 });
-  const view = orbit(demo, 20, 15);
+  const view = orbitSliders(demo, { azimuth: 20, elevation: 15 });
   const a = () => direction(aAz.value, aEl.value);
   const x = () => new Vec3(x1.value, x2.value, x3.value);
   const R = () => Mat3.rotate(phi.value, a());   // (4.11)

@@ -1,24 +1,16 @@
 // The 3D stage shared by the chapter 4 figures: a camera orbiting by azimuth / elevation
-// (sliders, arrow keys, drag), an orthographic view of [-r, r], the coordinate axes as arrows,
+// (orbitSliders of src/gl), an orthographic view of [-r, r], the coordinate axes as arrows,
 // and directions given by two angles.
 import { toRadians, Vec3 } from '../../math';
-import { type Demo, drawArrow, fitOrtho, MAP_COLORS, shade, type Slider, thinArrow, type Transform, type VertexArray } from '../../gl';
-
-/** Azimuth and elevation sliders that orbit the camera, with keys and drag. */
-export function orbit(demo: Demo, azimuthDeg = 30, elevationDeg = 20): { azimut: Slider; elevation: Slider } {
-  const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: azimuthDeg, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Elevation', min: -90, max: 90, value: elevationDeg, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-  demo.dragOrbit({ azimuth: azimut, elevation });
-  return { azimut, elevation };
-}
+import { drawArrow, fitOrtho, MAP_COLORS, type OrbitSliders, shade, thinArrow, type Transform, type VertexArray } from '../../gl';
 
 /** Clears, sets P (orthographic, [-r, r] across the shorter side) and V (lookAt2), and draws the axes. */
-export function beginScene(gl: WebGL2RenderingContext, t: Transform, va: VertexArray, view: { azimut: Slider; elevation: Slider }, r: number, width: number, height: number, axisLength = r * 0.85): void {
+export function beginScene(gl: WebGL2RenderingContext, t: Transform, va: VertexArray, view: OrbitSliders, r: number, width: number, height: number, axisLength = r * 0.85): void {
   t.setP(gl, fitOrtho({ width, height }, r, -4 * r, 4 * r, 'shorter'));
   gl.clearColor(0, 0, 0, 1);
   gl.enable(gl.DEPTH_TEST);
   gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-  t.lookAt2(gl, 2 * r, view.azimut.value, view.elevation.value);
+  t.lookAt2(gl, 2 * r, view.azimuth.value, view.elevation.value);
   const O = new Vec3(0, 0, 0);
   drawArrow(gl, va, O, new Vec3(axisLength, 0, 0), thinArrow(shade(MAP_COLORS.e1, 0.5), 0.1 * r / 2));
   drawArrow(gl, va, O, new Vec3(0, axisLength, 0), thinArrow(shade(MAP_COLORS.e2, 0.5), 0.1 * r / 2));

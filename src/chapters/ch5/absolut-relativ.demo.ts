@@ -5,7 +5,7 @@
 // drawn as a ghost, so the difference is in the picture, not only in the matrices.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, figureHeader, fitPerspective, formatVector, initShaders, Labels, PHONG_SHADERS, testMode, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, figureHeader, fitPerspective, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, testMode, Transform, VertexArray,
 } from '../../gl';
 import { type Axis, compose, formatStep, formatSteps, type Mode, parseStep, parseSteps, productLabel, type Step, stepLabel, stepMatrix } from './motions';
 
@@ -21,9 +21,7 @@ export function mount(figure: HTMLElement): Dispose {
   });
   const angle = demo.slider({ label: 'Drehwinkel', min: -180, max: 180, step: 15, value: 90, unit: '°' });
   const dist = demo.slider({ label: 'Strecke', min: -3, max: 3, step: 0.5, value: 2 });
-  const azimut = demo.slider({ label: 'Azimut (Ansicht)', min: -180, max: 180, value: 35, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Elevation (Ansicht)', min: -10, max: 90, value: 25, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-  demo.dragOrbit({ azimuth: azimut, elevation });
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 35, elevation: 25, elevationRange: [-10, 90], labels: ['Azimut (Ansicht)', 'Elevation (Ansicht)'] });
 
   const initial: Step[] = [
     { kind: 'rotate', axis: 'z', amount: 90 },
@@ -109,7 +107,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.enable(gl.DEPTH_TEST);
       labels.clear();
       transform.resetM(gl);
-      transform.setV(gl, Mat4.lookAt2(12, azimut.value, elevation.value).postMultiply(Mat4.translate(0, -1.2, 0)));   // looking at (0, 1.2, 0)
+      transform.setV(gl, Mat4.lookAt2(12, azimuth.value, elevation.value).postMultiply(Mat4.translate(0, -1.2, 0)));   // looking at (0, 1.2, 0)
       transform.setLightPosition(gl, 6, 10, 8);
       vArray.setColor(0.25, 0.27, 0.32);
       drawGrid(gl, vArray, 'xz', 5, 1);

@@ -4,7 +4,7 @@
 // system with x' = M⁻¹ · x (5.1), and azimuth and elevation are read off there.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawCube, drawSphere, drawVertices, figureHeader, fitPerspective, formatNumber, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawCube, drawSphere, drawVertices, figureHeader, fitPerspective, formatNumber, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
 import { lookAtSatellite, ortsMatrix, R_EARTH, satellitePosition } from './erde';
 import { circle } from './scene';
@@ -19,9 +19,7 @@ export function mount(figure: HTMLElement): Dispose {
   const alpha = demo.slider({ label: 'Länge α von P (Ost)', min: -180, max: 180, step: 0.01, value: 8.55, unit: '°' });
   const beta = demo.slider({ label: 'Breite β von P (Nord)', min: -90, max: 90, step: 0.01, value: 47.38, unit: '°' });
   const alphaA = demo.slider({ label: 'Länge α_A von Astra', min: -180, max: 180, step: 0.1, value: 19.2, unit: '°' });
-  const azimut = demo.slider({ label: 'Azimut (Ansicht)', min: -180, max: 180, value: 60, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Elevation (Ansicht)', min: -89, max: 89, value: 20, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-  demo.dragOrbit({ azimuth: azimut, elevation });
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 60, elevation: 20, elevationRange: [-89, 89], labels: ['Azimut (Ansicht)', 'Elevation (Ansicht)'] });
 
   const M = () => ortsMatrix(alpha.value, beta.value);
   const astra = () => satellitePosition(alphaA.value, R_ASTRA);
@@ -54,7 +52,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.enable(gl.DEPTH_TEST);
       labels.clear();
       transform.resetM(gl);
-      transform.lookAt2(gl, 95, azimut.value, elevation.value);
+      transform.lookAt2(gl, 95, azimuth.value, elevation.value);
       transform.setLightPosition(gl, 60, 40, 80);
       transform.scaleM(gl, KM, KM, KM);   // from here on: coordinates in km
 

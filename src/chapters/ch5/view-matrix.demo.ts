@@ -4,7 +4,7 @@
 // Left: the camera from outside; right: its picture.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawCameraGlyph, drawCube, drawVertices, figureHeader, fitPerspective, formatNumber, formatVector, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawCameraGlyph, drawCube, drawVertices, figureHeader, fitPerspective, formatNumber, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { drawTown } from './scene';
 
@@ -24,8 +24,7 @@ export function mount(figure: HTMLElement): Dispose {
   const by = demo.slider({ label: 'B: y', min: -6, max: 6, step: 0.5, value: 4 });
   const bz = demo.slider({ label: 'B: z', min: -6, max: 6, step: 0.5, value: 1 });
   const up = demo.radio<'e2' | 'e3'>({ label: 'up', options: { e3: 'e₃ (wie im Zahlenbeispiel)', e2: 'e₂' }, value: 'e3' });
-  const phi = demo.slider({ label: 'Azimut φ', min: -180, max: 180, value: 30, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const theta = demo.slider({ label: 'Elevation θ', min: -89, max: 89, value: 25, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  const { azimuth: phi, elevation: theta } = orbitSliders(demo, { azimuth: 30, elevation: 25, elevationRange: [-89, 89], labels: ['Azimut φ', 'Elevation θ'], drag: false });
   const r = demo.slider({ label: 'Abstand r', min: 2, max: 12, step: 0.5, value: 8 });
 
   // Only the controls of the chosen construction are shown.

@@ -5,7 +5,7 @@
 // the cube [-1, 1]³ (W = P·V applied to the scene, then looked at from outside).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, drawWireBox, figureHeader, formatNumber, initShaders, Labels, letterbox, type Rect, Transform, VertexArray, viewingVolumeEdges, viewTitle,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawVertices, drawWireBox, figureHeader, formatNumber, initShaders, Labels, letterbox, orbitSliders, type Rect, Transform, VertexArray, viewingVolumeEdges, viewTitle,
 } from '../../gl';
 import { ClipUniforms, fClip, vClip } from './clip-shader';
 import { classifyBox, type Lage, SCENE } from './frustum';
@@ -24,9 +24,7 @@ export function mount(figure: HTMLElement): Dispose {
   const top = demo.slider({ label: 'top', min: 0.2, max: 2, step: 0.05, value: 0.75 });
   const near = demo.slider({ label: 'near', min: 0.5, max: 6, step: 0.1, value: 2 });
   const far = demo.slider({ label: 'far', min: 6.5, max: 20, step: 0.1, value: 10 });
-  const azimut = demo.slider({ label: 'Azimut (Ansicht)', min: -180, max: 180, value: 55, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Elevation (Ansicht)', min: -60, max: 89, value: 22, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-  demo.dragOrbit({ azimuth: azimut, elevation });
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 55, elevation: 22, elevationRange: [-60, 89], labels: ['Azimut (Ansicht)', 'Elevation (Ansicht)'] });
 
   // The camera sits in the origin of the Welt-System looking along -z: V = I, and its clip matrix is P (6.2).
   const P = () => Mat4.perspective(left.value, right.value, bottom.value, top.value, near.value, far.value);
@@ -74,7 +72,7 @@ export function mount(figure: HTMLElement): Dispose {
 
       // 1. Outside view: the frustum, the camera in O, the scene with the parts outside faded.
       beginView(gl, outside, BG);
-      transform.setV(gl, Mat4.lookAt2(16, azimut.value, elevation.value).postMultiply(Mat4.translate(0, 0, 6)));
+      transform.setV(gl, Mat4.lookAt2(16, azimuth.value, elevation.value).postMultiply(Mat4.translate(0, 0, 6)));
       transform.setP(gl, persp(outside));
       clip.set(gl, { W: I, C, fade: false, background: BG });
       transform.setShadingLevel(gl, 1);
@@ -106,7 +104,7 @@ export function mount(figure: HTMLElement): Dispose {
       // 3. NDC: the scene mapped with W = P (then divided by w); the frustum is now the cube.
       // The view mirrors z_n (S(1, 1, -1)) so that the far face lies behind, as in view 1.
       beginView(gl, ndc, BG);
-      transform.setV(gl, Mat4.lookAt2(6.5, azimut.value, elevation.value).postMultiply(Mat4.scale(1, 1, -1)));
+      transform.setV(gl, Mat4.lookAt2(6.5, azimuth.value, elevation.value).postMultiply(Mat4.scale(1, 1, -1)));
       transform.setP(gl, persp(ndc));
       clip.set(gl, { W: C, C, fade: true, background: BG });
       zeichneSzene(gl);

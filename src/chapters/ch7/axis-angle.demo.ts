@@ -3,9 +3,9 @@
 // only products of two components, so -q gives the same matrix and the same picture.
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatQuaternion, formatShort, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatQuaternion, formatShort, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
-import { arrowStyle, cameraSliders, drawBody, drawWorldAxes, YELLOW } from './scene';
+import { arrowStyle, drawBody, drawWorldAxes, YELLOW } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
@@ -16,7 +16,7 @@ export function mount(figure: HTMLElement): Dispose {
   const n2 = demo.slider({ label: 'Achse n₂', min: -1, max: 1, step: 0.05, value: 0 });
   const n3 = demo.slider({ label: 'Achse n₃', min: -1, max: 1, step: 0.05, value: 0 });
   const minus = demo.toggle({ label: '−q statt q verwenden', value: false });
-  const { azimut, elevation } = cameraSliders(demo, 30, 20);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 20 });
 
   const axis = () => new Vec3(n1.value, n2.value, n3.value);
   const valid = () => axis().length() > 0;   // any direction, however short, is an axis (fromAxisAngle normalises)
@@ -49,7 +49,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      transform.lookAt2(gl, 8, azimut.value, elevation.value);
+      transform.lookAt2(gl, 8, azimuth.value, elevation.value);
       transform.resetM(gl);
       transform.setLightPosition(gl, 2, 6, 8);
       transform.setShadingLevel(gl, 0);

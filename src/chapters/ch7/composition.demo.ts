@@ -4,9 +4,9 @@
 // way: at 100 % it stands exactly where R1 followed by R2 put it.
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
-import { arrowStyle, BLUE, cameraSliders, drawBody, drawWorldAxes, RED, YELLOW } from './scene';
+import { arrowStyle, BLUE, drawBody, drawWorldAxes, RED, YELLOW } from './scene';
 
 type AxisName = 'x' | 'y' | 'z';
 const AXES: Record<AxisName, Vec3> = { x: Vec3.E1, y: Vec3.E2, z: Vec3.E3 };
@@ -22,7 +22,7 @@ export function mount(figure: HTMLElement): Dispose {
   const phi2 = demo.slider({ label: 'φ₂', min: -180, max: 180, value: 45, unit: '°' });
   const share = demo.slider({ label: 'Anteil der Drehung um n⃗', min: 0, max: 100, step: 1, value: 100, unit: '%' });
   const ghost = demo.toggle({ label: 'Lage nach R₁ zeigen', value: true });
-  const { azimut, elevation } = cameraSliders(demo, 30, 20);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 20 });
 
   const q1 = () => Quaternion.fromAxisAngle(phi1.value, AXES[axis1.value]);   // (7.10)
   const q2 = () => Quaternion.fromAxisAngle(phi2.value, AXES[axis2.value]);
@@ -55,7 +55,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      transform.lookAt2(gl, 8, azimut.value, elevation.value);
+      transform.lookAt2(gl, 8, azimuth.value, elevation.value);
       transform.resetM(gl);
       transform.setLightPosition(gl, 2, 6, 8);
       transform.setShadingLevel(gl, 0);

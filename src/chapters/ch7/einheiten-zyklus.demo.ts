@@ -6,9 +6,9 @@
 import { Mat4, Quaternion, Vec3 } from '../../math';
 import {
   Demo, type Dispose, drawArrow, drawDisc, drawFlatArrow, drawPoint, drawRing, drawThickLine, drawVertices, figureHeader, fitWindow, formatQuaternion, initShaders, Labels,
-  PHONG_SHADERS, type RGB, screenFacing, shade, sideBySide, Transform, VertexArray, viewTitle,
+  orbitSliders, PHONG_SHADERS, type RGB, screenFacing, shade, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
-import { arrowStyle, BLUE, cameraSliders, GREEN, GREY, RED, rotationArc, YELLOW } from './scene';
+import { arrowStyle, BLUE, GREEN, GREY, RED, rotationArc, YELLOW } from './scene';
 import { basisVector, CYCLE, crossText, next, productQuaternion, productText, type Unit, unitProduct } from './einheiten-zyklus';
 
 const UNITS: Record<Unit, string> = { i: 'i', j: 'j', k: 'k' };
@@ -23,7 +23,7 @@ export function mount(figure: HTMLElement): Dispose {
   const demo = new Demo(figure, header);
   const first = demo.radio<Unit>({ label: 'Erster Faktor', options: UNITS, value: 'j' });
   const second = demo.radio<Unit>({ label: 'Zweiter Faktor', options: UNITS, value: 'k' });
-  const { azimut, elevation } = cameraSliders(demo, 35, 20);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 35, elevation: 20 });
 
   const a = () => first.value;
   const b = () => second.value;
@@ -33,7 +33,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'Weg auf dem Kreis', value: way });
   demo.readout({ label: 'Vektorprodukt', value: () => crossText(a(), b()) });
   demo.readout({ label: 'Probe mit (7.2)', value: () => formatQuaternion(pure(a()).multiply(pure(b()))) });
-  demo.describe(() => `${productText(a(), b())}, ${way()}; das Vektorprodukt der Basisvektoren ist ${crossText(a(), b())}; Ansicht von Azimut ${azimut.value}°, Elevation ${elevation.value}°`);
+  demo.describe(() => `${productText(a(), b())}, ${way()}; das Vektorprodukt der Basisvektoren ist ${crossText(a(), b())}; Ansicht von Azimut ${azimuth.value}°, Elevation ${elevation.value}°`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
@@ -96,7 +96,7 @@ export function mount(figure: HTMLElement): Dispose {
     const w = fitWindow(view, 1.45, 'shorter', 0.15, 0.1);   // a little room on the right for the labels
     transform.resetM(gl);
     transform.setP(gl, Mat4.ortho(w.left, w.right, w.bottom, w.top, -100, 100));
-    transform.lookAt2(gl, 8, azimut.value, elevation.value);
+    transform.lookAt2(gl, 8, azimuth.value, elevation.value);
     viewTitle(gl, labels, transform, 'Vektorprodukt in ℝ³');
     gl.enable(gl.DEPTH_TEST);
 

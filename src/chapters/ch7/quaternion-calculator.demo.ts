@@ -3,9 +3,9 @@
 // a·b and b·a have the same scalar part and differ only by 2 a×b in the vector part (7.3).
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
-import { arrowStyle, BLUE, cameraSliders, drawWorldAxes, GREEN, RED, WHITE, YELLOW } from './scene';
+import { arrowStyle, BLUE, drawWorldAxes, GREEN, RED, WHITE, YELLOW } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
@@ -15,7 +15,7 @@ export function mount(figure: HTMLElement): Dispose {
     demo.slider({ label: `${name}${['₀', '₁', '₂', '₃'][i]}`, min: -10, max: 10, step: 0.1, value, decimals: 3 });
   const aS = [3, 1, 4, 5].map((v, i) => part('a', i, v));
   const bS = [2, 3, 1, 2].map((v, i) => part('b', i, v));
-  const { azimut, elevation } = cameraSliders(demo, 35, 20);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 35, elevation: 20 });
   const set = (sliders: typeof aS, values: number[]) => values.forEach((v, i) => (sliders[i]!.value = v));
   demo.button({ label: 'Beispiel 7.2: a = (3, 1, 4, 5), b = (2, 3, 1, 2)', onClick: () => { set(aS, [3, 1, 4, 5]); set(bS, [2, 3, 1, 2]); } });
   demo.button({ label: 'Beispiel 7.3: a = (3, 5, 2, 1)', onClick: () => set(aS, [3, 5, 2, 1]) });
@@ -64,7 +64,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      transform.lookAt2(gl, 3 * r, azimut.value, elevation.value);
+      transform.lookAt2(gl, 3 * r, azimuth.value, elevation.value);
       labels.clear();
       drawWorldAxes(gl, vArray, 0.8 * r, labels, transform);
       const o = Vec3.ZERO;

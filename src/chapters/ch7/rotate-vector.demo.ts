@@ -3,9 +3,9 @@
 // q·x·q̄ (7.12), by Rodrigues' formula (7.14) and by the matrix of q (7.16): the same numbers.
 import { Mat4, Quaternion, toRadians, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawVertices, figureHeader, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, drawVertices, figureHeader, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
-import { arrowStyle, cameraSliders, drawWorldAxes, GREEN, RED, rotationArc, WHITE, YELLOW } from './scene';
+import { arrowStyle, drawWorldAxes, GREEN, RED, rotationArc, WHITE, YELLOW } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
@@ -14,7 +14,7 @@ export function mount(figure: HTMLElement): Dispose {
   const qs = [0.866, 0.5, 0, 0].map((value, i) =>
     demo.slider({ label: `q${['₀', '₁', '₂', '₃'][i]}`, min: -1, max: 1, step: 0.001, value }));
   const xs = [0, 1.5, 0].map((value, i) => demo.slider({ label: `x${['₁', '₂', '₃'][i]}`, min: -2, max: 2, step: 0.1, value }));
-  const { azimut, elevation } = cameraSliders(demo, 30, 20);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 20 });
   demo.button({ label: 'Beispiel 1: q = (0,866; 0,5; 0; 0)', onClick: () => [0.866, 0.5, 0, 0].forEach((v, i) => (qs[i]!.value = v)) });
   demo.button({ label: 'Beispiel 3: q = (−0,911; 0,2; 0,2; 0,3)', onClick: () => [-0.911, 0.2, 0.2, 0.3].forEach((v, i) => (qs[i]!.value = v)) });
 
@@ -61,7 +61,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      transform.lookAt2(gl, 8, azimut.value, elevation.value);
+      transform.lookAt2(gl, 8, azimuth.value, elevation.value);
       labels.clear();
       drawWorldAxes(gl, vArray, 2, labels, transform);
       const { angle, axis } = angleAxis();

@@ -1,8 +1,7 @@
 // Shared drawing of chapter 7: a body whose orientation is easy to read (a flat box with six
-// differently coloured faces), the chapter's arrow style and grey world axes, rotation arcs,
-// and the camera set-up of the chapter's demos (azimuth and elevation sliders for lookAt2).
+// differently coloured faces), the chapter's arrow style and grey world axes, and rotation arcs.
 import { type Mat4, Vec3 } from '../../math';
-import { type ArrowOptions, type Demo, drawAxes, type Labels, type RGB, type Slider, type Transform, type VertexArray } from '../../gl';
+import { type ArrowOptions, drawAxes, type Labels, type RGB, type Transform, type VertexArray } from '../../gl';
 
 export const RED: RGB = [0.9, 0.2, 0.2];
 export const GREEN: RGB = [0.2, 0.75, 0.3];
@@ -67,12 +66,4 @@ export function rotationArc(rotate: (angleDeg: number) => Mat4, p: Vec3, angleDe
   const points: Vec3[] = [];
   for (let i = 0; i <= steps; i++) points.push(rotate((angleDeg * i) / steps).transform(p));
   return points;
-}
-
-/** Azimuth and elevation sliders (arrow keys, drag on the canvas) for the camera of a demo. */
-export function cameraSliders(demo: Demo, azimuth = 30, elevation = 20): { azimut: Slider; elevation: Slider } {
-  const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: azimuth, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elev = demo.slider({ label: 'Elevation', min: -90, max: 90, value: elevation, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
-  demo.dragOrbit({ azimuth: azimut, elevation: elev });
-  return { azimut, elevation: elev };
 }

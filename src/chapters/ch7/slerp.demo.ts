@@ -5,13 +5,13 @@
 // interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
 import { EPSILON, isNegligible, Mat4, Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, figureHeader, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, PHONG_SHADERS, type RGB, sideBySide, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, figureHeader, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, orbitSliders, PHONG_SHADERS, type RGB, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import {
   angleBetween, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpEuler, type EulerAngles, type Method, nlerp, planeCoordinates,
   rotationAngleBetween,
 } from './interpolation';
-import { cameraSliders, drawBody, drawWorldAxes, GREY, WHITE, YELLOW } from './scene';
+import { drawBody, drawWorldAxes, GREY, WHITE, YELLOW } from './scene';
 
 const METHODS: Record<Method, string> = {
   slerp: 'SLERP', nlerp: 'NLERP', matrix: 'Matrix linear', euler: 'Winkel linear',
@@ -29,7 +29,7 @@ export function mount(figure: HTMLElement): Dispose {
   const angle = (label: string, value: number) => demo.slider({ label, min: -180, max: 180, value, unit: '°' });
   const k0 = [angle('Lage 0: um x', 0), angle('Lage 0: um y', 0), angle('Lage 0: um z', 0)];
   const k1 = [angle('Lage 1: um x', 90), angle('Lage 1: um y', 0), angle('Lage 1: um z', 150)];
-  const { azimut, elevation } = cameraSliders(demo, 30, 20);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 20 });
 
   const euler = (s: typeof k0): EulerAngles => ({ x: s[0]!.value, y: s[1]!.value, z: s[2]!.value });
   const key = () => keys(euler(k0), euler(k1), shortest.value);
@@ -76,7 +76,7 @@ export function mount(figure: HTMLElement): Dispose {
   }
 
   function drawBodies(gl: WebGL2RenderingContext) {
-    transform.lookAt2(gl, 8, azimut.value, elevation.value);
+    transform.lookAt2(gl, 8, azimuth.value, elevation.value);
     transform.resetM(gl);
     transform.setLightPosition(gl, 2, 6, 8);
     drawWorldAxes(gl, vArray, 1.8, labels, transform);

@@ -1,3 +1,4 @@
+// @vitest-environment happy-dom
 // Chapter 3's exercises against the text and the figures they use: every exercise has its aside in
 // text.html, the numbers the asides print are those the exercises compute with (exercises.ts
 // `given`), and the figures start where the answers file says (tests/exercises/ch3.answers.ts).
@@ -8,6 +9,7 @@ import { exercises, given } from '../../../src/chapters/ch3/exercises';
 import { encode, slug } from '../../../src/gl/link';
 import { Mat3 } from '../../../src/math';
 import { answers } from '../../exercises/ch3.answers';
+import { initialState } from './demo-controls';
 
 const ROOT = resolve(__dirname, '../../..');
 const text = readFileSync(resolve(ROOT, 'src/chapters/ch3/text.html'), 'utf8');
@@ -32,16 +34,14 @@ describe('chapter 3 exercises and their figures', () => {
     expect(source('falk')).toContain(`constB0=${JSON.stringify(given.falkB)};`);
   });
 
-  it('the planes figure starts with the system of the exercise and has the singular example of the task', () => {
+  it('the planes figure starts with the system of the exercise and has the singular example of the task', async () => {
     const planes = source('planes');
     expect(planes).toContain(`constA0=${JSON.stringify(given.system)};`);
     expect(planes).toContain(`constA_SINGULAR=${JSON.stringify(given.singular)};`);
     expect(planes).toContain(`constb_SINGULAR=${JSON.stringify(given.singularB.map((x) => [x]))};`);
-    const b0 = /constb0=(\[[^;]*\]);/.exec(planes)![1]!;
-    expect(answers['ebenen-gerade']!.initial).toEqual({
-      [slug('A')]: encode(given.system), [slug('b')]: encode(JSON.parse(b0)), [slug('Azimut')]: '35', [slug('Elevation')]: '20',
-    });
-    expect(planes).toMatch(/label:'Azimut',min:-180,max:180,value:35,/);
-    expect(planes).toMatch(/label:'Elevation',min:-90,max:90,value:20,/);
+    const initial = answers['ebenen-gerade']!.initial!;
+    expect(await initialState('ch3/planes')).toEqual(initial);
+    expect(initial[slug('A')]).toBe(encode(given.system));
+    expect(Object.keys(initial)).toEqual([slug('A'), slug('b'), slug('Azimut'), slug('Elevation')]);
   });
 });

@@ -1,3 +1,4 @@
+// @vitest-environment happy-dom
 // Chapter 4's exercises against the text and the figures they use: every exercise has its aside in
 // text.html, the numbers the asides print are those the exercises compute with (exercises.ts
 // `given`), and the figures start where the answers file and the solutions say.
@@ -8,6 +9,7 @@ import { exercises, given } from '../../../src/chapters/ch4/exercises';
 import { reflection } from '../../../src/chapters/ch4/maps2d';
 import { slug } from '../../../src/gl/link';
 import { answers } from '../../exercises/ch4.answers';
+import { initialState } from './demo-controls';
 
 const ROOT = resolve(__dirname, '../../..');
 const text = readFileSync(resolve(ROOT, 'src/chapters/ch4/text.html'), 'utf8');
@@ -31,18 +33,11 @@ describe('chapter 4 exercises in the text', () => {
 });
 
 describe('chapter 4 exercises and their figures', () => {
-  it('the Euler figure starts where the answers file says, with the keys the exercise reads', () => {
-    const euler = source('euler');
-    const start = (label: string) => Number(new RegExp(`label:'${label.replace(/\s+/g, '').replace(/[()]/g, '\\$&')}',min:-180,max:180,value:(-?\\d+)`).exec(euler)![1]);
-    const view = /orbit\(demo,(-?\d+),(-?\d+)\)/.exec(euler)!;
-    expect(answers['euler-x-achse']!.initial).toEqual({
-      [slug('α (y-Achse)')]: String(start('α (y-Achse)')),
-      [slug('β (z-Achse)')]: String(start('β (z-Achse)')),
-      [slug('γ (y-Achse)')]: String(start('γ (y-Achse)')),
-      [slug('Schritt')]: String(/label:'Schritt',min:0,max:6,value:(\d+)/.exec(euler)![1]),
-      azimut: view[1], elevation: view[2],
-    });
-    expect(Object.keys(answers['euler-x-achse']!.initial!).slice(0, 3)).toEqual(['alpha-y-achse', 'beta-z-achse', 'gamma-y-achse']);
+  it('the Euler figure starts where the answers file says, with the keys the exercise reads', async () => {
+    const initial = answers['euler-x-achse']!.initial!;
+    expect(await initialState('ch4/euler')).toEqual(initial);
+    expect(Object.keys(initial).slice(0, 3)).toEqual([slug('α (y-Achse)'), slug('β (z-Achse)'), slug('γ (y-Achse)')]);
+    expect(Object.keys(initial)).toEqual(expect.arrayContaining([slug('Schritt'), slug('Azimut'), slug('Elevation')]));
   });
 
   it('the translation, normal and point of the choice are those of the affine figure', () => {

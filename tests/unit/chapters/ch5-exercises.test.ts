@@ -1,3 +1,4 @@
+// @vitest-environment happy-dom
 // Chapter 5's exercises against the text and the figures they use: every exercise has its aside in
 // text.html, the asides print the numbers the exercises compute with (exercises.ts `given`), and
 // the figure exercises read the link keys the figures write, starting where the answers file says.
@@ -6,7 +7,7 @@ import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { exercises, given } from '../../../src/chapters/ch5/exercises';
 import { formatStep, formatSteps } from '../../../src/chapters/ch5/motions';
-import { controls } from './demo-controls';
+import { initialState } from './demo-controls';
 import { answers } from '../../exercises/ch5.answers';
 
 const ROOT = resolve(__dirname, '../../..');
@@ -14,7 +15,6 @@ const text = readFileSync(resolve(ROOT, 'src/chapters/ch5/text.html'), 'utf8');
 const source = (demo: string) => readFileSync(resolve(ROOT, `src/chapters/ch5/${demo}.demo.ts`), 'utf8');
 const point = (v: { x: number; y: number; z: number }) => `(${v.x}, ${v.y}, ${v.z})`;
 
-/** The sliders' and radios' link keys in a demo's source with their initial values as link text. */
 describe('chapter 5 exercises in the text', () => {
   it('the asides print the numbers the exercises compute with', () => {
     expect(text).toContain(`$A = ${point(given.ortA)}$`);
@@ -30,21 +30,17 @@ describe('chapter 5 exercises in the text', () => {
 });
 
 describe('chapter 5 exercises and their figures', () => {
-  it('the Earth figure starts where the answers file says, with the keys the exercise reads', () => {
+  it('the Earth figure starts where the answers file says, with the keys the exercise reads', async () => {
     const initial = answers['astra-horizont']!.initial!;
-    expect(Object.fromEntries(controls(source('erde')))).toEqual(initial);
+    expect(await initialState('ch5/erde')).toEqual(initial);
     expect(Object.keys(initial)).toEqual(expect.arrayContaining(['laenge-alpha-von-p-ost', 'breite-beta-von-p-nord', 'laenge-alpha-a-von-astra']));
     expect(Number(initial['laenge-alpha-a-von-astra'])).toBe(given.alphaA);
   });
 
-  it('the figure of absolute and relative steps starts where the answers file says', () => {
-    const code = source('absolut-relativ');
+  it('the figure of absolute and relative steps starts where the answers file says', async () => {
     const initial = answers['gleiche-endlage']!.initial!;
-    const { schritte, ...rest } = initial;
-    expect(Object.fromEntries(controls(code))).toEqual(rest);
-    expect(code).toContain("name: 'Schritte'");
-    expect(schritte).toBe('dz90_tx2');
-    expect(code.replace(/\s+/g, '')).toContain("{kind:'rotate',axis:'z',amount:90},{kind:'translate',axis:'x',amount:2},");
+    expect(await initialState('ch5/absolut-relativ')).toEqual(initial);
+    expect(initial.schritte).toBe('dz90_tx2');
   });
 
   it('the aeroplane pitches in the steps the choice counts with', () => {

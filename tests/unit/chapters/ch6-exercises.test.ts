@@ -1,3 +1,4 @@
+// @vitest-environment happy-dom
 // Chapter 6's exercises against the text and the figures they use: every exercise has its aside in
 // text.html, the asides print the numbers the exercises compute with (exercises.ts `given`), and
 // the clipping figure starts where the answers file says, with the keys the figure exercise reads.
@@ -5,14 +6,13 @@ import { readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { exercises, given } from '../../../src/chapters/ch6/exercises';
-import { controls } from './demo-controls';
+import { initialState } from './demo-controls';
 import { answers } from '../../exercises/ch6.answers';
 
 const ROOT = resolve(__dirname, '../../..');
 const text = readFileSync(resolve(ROOT, 'src/chapters/ch6/text.html'), 'utf8');
 const source = (demo: string) => readFileSync(resolve(ROOT, `src/chapters/ch6/${demo}.demo.ts`), 'utf8');
 
-/** The sliders' link keys in a demo's source with their initial values as link text. */
 describe('chapter 6 exercises in the text', () => {
   it('the asides print the numbers the exercises compute with', () => {
     const { pm, frustum: fr, ndcX, plate, tiefe, viewport: vp, corner, stereo: st } = given;
@@ -30,9 +30,9 @@ describe('chapter 6 exercises in the text', () => {
 });
 
 describe('chapter 6 exercises and their figures', () => {
-  it('the clipping figure starts where the answers file says, with the frustum of the aside', () => {
+  it('the clipping figure starts where the answers file says, with the frustum of the aside', async () => {
     const initial = answers['platte-far']!.initial!;
-    expect(Object.fromEntries(controls(source('frustum-clipping')))).toEqual(initial);
+    expect(await initialState('ch6/frustum-clipping')).toEqual(initial);
     const { frustum: fr } = given;
     expect([initial.left, initial.right, initial.bottom, initial.top, initial.near, initial.far].map(Number)).toEqual([fr.l, fr.r, fr.b, fr.t, fr.n, fr.f]);
   });
