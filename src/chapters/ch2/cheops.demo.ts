@@ -1,9 +1,9 @@
 // The Cheops exercise (2.2.2): the pyramid whose apex angle phi the reader finds (exercises.ts);
 // once solved, the figure shows the construction: A, B, S, the vectors SA and SB and phi by (2.9).
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, exerciseSolvedEvent, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
+import { Demo, type Dispose, exerciseSolvedEvent, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
 import { CHEOPS, pyramid } from './cheops';
-import { COLORS, formatVec, Scene } from './scene';
+import { COLORS, Scene } from './scene';
 
 const SCALE = 0.01;   // metres -> drawing units
 
@@ -24,8 +24,8 @@ export function mount(figure: HTMLElement): Dispose {
   figure.addEventListener(exerciseSolvedEvent, onSolved);
 
   const hidden = 'erscheint nach der richtigen Antwort';
-  demo.readout({ label: 'S, A, B (m)', value: () => (solved ? `${formatVec(S, 0)}, ${formatVec(A, 0)}, ${formatVec(B, 0)}` : hidden) });
-  demo.readout({ label: 'SA, SB', value: () => (solved ? `${formatVec(SA, 0)}, ${formatVec(SB, 0)}` : hidden) });
+  demo.readout({ label: 'S, A, B (m)', value: () => (solved ? `${formatVector(S, 0)}, ${formatVector(A, 0)}, ${formatVector(B, 0)}` : hidden) });
+  demo.readout({ label: 'SA, SB', value: () => (solved ? `${formatVector(SA, 0)}, ${formatVector(SB, 0)}` : hidden) });
   demo.readout({
     label: 'φ = arccos(SA·SB / (|SA| |SB|))',
     value: () => (solved ? `arccos(${formatNumber(SA.dot(SB), 0)} / ${formatNumber(SA.length() * SB.length(), 0)}) = ${formatNumber(SA.angle(SB), 2)}°` : hidden),

@@ -2,8 +2,8 @@
 // of their parallelogram, and a, b, c form a right-handed system (screw rule). Swapping the factors
 // gives b x a = -(a x b). Initial state: the notes' (1, -2, 3) x (3, -2, 4) = (-2, 5, 4).
 import { EPSILON, isNegligible, Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
@@ -32,15 +32,15 @@ export function mount(figure: HTMLElement): Dispose {
     const la = a.value.length(), lb = b.value.length();
     return la === 0 || lb === 0 ? 0 : Math.sin((a.value.angle(b.value) * Math.PI) / 180);
   };
-  demo.readout({ label: 'a', value: () => formatVec(a.value, 1) });
-  demo.readout({ label: 'b', value: () => formatVec(b.value, 1) });
-  demo.readout({ label: 'c', value: () => `${name()} = ${formatVec(c(), 2)}` });
+  demo.readout({ label: 'a', value: () => formatVector(a.value, 1) });
+  demo.readout({ label: 'b', value: () => formatVector(b.value, 1) });
+  demo.readout({ label: 'c', value: () => `${name()} = ${formatVector(c(), 2)}` });
   demo.readout({
     label: 'Fläche |c| = |a| |b| sin φ',
     value: () => `${formatNumber(c().length(), 3)} = ${formatNumber(a.value.length(), 3)} · ${formatNumber(b.value.length(), 3)} · ${formatNumber(sinPhi(), 3)}`,
   });
   demo.readout({ label: 'c · a, c · b', value: () => `${formatNumber(c().dot(a.value), 4)}, ${formatNumber(c().dot(b.value), 4)}` });
-  demo.describe(() => `a = ${formatVec(a.value, 1)}, b = ${formatVec(b.value, 1)}, ${name()} = ${formatVec(c(), 2)}, `
+  demo.describe(() => `a = ${formatVector(a.value, 1)}, b = ${formatVector(b.value, 1)}, ${name()} = ${formatVector(c(), 2)}, `
     + `Fläche des Parallelogramms ${formatNumber(c().length(), 2)}`);
 
   return demo.start({

@@ -1,8 +1,8 @@
 // Dot product and angle (2.2.2): a.b = |a| |b| cos(phi) (2.6), phi = arccos(a.b / (|a| |b|)) (2.9).
 // The sign of a.b tells acute (> 0), right (= 0, 2.7) and obtuse (< 0) angles apart.
 import { EPSILON, isNegligible, Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
@@ -22,8 +22,8 @@ export function mount(figure: HTMLElement): Dispose {
     if (rightAngle(d)) return 'rechter Winkel, a ⊥ b';                // (2.7)
     return d > 0 ? 'spitzer Winkel' : 'stumpfer Winkel';
   };
-  demo.readout({ label: 'a', value: () => formatVec(a.value, 1, 2) });
-  demo.readout({ label: 'b', value: () => formatVec(b.value, 1, 2) });
+  demo.readout({ label: 'a', value: () => formatVector(a.value, 1, 'fixed', 2) });
+  demo.readout({ label: 'b', value: () => formatVector(b.value, 1, 'fixed', 2) });
   demo.readout({
     label: 'a · b = a₁b₁ + a₂b₂',
     value: () => `${formatNumber(a.value.x, 1)} · ${formatNumber(b.value.x, 1)} + ${formatNumber(a.value.y, 1)} · ${formatNumber(b.value.y, 1)} = ${formatNumber(dot(), 2)}`,
@@ -35,7 +35,7 @@ export function mount(figure: HTMLElement): Dispose {
   });
   demo.readout({ label: 'φ', value: () => degenerate() ? 'nicht definiert (Nullvektor)' : `${formatNumber(phi(), 2)}°, ${kind()}` });
   demo.describe(() => degenerate() ? 'Einer der Vektoren ist der Nullvektor, der Winkel ist nicht definiert'
-    : `a = ${formatVec(a.value, 1, 2)}, b = ${formatVec(b.value, 1, 2)}, Skalarprodukt ${formatNumber(dot(), 2)}, Winkel ${formatNumber(phi(), 1)}°, ${kind()}`);
+    : `a = ${formatVector(a.value, 1, 'fixed', 2)}, b = ${formatVector(b.value, 1, 'fixed', 2)}, Skalarprodukt ${formatNumber(dot(), 2)}, Winkel ${formatNumber(phi(), 1)}°, ${kind()}`);
 
   return demo.start({
     init(gl) {

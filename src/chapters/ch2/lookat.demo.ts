@@ -2,8 +2,8 @@
 // e3' = -AB (negative view direction), e1' = up x e3', e2' = e3' x e1' (right-handed), all normalised.
 // Beside the outside view, an inset shows what this camera sees (V = Mat4.lookAt(A, B, up)).
 import { Mat4, Vec3 } from '../../math';
-import { beginView, Demo, type Dispose, figureHeader, fitPerspective, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { beginView, Demo, type Dispose, figureHeader, fitPerspective, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 /** The camera basis of 2.3, or null when up is parallel to the view direction (or A = B). */
 function cameraBasis(A: Vec3, B: Vec3, up: Vec3): { e1: Vec3; e2: Vec3; e3: Vec3 } | null {
@@ -32,12 +32,12 @@ export function mount(figure: HTMLElement): Dispose {
   };
   const failure = () => (A.value.equals(B.value, 0) ? 'A = B: keine Blickrichtung'
     : 'up ist parallel zur Blickrichtung: die x′-Achse ist nicht bestimmt');
-  demo.readout({ label: 'e₃′ = −AB / |AB|', value: () => (basis() ? formatVec(basis()!.e3, 3) : failure()) });
-  demo.readout({ label: 'e₁′ = up × e₃′ (normiert)', value: () => (basis() ? formatVec(basis()!.e1, 3) : failure()) });
-  demo.readout({ label: 'e₂′ = e₃′ × e₁′', value: () => (basis() ? formatVec(basis()!.e2, 3) : failure()) });
+  demo.readout({ label: 'e₃′ = −AB / |AB|', value: () => (basis() ? formatVector(basis()!.e3, 3) : failure()) });
+  demo.readout({ label: 'e₁′ = up × e₃′ (normiert)', value: () => (basis() ? formatVector(basis()!.e1, 3) : failure()) });
+  demo.readout({ label: 'e₂′ = e₃′ × e₁′', value: () => (basis() ? formatVector(basis()!.e2, 3) : failure()) });
   demo.matrix({ label: 'V', value: V, decimals: 2 });
   demo.describe(() => (basis()
-    ? `Kamera in A ${formatVec(A.value, 2)} mit Blick auf B ${formatVec(B.value, 2)}, up ${formatVec(up(), 1)}; x′-Achse ${formatVec(basis()!.e1, 2)}, y′-Achse ${formatVec(basis()!.e2, 2)}, z′-Achse ${formatVec(basis()!.e3, 2)}`
+    ? `Kamera in A ${formatVector(A.value, 2)} mit Blick auf B ${formatVector(B.value, 2)}, up ${formatVector(up(), 1)}; x′-Achse ${formatVector(basis()!.e1, 2)}, y′-Achse ${formatVector(basis()!.e2, 2)}, z′-Achse ${formatVector(basis()!.e3, 2)}`
     : failure()));
 
   const inset = document.createElement('div');

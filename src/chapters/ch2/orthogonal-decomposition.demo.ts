@@ -1,8 +1,8 @@
 // Orthogonal decomposition (2.2.3): a = a1 + a2 with a1 = (a.b / b.b) b along b and a2 = a - a1
 // perpendicular to b (2.11). Initial state: the notes' a = (5, 1, -3), b = (2, 3, 1), t = 10/14.
 import { orthogonalDecomposition, Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
@@ -14,17 +14,17 @@ export function mount(figure: HTMLElement): Dispose {
 
   const parts = () => (b.value.length() === 0 ? null : orthogonalDecomposition(a.value, b.value));   // (2.11)
   const none = 'nicht definiert: b ist der Nullvektor';
-  demo.readout({ label: 'a', value: () => formatVec(a.value, 1) });
-  demo.readout({ label: 'b', value: () => formatVec(b.value, 1) });
+  demo.readout({ label: 'a', value: () => formatVector(a.value, 1) });
+  demo.readout({ label: 'b', value: () => formatVector(b.value, 1) });
   demo.readout({
     label: 't = a·b / b·b',
     value: () => (parts() ? `${formatNumber(a.value.dot(b.value), 2)} / ${formatNumber(b.value.dot(b.value), 2)} = ${formatNumber(parts()!.t, 4)}` : none),
   });
-  demo.readout({ label: 'a₁ = t b', value: () => (parts() ? formatVec(parts()!.parallel, 3) : none) });
-  demo.readout({ label: 'a₂ = a − a₁', value: () => (parts() ? formatVec(parts()!.perpendicular, 3) : none) });
+  demo.readout({ label: 'a₁ = t b', value: () => (parts() ? formatVector(parts()!.parallel, 3) : none) });
+  demo.readout({ label: 'a₂ = a − a₁', value: () => (parts() ? formatVector(parts()!.perpendicular, 3) : none) });
   demo.readout({ label: 'Kontrolle a₂ · b', value: () => (parts() ? formatNumber(parts()!.perpendicular.dot(b.value), 6) : none) });
   demo.describe(() => (parts()
-    ? `a = ${formatVec(a.value, 1)} zerlegt bezüglich b = ${formatVec(b.value, 1)}: a₁ = ${formatVec(parts()!.parallel, 2)}, a₂ = ${formatVec(parts()!.perpendicular, 2)}`
+    ? `a = ${formatVector(a.value, 1)} zerlegt bezüglich b = ${formatVector(b.value, 1)}: a₁ = ${formatVector(parts()!.parallel, 2)}, a₂ = ${formatVector(parts()!.perpendicular, 2)}`
     : none));
 
   return demo.start({

@@ -3,8 +3,8 @@
 // distance d = sqrt(x1² + x3²) from O; the triangle O P0 P has its right angle at P0, so
 // |x|² = d² + x2² = x1² + x2² + x3².
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, formatShort, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatShort, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 /** "3²", and "(−2)²" for a negative number: a square as the readout writes it. */
 const square = (v: number) => (formatShort(v, 3).startsWith('−') ? `(${formatShort(v, 3)})²` : `${formatShort(v, 3)}²`);
@@ -20,8 +20,8 @@ export function mount(figure: HTMLElement): Dispose {
   const foot = () => new Vec3(P.value.x, 0, P.value.z);          // P0 in the x1x3-plane
   const d2 = () => P.value.x ** 2 + P.value.z ** 2;               // d² = x1² + x3²
   const length2 = () => d2() + P.value.y ** 2;                    // |x|² = d² + x2²
-  demo.readout({ label: 'P', value: () => formatVec(P.value, 1) });
-  demo.readout({ label: 'P₀', value: () => formatVec(foot(), 1) });
+  demo.readout({ label: 'P', value: () => formatVector(P.value, 1) });
+  demo.readout({ label: 'P₀', value: () => formatVector(foot(), 1) });
   demo.readout({
     label: 'd = √(x₁² + x₃²)',
     value: () => `√(${square(P.value.x)} + ${square(P.value.z)}) = √${formatShort(d2(), 4)} = ${formatNumber(Math.sqrt(d2()), 3)}`,
@@ -30,7 +30,7 @@ export function mount(figure: HTMLElement): Dispose {
     label: '|x| = √(d² + x₂²)',
     value: () => `√(${formatShort(d2(), 4)} + ${square(P.value.y)}) = √${formatShort(length2(), 4)} = ${formatNumber(Math.sqrt(length2()), 3)}`,
   });
-  demo.describe(() => `Punkt P ${formatVec(P.value, 1)} mit Ortsvektor x, Fusspunkt P₀ ${formatVec(foot(), 1)} in der x₁x₃-Ebene; `
+  demo.describe(() => `Punkt P ${formatVector(P.value, 1)} mit Ortsvektor x, Fusspunkt P₀ ${formatVector(foot(), 1)} in der x₁x₃-Ebene; `
     + `d = ${formatNumber(Math.sqrt(d2()), 3)}, Länge |x| = ${formatNumber(Math.sqrt(length2()), 3)}`);
 
   return demo.start({

@@ -7,7 +7,7 @@
 import { Mat4, Vec3 } from '../../math';
 import {
   arcPoints, type ClientPoint, type Demo, drawDashedLine, drawDisc, drawFlatArrow, drawLines, drawRing, drawSegment, drawThickLine,
-  formatNumber, initShaders, Labels, type OrbitSliders, orbitSliders, PointerHandles, type PointFields, type ScreenFacing, screenFacing, type ShaderPair, Transform,
+  initShaders, Labels, type OrbitSliders, orbitSliders, PointerHandles, type PointFields, type ScreenFacing, screenFacing, type ShaderPair, Transform,
   VertexArray,
 } from '../../gl';
 
@@ -326,10 +326,4 @@ export class Scene {
     const f = (x: number) => Math.min(L, Math.max(-L, Math.round(x / s) * s));
     return new Vec3(f(v.x), f(v.y), this.options.mode === '2d' ? 0 : f(v.z));
   }
-}
-
-/** "(x; y; z)" with German decimals, for readouts. */
-export function formatVec(v: Vec3, decimals = 2, dims: 2 | 3 = 3): string {
-  const parts = [v.x, v.y, v.z].slice(0, dims).map((c) => formatNumber(c, decimals));
-  return `(${parts.join('; ')})`;
 }

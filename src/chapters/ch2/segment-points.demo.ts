@@ -2,8 +2,8 @@
 // (2.4), the midpoint M = (a + b) / 2 and the distance d(A, B) = |AB| (2.3), with the notes'
 // A = (2, -1, 5) and B = (5, 2, -1) as the initial state.
 import { midpoint, pointOnLine, Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
@@ -16,17 +16,17 @@ export function mount(figure: HTMLElement): Dispose {
 
   const X = () => pointOnLine(A.value, B.value, t.value);    // (2.4)
   const AB = () => B.value.subtract(A.value);                 // (2.2)
-  demo.readout({ label: 'A', value: () => formatVec(A.value, 1) });
-  demo.readout({ label: 'B', value: () => formatVec(B.value, 1) });
-  demo.readout({ label: 'AB = b − a', value: () => formatVec(AB(), 1) });
-  demo.readout({ label: 'X = a + t (b − a)', value: () => formatVec(X(), 2) });
-  demo.readout({ label: 'M = (a + b) / 2', value: () => formatVec(midpoint(A.value, B.value), 2) });
+  demo.readout({ label: 'A', value: () => formatVector(A.value, 1) });
+  demo.readout({ label: 'B', value: () => formatVector(B.value, 1) });
+  demo.readout({ label: 'AB = b − a', value: () => formatVector(AB(), 1) });
+  demo.readout({ label: 'X = a + t (b − a)', value: () => formatVector(X(), 2) });
+  demo.readout({ label: 'M = (a + b) / 2', value: () => formatVector(midpoint(A.value, B.value), 2) });
   demo.readout({
     label: 'd(A, B) = |AB|',
     value: () => `√${formatNumber(AB().dot(AB()), 2)} = ${formatNumber(AB().length(), 3)}`,   // (2.3), |AB|² = AB·AB (2.5)
   });
-  demo.describe(() => `Strecke von A ${formatVec(A.value, 1)} nach B ${formatVec(B.value, 1)}, Länge ${formatNumber(AB().length(), 2)}; `
-    + `Punkt X bei t = ${formatNumber(t.value, 2)}: ${formatVec(X(), 2)}`);
+  demo.describe(() => `Strecke von A ${formatVector(A.value, 1)} nach B ${formatVector(B.value, 1)}, Länge ${formatNumber(AB().length(), 2)}; `
+    + `Punkt X bei t = ${formatNumber(t.value, 2)}: ${formatVector(X(), 2)}`);
 
   return demo.start({
     init(gl) {

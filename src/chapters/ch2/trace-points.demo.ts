@@ -1,8 +1,8 @@
 // Trace points (Spurpunkte, 2.1 example 3): where the line x = a + t (b - a) pierces the three
 // coordinate planes. The notes' A = (2, 5, 10), B = (6, 1, 4) give S = (26/3, -5/3, 0) in the x1x2-plane.
 import { type CoordinatePlane, pointOnLine, tracePoint, Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
-import { type Color, COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { type Color, COLORS, Scene } from './scene';
 
 const PLANES: { plane: CoordinatePlane; name: string; condition: string; color: Color }[] = [
   { plane: 'x1x2', name: 'x₁x₂-Ebene', condition: 'x₃ = 0', color: [0.3, 0.55, 1] },
@@ -37,13 +37,13 @@ export function mount(figure: HTMLElement): Dispose {
       value: () => {
         const hit = traces()[i]!.hit;
         if (A().equals(B(), 0)) return 'A = B: keine Gerade';
-        return hit ? `t = ${formatNumber(hit.t, 3)}, S = ${formatVec(hit.point, 2)}` : 'keiner, die Gerade ist parallel zur Ebene';
+        return hit ? `t = ${formatNumber(hit.t, 3)}, S = ${formatVector(hit.point, 2)}` : 'keiner, die Gerade ist parallel zur Ebene';
       },
     });
   }
-  demo.readout({ label: 'Gerade', value: () => `x = ${formatVec(A(), 1)} + t · ${formatVec(B().subtract(A()), 1)}` });
-  demo.describe(() => `Gerade durch A ${formatVec(A(), 1)} und B ${formatVec(B(), 1)}; `
-    + traces().map((p) => `${p.name}: ${p.hit ? formatVec(p.hit.point, 2) : 'kein Spurpunkt'}`).join('; '));
+  demo.readout({ label: 'Gerade', value: () => `x = ${formatVector(A(), 1)} + t · ${formatVector(B().subtract(A()), 1)}` });
+  demo.describe(() => `Gerade durch A ${formatVector(A(), 1)} und B ${formatVector(B(), 1)}; `
+    + traces().map((p) => `${p.name}: ${p.hit ? formatVector(p.hit.point, 2) : 'kein Spurpunkt'}`).join('; '));
 
   return demo.start({
     init(gl) {

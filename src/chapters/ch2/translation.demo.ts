@@ -2,8 +2,8 @@
 // The arrows from the corners of a house to their images are all parallel and equally long: they are
 // representatives of the free vector v, and the one starting at O is its Ortsvektor.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 /** The outline of the house, corner by corner; the roof's ridge is the marked point X. */
 const HOUSE = [new Vec3(-4, -3.5, 0), new Vec3(-2.4, -3.5, 0), new Vec3(-2.4, -2.3, 0), new Vec3(-3.2, -1.5, 0), new Vec3(-4, -2.3, 0)];
@@ -17,11 +17,11 @@ export function mount(figure: HTMLElement): Dispose {
   const v = scene.handle('v', new Vec3(4.5, 1.5, 0));
 
   const T = (x: Vec3) => x.add(v.value);                 // x' = x + v
-  demo.readout({ label: 'v', value: () => `${formatVec(v.value, 1, 2)}, Länge ${formatNumber(v.value.length(), 2)}` });
-  demo.readout({ label: 'x', value: () => formatVec(X, 1, 2) });
-  demo.readout({ label: 'x′ = x + v', value: () => `${formatVec(X, 1, 2)} + ${formatVec(v.value, 1, 2)} = ${formatVec(T(X), 1, 2)}` });
-  demo.describe(() => `Ein Haus und sein Bild unter der Translation um v = ${formatVec(v.value, 1, 2)}; `
-    + `der Giebelpunkt X ${formatVec(X, 1, 2)} geht nach X′ ${formatVec(T(X), 1, 2)}`);
+  demo.readout({ label: 'v', value: () => `${formatVector(v.value, 1, 'fixed', 2)}, Länge ${formatNumber(v.value.length(), 2)}` });
+  demo.readout({ label: 'x', value: () => formatVector(X, 1, 'fixed', 2) });
+  demo.readout({ label: 'x′ = x + v', value: () => `${formatVector(X, 1, 'fixed', 2)} + ${formatVector(v.value, 1, 'fixed', 2)} = ${formatVector(T(X), 1, 'fixed', 2)}` });
+  demo.describe(() => `Ein Haus und sein Bild unter der Translation um v = ${formatVector(v.value, 1, 'fixed', 2)}; `
+    + `der Giebelpunkt X ${formatVector(X, 1, 'fixed', 2)} geht nach X′ ${formatVector(T(X), 1, 'fixed', 2)}`);
 
   return demo.start({
     init(gl) {

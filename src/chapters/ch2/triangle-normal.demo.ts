@@ -1,8 +1,8 @@
 // Normal vector of a triangle (2.3): n = AB x AC. The triangle is lit by fShader1 with this
 // normal: Lambert's law (2.15) makes it darker the more n turns away from the light.
 import { diffuseIntensity, SHADING_DEFAULTS, triangleNormal, Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 const LIGHT = new Vec3(2, 4, 3);   // light source in the Welt-System
 
@@ -28,13 +28,13 @@ export function mount(figure: HTMLElement): Dispose {
     return n ? diffuseIntensity(SHADING_DEFAULTS.diffuse, LIGHT.subtract(centroid()), n) : 0;   // (2.15)
   };
   const none = 'keine: A, B und C liegen auf einer Geraden';
-  demo.readout({ label: 'AB', value: () => formatVec(B.value.subtract(A.value), 2) });
-  demo.readout({ label: 'AC', value: () => formatVec(C.value.subtract(A.value), 2) });
-  demo.readout({ label: 'n = AB × AC', value: () => (normal() ? formatVec(normal()!, 3) : none) });
+  demo.readout({ label: 'AB', value: () => formatVector(B.value.subtract(A.value), 2) });
+  demo.readout({ label: 'AC', value: () => formatVector(C.value.subtract(A.value), 2) });
+  demo.readout({ label: 'n = AB × AC', value: () => (normal() ? formatVector(normal()!, 3) : none) });
   demo.readout({ label: 'Fläche |n| / 2', value: () => formatNumber((normal()?.length() ?? 0) / 2, 3) });
   demo.readout({ label: 'diffus im Schwerpunkt a (ℓ·n)', value: () => formatNumber(diffuse(), 3) });
   demo.describe(() => (normal()
-    ? `Dreieck A ${formatVec(A.value, 2)}, B ${formatVec(B.value, 2)}, C ${formatVec(C.value, 2)}, Normale ${formatVec(normal()!, 2)}, diffuse Helligkeit ${formatNumber(diffuse(), 2)}`
+    ? `Dreieck A ${formatVector(A.value, 2)}, B ${formatVector(B.value, 2)}, C ${formatVector(C.value, 2)}, Normale ${formatVector(normal()!, 2)}, diffuse Helligkeit ${formatNumber(diffuse(), 2)}`
     : `Die Ecken liegen auf einer Geraden, das Dreieck hat keine Normale`));
 
   return demo.start({

@@ -1,8 +1,8 @@
 // Vector algebra in the plane (2.1): a + b by the parallelogram rule and tip to tail,
 // the difference b - a = AB (2.2), the multiple t a, and free vectors as sets of arrows.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, figureHeader, formatNumber, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 type Mode = 'parallelogram' | 'tip-to-tail' | 'difference' | 'multiple';
 
@@ -29,10 +29,10 @@ export function mount(figure: HTMLElement): Dispose {
     }
   };
   const resultName = () => ({ parallelogram: 'a + b', 'tip-to-tail': 'a + b', difference: 'b − a', multiple: 't · a' })[mode.value];
-  demo.readout({ label: 'a', value: () => formatVec(a.value, 1, 2) });
-  demo.readout({ label: 'b', value: () => formatVec(b.value, 1, 2) });
-  demo.readout({ label: 'Ergebnis', value: () => `${resultName()} = ${formatVec(result(), 2, 2)}, Länge ${formatNumber(result().length(), 2)}` });
-  demo.describe(() => `Vektor a = ${formatVec(a.value, 1, 2)}, b = ${formatVec(b.value, 1, 2)}; ${resultName()} = ${formatVec(result(), 2, 2)}`);
+  demo.readout({ label: 'a', value: () => formatVector(a.value, 1, 'fixed', 2) });
+  demo.readout({ label: 'b', value: () => formatVector(b.value, 1, 'fixed', 2) });
+  demo.readout({ label: 'Ergebnis', value: () => `${resultName()} = ${formatVector(result(), 2, 'fixed', 2)}, Länge ${formatNumber(result().length(), 2)}` });
+  demo.describe(() => `Vektor a = ${formatVector(a.value, 1, 'fixed', 2)}, b = ${formatVector(b.value, 1, 'fixed', 2)}; ${resultName()} = ${formatVector(result(), 2, 'fixed', 2)}`);
 
   return demo.start({
     init(gl) {
