@@ -42,10 +42,12 @@ export function beginView(gl: WebGL2RenderingContext, r: Rect, background: RGB, 
   if (options.clip === false) gl.disable(gl.SCISSOR_TEST);
 }
 
-/** Two views side by side in a canvas of width x height, `gap` pixels apart (the right one takes the odd pixel). */
-export function sideBySide(width: number, height: number, gap = 4): [Rect, Rect] {
-  const w = Math.floor((width - gap) / 2);
-  return [{ x: 0, y: 0, width: w, height }, { x: w + gap, y: 0, width: width - w - gap, height }];
+/**
+ * Two views side by side in a canvas of width x height, `gap` pixels apart: equally wide (the
+ * right one takes the odd pixel), or the left one `leftWidth` wide and the right one the rest.
+ */
+export function sideBySide(width: number, height: number, gap = 4, leftWidth = Math.floor((width - gap) / 2)): [Rect, Rect] {
+  return [{ x: 0, y: 0, width: leftWidth, height }, { x: leftWidth + gap, y: 0, width: width - leftWidth - gap, height }];
 }
 
 /** The largest rectangle of the given aspect (width / height) centred in `r` (letterbox). */

@@ -3,7 +3,7 @@
 // z-axis; the elevation lifts it above the xz-plane. V = T(0, 0, -r) · Rx(elevation) · Ry(-azimuth).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, figureHeader, fitWindow, formatNumber, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, figureHeader, fitWindow, formatNumber, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import { CAMERA_COLOR, drawCamera, drawObject, drawWorld, GRID_COLOR, observerProjection, observerView } from './scene';
 
@@ -33,15 +33,16 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const half = Math.floor(frame.width / 2);
+      // the observer on the left half, the camera's picture 2 px right of it
+      const [left, right] = sideBySide(frame.width, frame.height, 2, Math.floor(frame.width / 2));
       gl.enable(gl.DEPTH_TEST);
       gl.clearColor(0.05, 0.05, 0.08, 1);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       labels.clear();
 
       // Left: from outside, the camera on its sphere and the two angles.
-      gl.viewport(0, 0, half, frame.height);
-      transform.setP(gl, observerProjection({ width: half, height: frame.height }));
+      gl.viewport(left.x, left.y, left.width, left.height);
+      transform.setP(gl, observerProjection(left));
       transform.setV(gl, observerView(110, 25, 12.5));
       transform.resetM(gl);
       transform.setLightPosition(gl, 4, 8, 6);
@@ -70,7 +71,6 @@ export function mount(figure: HTMLElement): Dispose {
       drawCamera(gl, vArray, transform, V(), null, undefined, 0.8);
 
       // Right: what the camera sees (orthographic, M = I).
-      const right = { x: half + 2, y: 0, width: frame.width - half - 2, height: frame.height };
       beginView(gl, right, [0, 0, 0], { clip: false });
       const b = fitWindow(right, 3);
       transform.setP(gl, Mat4.ortho(b.left, b.right, b.bottom, b.top, -10, 20));

@@ -3,7 +3,7 @@
 // the xy-plane, so z does not change the picture, as long as the figure stays inside the cube.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawWireBox, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawWireBox, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import { observerProjection, observerView, VOLUME_COLOR } from './scene';
 
@@ -49,15 +49,16 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const half = Math.floor(frame.width / 2);
+      // the observer on the left half, the camera's picture 2 px right of it
+      const [left, right] = sideBySide(frame.width, frame.height, 2, Math.floor(frame.width / 2));
       gl.enable(gl.DEPTH_TEST);
       gl.clearColor(0.05, 0.05, 0.08, 1);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       labels.clear();
 
       // Left: from outside, the cube [-1, 1]^3 and the figure in it.
-      gl.viewport(0, 0, half, frame.height);
-      transform.setP(gl, observerProjection({ width: half, height: frame.height }));
+      gl.viewport(left.x, left.y, left.width, left.height);
+      transform.setP(gl, observerProjection(left));
       transform.setV(gl, observerView(40, 25, 5.5));
       transform.resetM(gl);
       drawAxes(gl, vArray, { length: 1.5, names: ['x', 'y', 'z'], labels, transform });
@@ -67,7 +68,6 @@ export function mount(figure: HTMLElement): Dispose {
       zeichneDreieck(gl);
 
       // Right: the picture with M = V = P = I.
-      const right = { x: half + 2, y: 0, width: frame.width - half - 2, height: frame.height };
       beginView(gl, right, [0, 0, 0], { clip: false });
       transform.setP(gl, I);
       transform.setV(gl, I);

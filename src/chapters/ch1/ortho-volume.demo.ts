@@ -3,7 +3,7 @@
 // box; right: the camera's picture, where everything outside the box is cut off (clipping).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawBox, drawSphere, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawBox, drawSphere, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import { drawCamera, drawWorld, observerProjection } from './scene';
 
@@ -57,15 +57,16 @@ export function mount(figure: HTMLElement): Dispose {
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const half = Math.floor(frame.width / 2);
+      // the observer on the left half, the camera's picture 2 px right of it
+      const [left, right] = sideBySide(frame.width, frame.height, 2, Math.floor(frame.width / 2));
       gl.enable(gl.DEPTH_TEST);
       gl.clearColor(0.05, 0.05, 0.08, 1);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       labels.clear();
 
       // Left: the outside observer sees the scene, the camera and its viewing volume.
-      gl.viewport(0, 0, half, frame.height);
-      transform.setP(gl, observerProjection({ width: half, height: frame.height }));
+      gl.viewport(left.x, left.y, left.width, left.height);
+      transform.setP(gl, observerProjection(left));
       transform.setV(gl, Mat4.lookAt(new Vec3(12, 7, 11), new Vec3(0, 0, 1.5), Vec3.E2));
       transform.resetM(gl);
       transform.setLightPosition(gl, 4, 8, 6);
@@ -74,7 +75,6 @@ export function mount(figure: HTMLElement): Dispose {
       if (valid()) drawCamera(gl, vArray, transform, V, P(), labels);
 
       // Right: the camera's picture, M = I, V, P; the box fills the whole viewport.
-      const right = { x: half + 2, y: 0, width: frame.width - half - 2, height: frame.height };
       beginView(gl, right, [0, 0, 0], { clip: false });
       if (!valid()) return;
       transform.setP(gl, P());

@@ -2,7 +2,7 @@
 // map on the right. Left: first A, then B (B·A); right: first B, then A (A·B).
 import { Mat3, MatrixMN, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, embed2, figureHeader, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, note, PHONG_SHADERS, planeView, type RGB, slot, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, embed2, figureHeader, initShaders, LETTER_F, LETTER_F_TRIANGLES, MAP_COLORS, mappedGridLines, MatrixView, note, PHONG_SHADERS, planeView, type Rect, type RGB, sideBySide, slot, Transform, VertexArray,
 } from '../../gl';
 import { type MapName, NAMED_MAPS } from './maps2d';
 const { equal, multiply } = MatrixMN;   // m x n matrices as rows (src/math/matrix-mn.ts)
@@ -41,9 +41,9 @@ export function mount(figure: HTMLElement): Dispose {
   let transform: Transform;
 
   /** One half of the canvas: the letter F, its image after the first map, and after both. */
-  function half(gl: WebGL2RenderingContext, x0: number, w: number, h: number, first: Mat3, both: Mat3, color: RGB) {
-    gl.viewport(x0, 0, w, h);
-    const v = planeView(w, h, 2.2);
+  function half(gl: WebGL2RenderingContext, view: Rect, first: Mat3, both: Mat3, color: RGB) {
+    gl.viewport(view.x, view.y, view.width, view.height);
+    const v = planeView(view.width, view.height, 2.2);
     transform.ortho(gl, v.left, v.right, v.bottom, v.top, -1, 1);
     drawVertices(gl, vArray, gl.LINES, mappedGridLines(Mat3.identity(), 3), MAP_COLORS.grid);
     drawVertices(gl, vArray, gl.LINE_LOOP, LETTER_F, MAP_COLORS.original);
@@ -65,9 +65,9 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clear(gl.COLOR_BUFFER_BIT);
       gl.enable(gl.BLEND);
       gl.blendFunc(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
-      const w = Math.floor(frame.width / 2);
-      half(gl, 0, w, frame.height, embed2(A()), embed2(BA), MAP_COLORS.image);
-      half(gl, w, frame.width - w, frame.height, embed2(B()), embed2(AB), MAP_COLORS.accent);
+      const [left, right] = sideBySide(frame.width, frame.height, 0);
+      half(gl, left, embed2(A()), embed2(BA), MAP_COLORS.image);
+      half(gl, right, embed2(B()), embed2(AB), MAP_COLORS.accent);
       gl.viewport(0, 0, frame.width, frame.height);
       transform.ortho(gl, -1, 1, -1, 1, -1, 1);
       drawVertices(gl, vArray, gl.LINES, [new Vec3(0, -1, 0), new Vec3(0, 1, 0)], MAP_COLORS.gridImage);   // the divider

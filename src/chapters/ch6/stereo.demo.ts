@@ -5,7 +5,7 @@
 // and below them both in one as a red/cyan anaglyph.
 import { Mat4, stereoFrustumBounds, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawBox, drawVertices, figureHeader, formatNumber, initShaders, Labels, letterbox, PHONG_SHADERS, PointerHandles, type Rect, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawBox, drawVertices, figureHeader, formatNumber, initShaders, Labels, letterbox, PHONG_SHADERS, PointerHandles, type Rect, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import { parallax } from './stereo';
 
@@ -92,9 +92,9 @@ export function mount(figure: HTMLElement): Dispose {
     },
     display(gl, frame) {
       const gap = 4;
-      const half = Math.floor((frame.width - gap) / 2);
-      plan = { x: 0, y: 0, width: half, height: frame.height };
-      const rx = half + gap, rw = frame.width - rx;
+      const [planView, pictures] = sideBySide(frame.width, frame.height, gap);
+      plan = planView;
+      const { x: rx, width: rw } = pictures;
       gl.enable(gl.DEPTH_TEST);
       labels.clear();
       transform.resetM(gl);
@@ -138,7 +138,7 @@ export function mount(figure: HTMLElement): Dispose {
       const iw = Math.floor((rw - gap) / 2);
       const ih = Math.round(iw / ASPECT);
       const topY = frame.height - ih;
-      beginView(gl, { x: rx, y: 0, width: rw, height: frame.height }, [0.03, 0.03, 0.04]);
+      beginView(gl, pictures, [0.03, 0.03, 0.04]);
       beginView(gl, { x: rx, y: topY, width: iw, height: ih }, BG);
       kamera(gl, 'left');
       viewTitle(gl, labels, transform, 'links');

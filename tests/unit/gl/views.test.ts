@@ -12,6 +12,9 @@ describe('sideBySide', () => {
   it('without a gap the views touch', () => {
     expect(sideBySide(800, 300, 0)).toEqual([{ x: 0, y: 0, width: 400, height: 300 }, { x: 400, y: 0, width: 400, height: 300 }]);
   });
+  it('gives the left view the width asked for and the right one the rest after the gap', () => {
+    expect(sideBySide(801, 300, 2, 400)).toEqual([{ x: 0, y: 0, width: 400, height: 300 }, { x: 402, y: 0, width: 399, height: 300 }]);
+  });
 });
 
 describe('letterbox', () => {
