@@ -5,16 +5,17 @@
 // drawn as a ghost, so the difference is in the picture, not only in the matrices.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, figureHeader, fitPerspective, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, testMode, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawBox, drawGrid, drawVertices, figureHeader, fitPerspective, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, prefersReducedMotion, testMode, Transform, VertexArray,
 } from '../../gl';
 import { type Axis, compose, formatStep, formatSteps, type Mode, parseStep, parseSteps, productLabel, type Step, stepLabel, stepMatrix } from './motions';
 
-const STEP_MS = 700;   // duration of one animated step
+const STEP_SECONDS = 0.7;   // duration of one animated step
 
 export const header = figureHeader({ aspect: 16 / 10, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, header);
+  // Played on the host's clock: ▶/‖ plays and holds the steps, off-screen they stand still.
+  const demo = new Demo(figure, header, { animated: true, autoplay: false });
   const mode = demo.radio<Mode>({
     label: 'Schritte ausführen', value: 'absolut',
     options: { absolut: 'absolut (M = R·M, Linksmultiplikation)', relativ: 'relativ (M = M·R, Rechtsmultiplikation)' },
@@ -28,11 +29,17 @@ export function mount(figure: HTMLElement): Dispose {
     { kind: 'translate', axis: 'x', amount: 2 },
   ];
   let steps: Step[] = [...initial];
-  // An animation in progress: step `index` runs from `start`, and then the following ones.
-  let anim: { index: number; start: number } | null = null;
+  // The steps played one after the other: step `index` has run for `elapsed` seconds of play.
+  let anim: { index: number; elapsed: number } | null = null;
 
+  /** Plays the steps from `index` on; in test mode and for a reader who asked for reduced motion they are taken at once. */
   const animate = (index: number) => {
-    anim = testMode || matchMedia('(prefers-reduced-motion: reduce)').matches ? null : { index, start: performance.now() };
+    anim = testMode || prefersReducedMotion() || index >= steps.length ? null : { index, elapsed: 0 };
+    demo.playing = anim !== null;
+  };
+  const stop = () => {
+    anim = null;
+    demo.playing = false;
   };
   const add = (kind: Step['kind'], axis: Axis) => {
     steps.push({ kind, axis, amount: kind === 'rotate' ? angle.value : dist.value });
@@ -40,16 +47,19 @@ export function mount(figure: HTMLElement): Dispose {
   };
   for (const axis of ['x', 'y', 'z'] as const) demo.button({ label: `Drehung um ${axis}`, onClick: () => add('rotate', axis) });
   for (const axis of ['x', 'y', 'z'] as const) demo.button({ label: `Translation in ${axis}`, onClick: () => add('translate', axis) });
-  demo.button({ label: '↶ Rückgängig', onClick: () => { steps.pop(); anim = null; } });
-  demo.button({ label: 'Alle Schritte löschen', onClick: () => { steps = []; anim = null; } });
-  demo.button({ label: '▶ Nochmals abspielen', onClick: () => steps.length > 0 && animate(0) });
-  demo.onReset(() => { steps = [...initial]; anim = null; });
+  demo.button({ label: '↶ Rückgängig', onClick: () => { steps.pop(); stop(); } });
+  demo.button({ label: 'Alle Schritte löschen', onClick: () => { steps = []; stop(); } });
+  demo.button({ label: '▶ Nochmals abspielen', onClick: () => animate(0) });
+  demo.onReset(() => { steps = [...initial]; stop(); });
   demo.state({
     name: 'Schritte',
     save: () => formatSteps(steps, formatStep),
     load: (text) => {
       const taken = parseSteps(text, parseStep);
-      if (taken) [steps, anim] = [taken, null];
+      if (taken) {
+        steps = taken;
+        stop();
+      }
       return taken !== undefined;
     },
   });
@@ -94,14 +104,14 @@ export function mount(figure: HTMLElement): Dispose {
     },
     display(gl, frame) {
       partial = undefined;
+      if (demo.playing && !anim) animate(0);     // ▶ with nothing left to play: from the first step
       if (anim) {
-        const t = (performance.now() - anim.start) / STEP_MS;
-        if (t >= 1 && anim.index < steps.length - 1) anim = { index: anim.index + 1, start: performance.now() };
-        else if (t >= 1) anim = null;
-        if (anim) {
-          partial = { index: anim.index, t: Math.min(1, Math.max(0, t)) };
-          requestAnimationFrame(() => demo.redraw());
+        anim.elapsed += frame.dt;
+        while (anim && anim.elapsed >= STEP_SECONDS) {
+          anim = anim.index < steps.length - 1 ? { index: anim.index + 1, elapsed: anim.elapsed - STEP_SECONDS } : null;
         }
+        if (anim) partial = { index: anim.index, t: anim.elapsed / STEP_SECONDS };
+        else demo.playing = false;
       }
       beginView(gl, { x: 0, y: 0, width: frame.width, height: frame.height }, [0.08, 0.09, 0.12]);
       gl.enable(gl.DEPTH_TEST);

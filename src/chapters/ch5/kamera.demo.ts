@@ -4,7 +4,7 @@
 // right: its picture.
 import { Mat4 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawCameraGlyph, figureHeader, fitPerspective, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
+  beginView, Demo, type Dispose, drawCameraGlyph, figureHeader, fitPerspective, formatVector, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
 import {
   applyCameraStep, type Axis, formatMove, formatSteps, type Mode, type Move, parseMove, parseSteps, type Step, stepLabel, stepMatrix,
@@ -64,7 +64,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.describe(() => {
     const eye = V.inverse().column(3);
     const m = last();
-    return `Kamera bei (${[eye.x, eye.y, eye.z].map((c) => c.toFixed(1).replace('.', ',')).join('; ')})${m ? `, zuletzt ${stepLabel(m)} ${m.mode}` : ''}`;
+    return `Kamera bei ${formatVector([eye.x, eye.y, eye.z], 1)}${m ? `, zuletzt ${stepLabel(m)} ${m.mode}` : ''}`;
   });
 
   let vArray: VertexArray;

@@ -39,7 +39,10 @@ describe('chapter 5 exercises and their figures', () => {
 
   it('the figure of absolute and relative steps starts where the answers file says', async () => {
     const initial = answers['gleiche-endlage']!.initial!;
-    expect(await initialState('ch5/absolut-relativ')).toEqual(initial);
+    // the steps are played on the animation clock, which the figure's link carries as well
+    const { laeuft, zeit, ...state } = await initialState('ch5/absolut-relativ');
+    expect(state).toEqual(initial);
+    expect([laeuft, zeit]).toEqual(['aus', '0']);
     expect(initial.schritte).toBe('dz90_tx2');
   });
 
