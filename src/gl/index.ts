@@ -1,7 +1,8 @@
 // The GL runtime: everything a demo module imports. Contract and example: README.md.
 import { installDebugHook } from './debug';
 
-export { Demo, type DemoModule, type DemoOptions, type Dispose, NO_WEBGL_MESSAGE } from './demo';
+export { Demo, type DemoOptions, NO_WEBGL_MESSAGE } from './demo';
+export { type DemoModule, type Dispose, type FigureHeader, figureHeader, headerProblem } from './figure';
 export { mountFigures } from './mount';
 export { type ExerciseModule, mountExercises } from './exercise-view';
 export * from './exercise';
@@ -16,7 +17,7 @@ export { Choice, type Control, Slider, Toggle } from './controls';
 export { PointFields, type PointFieldOptions } from './point-fields';
 export { MatrixReadout, TextReadout, type MatrixLike } from './readouts';
 export { formatNumber, formatQuaternion, formatShort, formatVector, parseNumber } from './format';
-export { recordPageErrors, testMode } from './testmode';
+export { prefersReducedMotion, recordPageErrors, testMode } from './testmode';
 export * from './meshes';
 export * from './shapes';
 export * from './views';
@@ -25,6 +26,7 @@ export { MatrixEditor, type MatrixEditorOptions, MatrixView, note, slot, type Ma
 export { bandTriangles, dashSegments, discTriangles, drawDashedLine, drawDisc, drawFlatArrow, drawRing, drawThickLine, flatArrowParts, type ScreenFacing, screenFacing } from './lines';
 export { Labels, type LabelOptions } from './labels';
 export { type DragOrbitOptions, wrapDegrees } from './orbit-drag';
+export { type OrbitOptions, type OrbitSliders, orbitSliders } from './orbit';
 export { PointerHandles, canvasPoint, canvasPointOf, insideNdc, ndcAt, projectToNdc, unproject, viewPointAt, type ClientPoint, type HandleOptions, type PointerHandlesOptions, type View, type ViewportRect } from './pointer';
 
 installDebugHook();

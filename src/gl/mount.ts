@@ -56,7 +56,7 @@ class Modules {
       this.loading.set(name, module);
       module.then((m) => {
         this.loaded.set(name, m);
-        host.linkAhead(m.shaders ?? []);
+        host.linkAhead(Object.values(m.header.shaders));
       }, () => undefined);
     }
     return module;

@@ -3,26 +3,24 @@
 // z-axis; the elevation lifts it above the xz-plane. V = T(0, 0, -r) · Rx(elevation) · Ry(-azimuth).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, fitWindow, formatNumber, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawArc, drawCircle, drawLines, drawPoint, drawSegment, figureHeader, fitWindow, formatNumber, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import { CAMERA_COLOR, drawCamera, drawObject, drawWorld, GRID_COLOR, observerProjection, observerView } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
-  const azimut = demo.slider({ label: 'Azimut', min: -180, max: 180, value: 40, unit: '°', keys: ['ArrowLeft', 'ArrowRight'] });
-  const elevation = demo.slider({ label: 'Elevation', min: -89, max: 89, value: 30, unit: '°', keys: ['ArrowDown', 'ArrowUp'] });
+  const demo = new Demo(figure, header);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 40, elevation: 30, elevationRange: [-89, 89] });
   const r = demo.slider({ label: 'Distanz r', min: 2, max: 5, step: 0.1, value: 4 });
-  demo.dragOrbit({ azimuth: azimut, elevation });
   const labels = new Labels(demo.overlay);
 
-  const V = () => Mat4.lookAt2(r.value, azimut.value, elevation.value);
+  const V = () => Mat4.lookAt2(r.value, azimuth.value, elevation.value);
   // The camera's position: the origin of the Kamera-System in world coordinates, V^-1 (0, 0, 0).
   const eye = () => V().inverse().transform(Vec3.ZERO);
   demo.readout({ label: 'Kamera-Position', value: () => formatVector(eye(), 2) });
   demo.matrix({ label: 'V', value: V });
-  demo.describe(() => `Kamera auf der Kugel mit Radius ${formatNumber(r.value, 1)} unter Azimut ${formatNumber(azimut.value, 0)}° und Elevation ${formatNumber(elevation.value, 0)}°; rechts ihr Bild`);
+  demo.describe(() => `Kamera auf der Kugel mit Radius ${formatNumber(r.value, 1)} unter Azimut ${formatNumber(azimuth.value, 0)}° und Elevation ${formatNumber(elevation.value, 0)}°; rechts ihr Bild`);
 
   let vArray: VertexArray;
   let transform: Transform;
@@ -30,20 +28,21 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const half = Math.floor(frame.width / 2);
+      // the observer on the left half, the camera's picture 2 px right of it
+      const [left, right] = sideBySide(frame.width, frame.height, 2, Math.floor(frame.width / 2));
       gl.enable(gl.DEPTH_TEST);
       gl.clearColor(0.05, 0.05, 0.08, 1);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       labels.clear();
 
       // Left: from outside, the camera on its sphere and the two angles.
-      gl.viewport(0, 0, half, frame.height);
-      transform.setP(gl, observerProjection({ width: half, height: frame.height }));
+      gl.viewport(left.x, left.y, left.width, left.height);
+      transform.setP(gl, observerProjection(left));
       transform.setV(gl, observerView(110, 25, 12.5));
       transform.resetM(gl);
       transform.setLightPosition(gl, 4, 8, 6);
@@ -72,7 +71,6 @@ export function mount(figure: HTMLElement): Dispose {
       drawCamera(gl, vArray, transform, V(), null, undefined, 0.8);
 
       // Right: what the camera sees (orthographic, M = I).
-      const right = { x: half + 2, y: 0, width: frame.width - half - 2, height: frame.height };
       beginView(gl, right, [0, 0, 0], { clip: false });
       const b = fitWindow(right, 3);
       transform.setP(gl, Mat4.ortho(b.left, b.right, b.bottom, b.top, -10, 20));

@@ -3,14 +3,14 @@
 // the xy-plane, so z does not change the picture, as long as the figure stays inside the cube.
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawAxes, drawWireBox, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawAxes, drawWireBox, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import { observerProjection, observerView, VOLUME_COLOR } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const z = demo.slider({ label: 'z der Figur', min: -1.5, max: 1.5, step: 0.05, value: 0 });
   const tilt = demo.slider({ label: 'Neigung um die x-Achse', min: -80, max: 80, value: 0, unit: '°' });
   const labels = new Labels(demo.overlay);
@@ -44,20 +44,21 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 2048);
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const half = Math.floor(frame.width / 2);
+      // the observer on the left half, the camera's picture 2 px right of it
+      const [left, right] = sideBySide(frame.width, frame.height, 2, Math.floor(frame.width / 2));
       gl.enable(gl.DEPTH_TEST);
       gl.clearColor(0.05, 0.05, 0.08, 1);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       labels.clear();
 
       // Left: from outside, the cube [-1, 1]^3 and the figure in it.
-      gl.viewport(0, 0, half, frame.height);
-      transform.setP(gl, observerProjection({ width: half, height: frame.height }));
+      gl.viewport(left.x, left.y, left.width, left.height);
+      transform.setP(gl, observerProjection(left));
       transform.setV(gl, observerView(40, 25, 5.5));
       transform.resetM(gl);
       drawAxes(gl, vArray, { length: 1.5, names: ['x', 'y', 'z'], labels, transform });
@@ -67,7 +68,6 @@ export function mount(figure: HTMLElement): Dispose {
       zeichneDreieck(gl);
 
       // Right: the picture with M = V = P = I.
-      const right = { x: half + 2, y: 0, width: frame.width - half - 2, height: frame.height };
       beginView(gl, right, [0, 0, 0], { clip: false });
       transform.setP(gl, I);
       transform.setV(gl, I);

@@ -3,14 +3,14 @@
 // box; right: the camera's picture, where everything outside the box is cut off (clipping).
 import { Mat4, Vec3 } from '../../math';
 import {
-  beginView, Demo, type Dispose, drawBox, drawSphere, formatNumber, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  beginView, Demo, type Dispose, drawBox, drawSphere, figureHeader, formatNumber, initShaders, Labels, PHONG_SHADERS, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import { drawCamera, drawWorld, observerProjection } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const xleft = demo.slider({ label: 'xleft', min: -5, max: -0.2, step: 0.1, value: -2 });
   const xright = demo.slider({ label: 'xright', min: 0.2, max: 5, step: 0.1, value: 2 });
   const ybottom = demo.slider({ label: 'ybottom', min: -5, max: -0.2, step: 0.1, value: -2 });
@@ -52,20 +52,21 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
     display(gl, frame) {
-      const half = Math.floor(frame.width / 2);
+      // the observer on the left half, the camera's picture 2 px right of it
+      const [left, right] = sideBySide(frame.width, frame.height, 2, Math.floor(frame.width / 2));
       gl.enable(gl.DEPTH_TEST);
       gl.clearColor(0.05, 0.05, 0.08, 1);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
       labels.clear();
 
       // Left: the outside observer sees the scene, the camera and its viewing volume.
-      gl.viewport(0, 0, half, frame.height);
-      transform.setP(gl, observerProjection({ width: half, height: frame.height }));
+      gl.viewport(left.x, left.y, left.width, left.height);
+      transform.setP(gl, observerProjection(left));
       transform.setV(gl, Mat4.lookAt(new Vec3(12, 7, 11), new Vec3(0, 0, 1.5), Vec3.E2));
       transform.resetM(gl);
       transform.setLightPosition(gl, 4, 8, 6);
@@ -74,7 +75,6 @@ export function mount(figure: HTMLElement): Dispose {
       if (valid()) drawCamera(gl, vArray, transform, V, P(), labels);
 
       // Right: the camera's picture, M = I, V, P; the box fills the whole viewport.
-      const right = { x: half + 2, y: 0, width: frame.width - half - 2, height: frame.height };
       beginView(gl, right, [0, 0, 0], { clip: false });
       if (!valid()) return;
       transform.setP(gl, P());

@@ -1,13 +1,13 @@
 // Dot product and angle (2.2.2): a.b = |a| |b| cos(phi) (2.6), phi = arccos(a.b / (|a| |b|)) (2.9).
 // The sign of a.b tells acute (> 0), right (= 0, 2.7) and obtuse (< 0) angles apart.
 import { EPSILON, isNegligible, Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '2d', extent: 5, snap: 0.1, limit: 4.5 });
   const a = scene.handle('a', new Vec3(3, 1, 0));
   const b = scene.handle('b', new Vec3(1, 2.5, 0));
@@ -22,8 +22,8 @@ export function mount(figure: HTMLElement): Dispose {
     if (rightAngle(d)) return 'rechter Winkel, a ⊥ b';                // (2.7)
     return d > 0 ? 'spitzer Winkel' : 'stumpfer Winkel';
   };
-  demo.readout({ label: 'a', value: () => formatVec(a.value, 1, 2) });
-  demo.readout({ label: 'b', value: () => formatVec(b.value, 1, 2) });
+  demo.readout({ label: 'a', value: () => formatVector(a.value, 1, 'fixed', 2) });
+  demo.readout({ label: 'b', value: () => formatVector(b.value, 1, 'fixed', 2) });
   demo.readout({
     label: 'a · b = a₁b₁ + a₂b₂',
     value: () => `${formatNumber(a.value.x, 1)} · ${formatNumber(b.value.x, 1)} + ${formatNumber(a.value.y, 1)} · ${formatNumber(b.value.y, 1)} = ${formatNumber(dot(), 2)}`,
@@ -35,11 +35,11 @@ export function mount(figure: HTMLElement): Dispose {
   });
   demo.readout({ label: 'φ', value: () => degenerate() ? 'nicht definiert (Nullvektor)' : `${formatNumber(phi(), 2)}°, ${kind()}` });
   demo.describe(() => degenerate() ? 'Einer der Vektoren ist der Nullvektor, der Winkel ist nicht definiert'
-    : `a = ${formatVec(a.value, 1, 2)}, b = ${formatVec(b.value, 1, 2)}, Skalarprodukt ${formatNumber(dot(), 2)}, Winkel ${formatNumber(phi(), 1)}°, ${kind()}`);
+    : `a = ${formatVector(a.value, 1, 'fixed', 2)}, b = ${formatVector(b.value, 1, 'fixed', 2)}, Skalarprodukt ${formatNumber(dot(), 2)}, Winkel ${formatNumber(phi(), 1)}°, ${kind()}`);
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

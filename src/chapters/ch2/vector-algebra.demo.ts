@@ -1,15 +1,15 @@
 // Vector algebra in the plane (2.1): a + b by the parallelogram rule and tip to tail,
 // the difference b - a = AB (2.2), the multiple t a, and free vectors as sets of arrows.
 import { Vec3 } from '../../math';
-import { Demo, type Dispose, formatNumber, PHONG_SHADERS } from '../../gl';
-import { COLORS, formatVec, Scene } from './scene';
+import { Demo, type Dispose, figureHeader, formatNumber, formatVector, PHONG_SHADERS } from '../../gl';
+import { COLORS, Scene } from './scene';
 
 type Mode = 'parallelogram' | 'tip-to-tail' | 'difference' | 'multiple';
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const scene = new Scene(demo, { mode: '2d', extent: 5, snap: 0.1, limit: 4.5 });
   const a = scene.handle('a', new Vec3(3, 1, 0));
   const b = scene.handle('b', new Vec3(1, 2.5, 0));
@@ -29,14 +29,14 @@ export function mount(figure: HTMLElement): Dispose {
     }
   };
   const resultName = () => ({ parallelogram: 'a + b', 'tip-to-tail': 'a + b', difference: 'b − a', multiple: 't · a' })[mode.value];
-  demo.readout({ label: 'a', value: () => formatVec(a.value, 1, 2) });
-  demo.readout({ label: 'b', value: () => formatVec(b.value, 1, 2) });
-  demo.readout({ label: 'Ergebnis', value: () => `${resultName()} = ${formatVec(result(), 2, 2)}, Länge ${formatNumber(result().length(), 2)}` });
-  demo.describe(() => `Vektor a = ${formatVec(a.value, 1, 2)}, b = ${formatVec(b.value, 1, 2)}; ${resultName()} = ${formatVec(result(), 2, 2)}`);
+  demo.readout({ label: 'a', value: () => formatVector(a.value, 1, 'fixed', 2) });
+  demo.readout({ label: 'b', value: () => formatVector(b.value, 1, 'fixed', 2) });
+  demo.readout({ label: 'Ergebnis', value: () => `${resultName()} = ${formatVector(result(), 2, 'fixed', 2)}, Länge ${formatNumber(result().length(), 2)}` });
+  demo.describe(() => `Vektor a = ${formatVector(a.value, 1, 'fixed', 2)}, b = ${formatVector(b.value, 1, 'fixed', 2)}; ${resultName()} = ${formatVector(result(), 2, 'fixed', 2)}`);
 
   return demo.start({
     init(gl) {
-      scene.init(gl);
+      scene.init(gl, header.shaders.phong);
     },
     display(gl, frame) {
       scene.begin(gl, frame.width, frame.height);

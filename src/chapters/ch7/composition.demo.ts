@@ -4,25 +4,25 @@
 // way: at 100 % it stands exactly where R1 followed by R2 put it.
 import { Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, MyShaders, PHONG_SHADERS, Transform, VertexArray,
+  Demo, type Dispose, drawArrow, figureHeader, fitOrtho, formatNumber, formatQuaternion, formatShort, formatVector, initShaders, Labels, orbitSliders, PHONG_SHADERS, Transform, VertexArray,
 } from '../../gl';
-import { arrowStyle, BLUE, cameraSliders, drawBody, drawWorldAxes, RED, YELLOW } from './scene';
+import { arrowStyle, BLUE, drawBody, drawWorldAxes, RED, YELLOW } from './scene';
 
 type AxisName = 'x' | 'y' | 'z';
 const AXES: Record<AxisName, Vec3> = { x: Vec3.E1, y: Vec3.E2, z: Vec3.E3 };
 const AXIS_LABELS: Record<AxisName, string> = { x: 'x-Achse', y: 'y-Achse', z: 'z-Achse' };
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 4 / 3, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 4 / 3 });
+  const demo = new Demo(figure, header);
   const axis1 = demo.select({ label: 'R₁ um die', options: AXIS_LABELS, value: 'x' });
   const phi1 = demo.slider({ label: 'φ₁', min: -180, max: 180, value: 60, unit: '°' });
   const axis2 = demo.select({ label: 'R₂ um die', options: AXIS_LABELS, value: 'z' });
   const phi2 = demo.slider({ label: 'φ₂', min: -180, max: 180, value: 45, unit: '°' });
   const share = demo.slider({ label: 'Anteil der Drehung um n⃗', min: 0, max: 100, step: 1, value: 100, unit: '%' });
   const ghost = demo.toggle({ label: 'Lage nach R₁ zeigen', value: true });
-  const { azimut, elevation } = cameraSliders(demo, 30, 20);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 20 });
 
   const q1 = () => Quaternion.fromAxisAngle(phi1.value, AXES[axis1.value]);   // (7.10)
   const q2 = () => Quaternion.fromAxisAngle(phi2.value, AXES[axis2.value]);
@@ -44,7 +44,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
@@ -55,7 +55,7 @@ export function mount(figure: HTMLElement): Dispose {
       gl.clearColor(0, 0, 0, 1);
       gl.enable(gl.DEPTH_TEST);
       gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-      transform.lookAt2(gl, 8, azimut.value, elevation.value);
+      transform.lookAt2(gl, 8, azimuth.value, elevation.value);
       transform.resetM(gl);
       transform.setLightPosition(gl, 2, 6, 8);
       transform.setShadingLevel(gl, 0);

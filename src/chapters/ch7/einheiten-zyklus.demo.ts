@@ -5,10 +5,10 @@
 // which is the vector part of the quaternion product (7.3 for pure quaternions).
 import { Mat4, Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawArrow, drawDisc, drawFlatArrow, drawPoint, drawRing, drawThickLine, drawVertices, fitWindow, formatQuaternion, initShaders, Labels,
-  MyShaders, PHONG_SHADERS, type RGB, screenFacing, shade, sideBySide, Transform, VertexArray, viewTitle,
+  Demo, type Dispose, drawArrow, drawDisc, drawFlatArrow, drawPoint, drawRing, drawThickLine, drawVertices, figureHeader, fitWindow, formatQuaternion, initShaders, Labels,
+  orbitSliders, PHONG_SHADERS, type RGB, screenFacing, shade, sideBySide, Transform, VertexArray, viewTitle,
 } from '../../gl';
-import { arrowStyle, BLUE, cameraSliders, GREEN, GREY, RED, rotationArc, YELLOW } from './scene';
+import { arrowStyle, BLUE, GREEN, GREY, RED, rotationArc, YELLOW } from './scene';
 import { basisVector, CYCLE, crossText, next, productQuaternion, productText, type Unit, unitProduct } from './einheiten-zyklus';
 
 const UNITS: Record<Unit, string> = { i: 'i', j: 'j', k: 'k' };
@@ -17,13 +17,13 @@ const COLOR: Record<Unit, RGB> = { i: RED, j: GREEN, k: BLUE };   // i = e1, j =
 const ANGLE: Record<Unit, number> = { i: 90, j: -30, k: 210 };
 const GAP = 16;   // degrees an arc stays away from a unit
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2 });
+  const demo = new Demo(figure, header);
   const first = demo.radio<Unit>({ label: 'Erster Faktor', options: UNITS, value: 'j' });
   const second = demo.radio<Unit>({ label: 'Zweiter Faktor', options: UNITS, value: 'k' });
-  const { azimut, elevation } = cameraSliders(demo, 35, 20);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 35, elevation: 20 });
 
   const a = () => first.value;
   const b = () => second.value;
@@ -33,7 +33,7 @@ export function mount(figure: HTMLElement): Dispose {
   demo.readout({ label: 'Weg auf dem Kreis', value: way });
   demo.readout({ label: 'Vektorprodukt', value: () => crossText(a(), b()) });
   demo.readout({ label: 'Probe mit (7.2)', value: () => formatQuaternion(pure(a()).multiply(pure(b()))) });
-  demo.describe(() => `${productText(a(), b())}, ${way()}; das Vektorprodukt der Basisvektoren ist ${crossText(a(), b())}; Ansicht von Azimut ${azimut.value}°, Elevation ${elevation.value}°`);
+  demo.describe(() => `${productText(a(), b())}, ${way()}; das Vektorprodukt der Basisvektoren ist ${crossText(a(), b())}; Ansicht von Azimut ${azimuth.value}°, Elevation ${elevation.value}°`);
 
   const labels = new Labels(demo.overlay);
   let vArray: VertexArray;
@@ -96,7 +96,7 @@ export function mount(figure: HTMLElement): Dispose {
     const w = fitWindow(view, 1.45, 'shorter', 0.15, 0.1);   // a little room on the right for the labels
     transform.resetM(gl);
     transform.setP(gl, Mat4.ortho(w.left, w.right, w.bottom, w.top, -100, 100));
-    transform.lookAt2(gl, 8, azimut.value, elevation.value);
+    transform.lookAt2(gl, 8, azimuth.value, elevation.value);
     viewTitle(gl, labels, transform, 'Vektorprodukt in ℝ³');
     gl.enable(gl.DEPTH_TEST);
 
@@ -127,7 +127,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },

@@ -5,23 +5,23 @@
 // interpolation and its points pushed back onto the circle (NLERP), which bunch at the ends.
 import { EPSILON, isNegligible, Mat4, Quaternion, Vec3 } from '../../math';
 import {
-  Demo, type Dispose, drawVertices, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, MyShaders, PHONG_SHADERS, type RGB, sideBySide, Transform, VertexArray,
+  Demo, type Dispose, drawVertices, figureHeader, fitOrtho, formatQuaternion, formatShort, initShaders, Labels, orbitSliders, PHONG_SHADERS, type RGB, sideBySide, Transform, VertexArray,
 } from '../../gl';
 import {
   angleBetween, eulerQuaternion, interpolatedMatrix, keys, lerp, lerpEuler, type EulerAngles, type Method, nlerp, planeCoordinates,
   rotationAngleBetween,
 } from './interpolation';
-import { cameraSliders, drawBody, drawWorldAxes, GREY, WHITE, YELLOW } from './scene';
+import { drawBody, drawWorldAxes, GREY, WHITE, YELLOW } from './scene';
 
 const METHODS: Record<Method, string> = {
   slerp: 'SLERP', nlerp: 'NLERP', matrix: 'Matrix linear', euler: 'Winkel linear',
 };
 const CYAN: RGB = [0.3, 0.9, 1];
 
-export const shaders = [PHONG_SHADERS];
+export const header = figureHeader({ aspect: 2, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  const demo = new Demo(figure, { aspect: 2, animated: true });
+  const demo = new Demo(figure, header, { animated: true });
   const t = demo.slider({ label: 't', min: 0, max: 1, step: 0.01, value: 0.3 });
   const method = demo.radio({ label: 'Interpolation', options: METHODS, value: 'slerp' });
   const ghosts = demo.toggle({ label: 'Lagen 0 und 1 zeigen', value: false });
@@ -29,7 +29,7 @@ export function mount(figure: HTMLElement): Dispose {
   const angle = (label: string, value: number) => demo.slider({ label, min: -180, max: 180, value, unit: '°' });
   const k0 = [angle('Lage 0: um x', 0), angle('Lage 0: um y', 0), angle('Lage 0: um z', 0)];
   const k1 = [angle('Lage 1: um x', 90), angle('Lage 1: um y', 0), angle('Lage 1: um z', 150)];
-  const { azimut, elevation } = cameraSliders(demo, 30, 20);
+  const { azimuth, elevation } = orbitSliders(demo, { azimuth: 30, elevation: 20 });
 
   const euler = (s: typeof k0): EulerAngles => ({ x: s[0]!.value, y: s[1]!.value, z: s[2]!.value });
   const key = () => keys(euler(k0), euler(k1), shortest.value);
@@ -76,7 +76,7 @@ export function mount(figure: HTMLElement): Dispose {
   }
 
   function drawBodies(gl: WebGL2RenderingContext) {
-    transform.lookAt2(gl, 8, azimut.value, elevation.value);
+    transform.lookAt2(gl, 8, azimuth.value, elevation.value);
     transform.resetM(gl);
     transform.setLightPosition(gl, 2, 6, 8);
     drawWorldAxes(gl, vArray, 1.8, labels, transform);
@@ -129,7 +129,7 @@ export function mount(figure: HTMLElement): Dispose {
 
   return demo.start({
     init(gl) {
-      const program = initShaders(gl, MyShaders.vShader1, MyShaders.fShader1);
+      const program = initShaders(gl, ...header.shaders.phong);
       vArray = new VertexArray(gl, program, 4096);
       transform = new Transform(gl, program);
     },
