@@ -2,7 +2,7 @@
 // marked at the exercise itself, in the table of contents beside its section, and on the start
 // page per chapter ("3 von 5 gelöst"), with a way to start over. The exercises say when one is
 // solved (exerciseSolvedEvent, src/gl/exercise-view.ts). What is stored is checked data.
-import { exerciseSolvedEvent } from '../gl/exercise';
+import { exerciseSolvedEvent } from '../gl';
 import { forgetEvent, readStored, writeStored } from './storage';
 
 const solvedKey = 'aufgaben';

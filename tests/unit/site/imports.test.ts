@@ -1,83 +1,65 @@
-// The layers of DESIGN.md, read from the import lines: src/chapters -> src/gl -> src/math.
-// A chapter folder imports only its own files and the barrels '../../gl' and '../../math';
-// src/gl knows nothing of the chapters and the site; src/math knows nothing of the rest.
-import { readdirSync, readFileSync } from 'node:fs';
-import { dirname, join, relative, resolve } from 'node:path';
+// The layers of DESIGN.md, read from the import lines: src/chapters and src/site -> src/gl ->
+// src/math. A chapter folder imports only its own files and the barrels '../../gl' and
+// '../../math'; the site only its own folder and the barrels '../gl' and '../math'; src/gl
+// knows nothing of the chapters and the site; src/math knows nothing of the rest.
+import { readFileSync } from 'node:fs';
+import { join } from 'node:path';
 import { describe, expect, it } from 'vitest';
+import { type Import, importsOf, sourceFiles, SRC } from './module-graph';
 
-const ROOT = resolve(__dirname, '../../..');
-const SRC = join(ROOT, 'src');
+const GL = 'src/gl/index.ts';
+const MATH = 'src/math/index.ts';
 
-/** Imports that break a rule and are known, each with the reason (none left). */
-const KNOWN: Record<string, string> = {};
+/**
+ * Imports past a barrel that are known, each with its reason. The test below checks that each
+ * is still made: an entry goes when its import does.
+ */
+const KNOWN: Record<string, string> = {
+  // whenIdle and beforeSnapshotEvent are not exported by src/gl/index.ts yet (a line each there,
+  // then these imports take '../gl' and the entries go).
+  'src/site/offline.ts -> src/gl/idle.ts': 'whenIdle is not in the gl barrel',
+  'src/site/ui.ts -> src/gl/idle.ts': 'whenIdle is not in the gl barrel',
+  'src/site/ui.ts -> src/gl/print.ts': 'beforeSnapshotEvent is not in the gl barrel',
+};
 
-function sources(dir: string): string[] {
-  return readdirSync(dir, { withFileTypes: true }).flatMap((e) => {
-    const path = join(dir, e.name);
-    if (e.isDirectory()) return sources(path);
-    return /\.(ts|mts|js|mjs)$/.test(e.name) ? [path] : [];
-  });
-}
-
-/** The module specifiers of a file's import and export-from statements (static and dynamic). */
-export function specifiers(text: string): string[] {
-  const found: string[] = [];
-  const patterns = [
-    /^\s*(?:import|export)\s[^;]*?\sfrom\s*['"]([^'"]+)['"]/gm,   // import { a } from 'x'; export * from 'x'
-    /^\s*import\s*['"]([^'"]+)['"]/gm,                            // import 'x.css'
-    /\bimport\(\s*['"]([^'"]+)['"]\s*\)/g,                         // import('x')
-  ];
-  for (const p of patterns) for (const m of text.matchAll(p)) found.push(m[1]!);
-  return found;
-}
-
-/** A relative specifier as a path from the repository root, without query and extension. */
-function target(file: string, spec: string): string | null {
-  if (!spec.startsWith('.')) return null;   // a package ('gl-matrix', 'node:fs')
-  return relative(ROOT, resolve(dirname(file), spec.replace(/\?.*$/, ''))).replace(/\\/g, '/').replace(/\.(ts|js)$/, '');
-}
-
-interface Edge { from: string; to: string }
-
-function edges(dir: string): Edge[] {
-  return sources(join(SRC, dir)).flatMap((file) => {
-    const from = relative(ROOT, file).replace(/\\/g, '/');
-    return specifiers(readFileSync(file, 'utf8')).flatMap((spec) => {
-      const to = target(file, spec);
-      return to ? [{ from, to }] : [];
-    });
-  });
-}
-
-const show = (e: Edge) => `${e.from} -> ${e.to}`;
+const importsUnder = (dir: string): Import[] => importsOf(sourceFiles(join(SRC, dir)), (file) => readFileSync(file, 'utf8'));
+const show = (i: Import) => `${i.from} -> ${i.to ?? `${i.spec} (no such file)`}`;
 
 describe('import layers', () => {
-  it('finds the import lines it checks', () => {
-    expect(specifiers("import { a } from '../../gl';\nimport './x.css';\nexport * from './shapes';\nimport {\n  b,\n} from '../../math';"))
-      .toEqual(['../../gl', './shapes', '../../math', './x.css']);
-    expect(edges('chapters').length).toBeGreaterThan(100);
+  it('every relative import under src/ names a file that exists', () => {
+    const imports = importsOf(sourceFiles(SRC), (file) => readFileSync(file, 'utf8'));
+    expect(imports.length).toBeGreaterThan(300);
+    expect(imports.filter((i) => i.to === null).map(show)).toEqual([]);
   });
 
-  it('a chapter imports only its own folder and the src/gl and src/math barrels', () => {
-    const bad = edges('chapters').filter((e) => {
-      const chapter = /^src\/chapters\/([^/]+)\//.exec(e.from)?.[1];
-      if (e.to === 'src/gl' || e.to === 'src/math' || e.to.startsWith('public/shaders/')) return false;
-      if (chapter && e.to.startsWith(`src/chapters/${chapter}/`)) return false;
-      return !(show(e) in KNOWN);
+  it('a chapter imports only its own folder, the src/gl and src/math barrels and shaders', () => {
+    const imports = importsUnder('chapters');
+    expect(imports.length).toBeGreaterThan(100);
+    const bad = imports.filter((i) => {
+      const chapter = /^src\/chapters\/([^/]+)\//.exec(i.from)?.[1];
+      if (i.to === GL || i.to === MATH || i.to?.startsWith('public/shaders/')) return false;
+      return !(chapter && i.to?.startsWith(`src/chapters/${chapter}/`));
     });
     expect(bad.map(show)).toEqual([]);
   });
 
-  it('the known exceptions are still needed (remove them from KNOWN when they go)', () => {
-    const all = new Set(edges('chapters').map(show));
-    expect(Object.keys(KNOWN).filter((k) => !all.has(k))).toEqual([]);
+  it('the site imports only its own folder and the src/gl and src/math barrels', () => {
+    const imports = importsUnder('site');
+    expect(imports.length).toBeGreaterThan(30);
+    const bad = imports.filter((i) => !(i.to === GL || i.to === MATH || i.to?.startsWith('src/site/')) && !(show(i) in KNOWN));
+    expect(bad.map(show)).toEqual([]);
+  });
+
+  it('the known exceptions are still made (remove an entry from KNOWN when its import goes)', () => {
+    const made = new Set([...importsUnder('chapters'), ...importsUnder('site')].map(show));
+    expect(Object.keys(KNOWN).filter((k) => !made.has(k))).toEqual([]);
   });
 
   it('src/gl imports nothing of src/chapters or src/site', () => {
-    expect(edges('gl').filter((e) => /^src\/(chapters|site)(\/|$)/.test(e.to)).map(show)).toEqual([]);
+    expect(importsUnder('gl').filter((i) => /^src\/(chapters|site)(\/|$)/.test(i.to ?? '')).map(show)).toEqual([]);
   });
 
   it('src/math imports nothing of src/gl, src/chapters or src/site', () => {
-    expect(edges('math').filter((e) => /^src\/(gl|chapters|site)(\/|$)/.test(e.to)).map(show)).toEqual([]);
+    expect(importsUnder('math').filter((i) => /^src\/(gl|chapters|site)(\/|$)/.test(i.to ?? '')).map(show)).toEqual([]);
   });
 });
