@@ -104,13 +104,48 @@ describe('linkParams / applyLink', () => {
     expect(a.value).toBe(3);
   });
 
-  it('never throws on garbage', () => {
-    fc.assert(fc.property(fc.string(), fc.string(), (search, id) => {
+  it('counts every parameter of the figure as taken or refused, exactly as it should', () => {
+    // The figure's own parameters with a value of the part's kind or not, a name no part has or
+    // one given twice (the first counts); other figures' parameters, also one whose id starts alike.
+    const VALID: Record<string, fc.Arbitrary<string>> = {
+      a: finite.map((x) => encode(x)!), b: fc.boolean().map((x) => encode(x)!), m: finite.map((x) => encode([[x]])!), s: fc.string(),
+    };
+    const INVALID: Record<string, string[]> = { a: ['', 'abc', '1e', 'Infinity', '0x10'], b: ['', 'ja', 'true', '1'], m: ['', '1_2', '1~2', 'x'], s: [] };
+    const entry = fc.oneof(
+      fc.constantFrom('a', 'b', 'm', 's').chain((key) => VALID[key]!.map((text) => ({ figure: 'fig-x', key, text, valid: true }))),
+      fc.constantFrom('a', 'b', 'm').chain((key) => fc.constantFrom(...INVALID[key]!).map((text) => ({ figure: 'fig-x', key, text, valid: false }))),
+      fc.string().map((text) => ({ figure: 'fig-x', key: 'unbekannt', text, valid: false })),
+      fc.tuple(fc.constantFrom('fig-y', 'fig-x2', 'fig'), fc.constantFrom('a', 'b'), fc.string()).map(([figure, key, text]) => ({ figure, key, text, valid: false })),
+    );
+    fc.assert(fc.property(fc.array(entry, { maxLength: 12 }), (entries) => {
       const parts = [part('a', 1), part('b', true), part('m', [[1]]), part('s', 'x')];
-      const r = applyLink(id, search, parts);
-      expect(r.taken + r.refused).toBeGreaterThanOrEqual(0);
-      for (const p of parts) expect(p.value === undefined).toBe(false);
+      const seen = new Set<string>();
+      let taken = 0;
+      let refused = 0;
+      for (const e of entries.filter((e) => e.figure === 'fig-x')) {
+        if (e.valid && !seen.has(e.key)) taken++;
+        else refused++;
+        seen.add(e.key);
+      }
+      const search = queryString(entries.map((e) => [`${e.figure}.${e.key}`, e.text]));
+      expect(applyLink('fig-x', search, parts), search).toEqual({ taken, refused });
     }));
-    expect(() => applyLink('fig-x', '?fig-x.a=%E0%A4%A', [part('a', 1)])).not.toThrow();
+  });
+
+  it('never throws on garbage: every parameter of the figure is counted, every part keeps a value of its kind', () => {
+    const sameKind = (value: unknown, like: unknown): boolean => (Array.isArray(like)
+      ? Array.isArray(value) && value.length === like.length && value.every((v, i) => sameKind(v, like[i]))
+      : typeof value === typeof like && (typeof value !== 'number' || Number.isFinite(value)));
+    const initial = [1, true, [[1]], 'x'];
+    fc.assert(fc.property(fc.string(), fc.string(), (search, id) => {
+      const parts = [part('a', initial[0]), part('b', initial[1]), part('m', initial[2]), part('s', initial[3])];
+      const r = applyLink(id, search, parts);
+      // what applyLink reads the search as: the parameters named `<id>.<something>`
+      const own = [...new URLSearchParams(search).keys()].filter((name) => name.startsWith(`${id}.`)).length;
+      expect(r.taken + r.refused, search).toBe(own);
+      expect(r.taken).toBeLessThanOrEqual(parts.length);
+      parts.forEach((p, i) => expect(sameKind(p.value, initial[i]), `${p.key} = ${JSON.stringify(p.value)}`).toBe(true));
+    }));
+    expect(applyLink('fig-x', '?fig-x.a=%E0%A4%A', [part('a', 1)])).toEqual({ taken: 0, refused: 1 });
   });
 });
