@@ -20,9 +20,28 @@ describe('the place last read', () => {
       JSON.stringify({ ...place, section: { ...place.section, title: 7 } })]) {
       expect(parsePlace(text), String(text)).toBeNull();
     }
-    fc.assert(fc.property(fc.string(), (text) => {
+    // Stored values of about the right shape, so that some are taken: what is taken is exactly the
+    // place stored, with a chapter number, a section number and an anchor of their form.
+    const section = fc.record({
+      nr: fc.oneof(fc.stringMatching(/^\d{1,2}(\.\d{1,2}){0,2}$/), fc.string()),
+      title: fc.oneof(fc.string({ maxLength: 200 }), fc.string({ minLength: 201, maxLength: 240 }), fc.integer()),
+      id: fc.oneof(fc.stringMatching(/^[\w-]{1,80}$/), fc.string()),
+    }, { requiredKeys: ['nr', 'title'] });
+    const stored = fc.record({ chapter: fc.oneof(fc.integer({ min: -1, max: 9 }), fc.double(), fc.string()), section: fc.oneof(fc.constant(null), section) }, { requiredKeys: ['chapter'] });
+    let taken = 0;
+    fc.assert(fc.property(fc.oneof(stored.map((v) => JSON.stringify(v)), fc.json(), fc.string()), (text) => {
       const p = parsePlace(text);
-      if (p) expect(Number.isInteger(p.chapter)).toBe(true);
-    }));
+      if (p === null) return;
+      taken++;
+      const v = JSON.parse(text) as { chapter: number; section?: { nr: string; title: string; id: string } | null };
+      expect(p, text).toEqual({ chapter: v.chapter, section: v.section ? { nr: v.section.nr, title: v.section.title, id: v.section.id } : null });
+      expect(Number.isInteger(p.chapter) && p.chapter >= 1, text).toBe(true);
+      if (p.section) {
+        expect(p.section.nr).toMatch(/^\d+(\.\d+)*$/);
+        expect(p.section.id).toMatch(/^[\w-]{1,80}$/);
+        expect(p.section.title.length).toBeLessThanOrEqual(200);
+      }
+    }), { numRuns: 500 });
+    expect(taken, 'stored places taken').toBeGreaterThan(5);
   });
 });

@@ -77,9 +77,23 @@ describe('steps and moves in a figure link', () => {
     }
     expect(parseSteps(Array(101).fill('dz15').join('_'), parseStep)).toBeUndefined();
     expect(parseSteps(Array(100).fill('dz15').join('_'), parseStep)).toHaveLength(100);
-    fc.assert(fc.property(fc.string(), (text) => {
+    // Text made of what moves are made of, so that some of it reads: whatever is taken is a list
+    // of moves within the sliders' range that writes back to the same list.
+    const amount = fc.oneof(
+      { arbitrary: fc.integer({ min: -100, max: 100 }).map(String), weight: 5 },
+      { arbitrary: fc.integer({ min: -400, max: 400 }).map(String), weight: 3 },
+      fc.double().map(String),
+      fc.constantFrom('', '1e3', '0x10', 'Infinity', '-', '1.5.2'),
+    );
+    const token = fc.tuple(fc.constantFrom('a', 'r', 'a', 'r', 'x'), fc.constantFrom('d', 't', 'd', 't', 's'), fc.constantFrom('x', 'y', 'z', 'w'), amount).map((t) => t.join(''));
+    let read = 0;
+    fc.assert(fc.property(fc.oneof(fc.array(token, { minLength: 1, maxLength: 3 }).map((ts) => ts.join('_')), fc.string()), (text) => {
       const list = parseSteps(text, parseMove);
-      if (list) for (const m of list) expect(Number.isFinite(m.amount)).toBe(true);
-    }));
+      if (list === undefined) return;
+      read++;
+      for (const m of list) expect(Math.abs(m.amount), text).toBeLessThanOrEqual(m.kind === 'rotate' ? 360 : 100);
+      expect(parseSteps(formatSteps(list, formatMove), parseMove), text).toEqual(list);
+    }), { numRuns: 500 });
+    expect(read, 'texts read as moves').toBeGreaterThan(10);
   });
 });
