@@ -1,13 +1,17 @@
-// The pages of the built site (dist/), for the suites that must cover every page.
+// The pages of the built site (dist/, or E2E_DIST as in playwright.config.ts), for the suites
+// that must cover every page.
 import { existsSync, readdirSync } from 'node:fs';
+import { join } from 'node:path';
 
-/** Every HTML page of dist/ to read: the top-level pages, then kapitel/1.html … in order (the print edition apart). */
+const dist = process.env.E2E_DIST ?? 'dist';
+
+/** Every HTML page of the built site to read: the top-level pages, then kapitel/1.html … in order (the print edition apart). */
 export function sitePages(): string[] {
-  if (!existsSync('dist/index.html')) throw new Error('dist/ is missing: build the site first (npm run test:e2e does)');
+  if (!existsSync(join(dist, 'index.html'))) throw new Error(`${dist}/ is missing: build the site first (npm run test:e2e does)`);
   // buch.html is the print edition: the chapters again in one document, printed by scripts/pdf.mts
-  const top = readdirSync('dist').filter((f) => f.endsWith('.html') && f !== 'buch.html').sort();
-  const chapters = existsSync('dist/kapitel')
-    ? readdirSync('dist/kapitel').filter((f) => f.endsWith('.html')).map((f) => `kapitel/${f}`)
+  const top = readdirSync(dist).filter((f) => f.endsWith('.html') && f !== 'buch.html').sort();
+  const chapters = existsSync(join(dist, 'kapitel'))
+    ? readdirSync(join(dist, 'kapitel')).filter((f) => f.endsWith('.html')).map((f) => `kapitel/${f}`)
       .sort((a, b) => a.localeCompare(b, 'de', { numeric: true }))
     : [];
   return [...top, ...chapters];
