@@ -121,7 +121,9 @@ test('references page: the notes\' four books and the sources of the additions',
   for (const id of ['ref-1', 'ref-2', 'ref-3', 'ref-4', 'ref-gles-texparameter', 'ref-shoemake']) await expect(page.locator(`#${id}`)).toBeVisible();
   await expect(page.locator('#ref-1')).toContainText('OpenGL Programming Guide');
   await expect(page.locator('#ref-4')).toContainText('Lengyel');
-  for (const a of await page.locator('main a[href^="https://"]').all()) await expect(a).toHaveAttribute('rel', 'noopener');
+  const outside = await page.locator('main a[href^="https://"]').all();
+  expect(outside.length, 'links to outside sources').toBeGreaterThan(3);
+  for (const a of outside) await expect(a).toHaveAttribute('rel', 'noopener');
   await page.locator('main a[href$="kapitel/8.html#s-8-2"]').first().click();
   await expect(page).toHaveURL(/kapitel\/8\.html#s-8-2$/);
 });
