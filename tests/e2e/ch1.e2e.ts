@@ -2,7 +2,7 @@
 // Every demo: a strict screenshot of its canvas in test mode (the HTML labels over the canvas are
 // hidden there, so fonts do not enter the baselines), and behaviour tests of its main controls.
 import { type Locator, type Page } from '@playwright/test';
-import { canvasOf, expect, expectEveryFigureMounted, hideLabels, openDemo, openPage, parseGerman, pictureWithoutLabels, readMatrix, readout, redrawn, setSlider, sliderOf, test } from './fixtures';
+import { canvasOf, countPixels, decodePng, everyFigureAgainstItsBaseline, expect, expectEveryFigureMounted, hideLabels, openDemo, openPage, parseGerman, pictureWithoutLabels, pixel, readMatrix, readout, redrawn, setSlider, sliderOf, test } from './fixtures';
 
 const DEMOS = [
   'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud', 'homogeneous',
@@ -13,13 +13,7 @@ async function labelTexts(figure: Locator): Promise<string[]> {
   return figure.locator('.gl-label:not([hidden])').allTextContents();
 }
 
-for (const name of DEMOS) {
-  test(`${name}: the picture matches its baseline`, async ({ page }) => {
-    const figure = await openDemo(page, `ch1/${name}`);
-    await hideLabels(page);
-    await expect(canvasOf(figure)).toHaveScreenshot(`${name}.png`);
-  });
-}
+everyFigureAgainstItsBaseline('ch1', DEMOS, { labels: 'hidden' });
 
 test('coordinate-systems: sliders move the Objekt-System (M) and the camera (V); the view switch shows the camera', async ({ page }) => {
   const figure = await openDemo(page, 'ch1/coordinate-systems');
@@ -181,19 +175,6 @@ test('primitives: the seven primitive types draw seven different pictures; the t
   }
 });
 
-/** RGBA of the pixel (col, line from the bottom) in a PNG of the canvas. */
-async function pixelAt(page: Page, png: Buffer, col: number, line: number): Promise<number[]> {
-  // An <img> from a data: URL (the site's CSP allows data: images, not fetching them).
-  return page.evaluate(async ({ b64, col, line }) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = new OffscreenCanvas(img.width, img.height).getContext('2d')!;
-    c.drawImage(img, 0, 0);
-    return [...c.getImageData(col, img.height - 1 - line, 1, 1).data];
-  }, { b64: png.toString('base64'), col, line });
-}
-
 test('pipeline: the steps reveal the stages; the computed pixel is where the GPU drew the vertex; viewport and clipping', async ({ page }) => {
   const figure = await openDemo(page, 'ch1/pipeline');
   const stage = (n: number) => figure.locator('.demo-text').nth(n - 1).locator('output');
@@ -214,8 +195,9 @@ test('pipeline: the steps reveal the stages; the computed pixel is where the GPU
   const [col, line] = /col (\d+), line (\d+)/.exec((await stage(7).textContent())!)!.slice(1).map(Number);
   expect(Math.abs(col! - (x0! + (w! / 2) * (ndc[0]! + 1)))).toBeLessThan(1.01);
   expect(Math.abs(line! - (y0! + (h! / 2) * (ndc[1]! + 1)))).toBeLessThan(1.01);
-  // The GPU drew the pink marker of A exactly there.
-  const [r, g, b] = await pixelAt(page, all, col!, line!);
+  // The GPU drew the pink marker of A exactly there (the screenshot's lines count from the top).
+  const shown = decodePng(all);
+  const [r, g, b] = pixel(shown, col!, shown.height - 1 - line!);
   expect(r).toBeGreaterThan(180);
   expect(g).toBeLessThan(140);
   expect(b).toBeGreaterThan(120);
@@ -252,30 +234,22 @@ test('transform-order: left M = R·T, right M = T·R (1.8.4); phi and d change b
   expect((await readMatrix(figure, 'rechts: M = T · R')).map((r) => r[3])).toEqual([-1, 0, 0, 1]);
 });
 
-/** Pixels of the white specular highlight on the blue sphere: red > 100 (the lit blue alone stays below 50). */
-async function brightPixels(page: Page, png: Buffer): Promise<number> {
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = new OffscreenCanvas(img.width, img.height).getContext('2d')!;
-    c.drawImage(img, 0, 0);
-    const m = 4;   // not the frame's border at the edges
-    const d = c.getImageData(m, m, img.width - 2 * m, img.height - 2 * m).data;
-    let n = 0;
-    for (let i = 0; i < d.length; i += 4) if (d[i]! > 100) n++;
-    return n;
-  }, png.toString('base64'));
+/**
+ * Pixels of the white specular highlight on the blue sphere in a screenshot: red > 100 (the lit
+ * blue alone stays below 50), 4 px from the edges (not the frame's border).
+ */
+function brightPixels(png: Buffer): number {
+  return countPixels(decodePng(png), ([r]) => r > 100, 4);
 }
 
 test('phong-gouraud: the highlight between the vertices shows with Phong and is lost with Gouraud, until the mesh is fine', async ({ page }) => {
   const figure = await openDemo(page, 'ch1/phong-gouraud');
   await expect(readout(figure, 'Vertices pro Kugel')).toHaveText('420');   // 6 · 10 · 7
-  expect(await brightPixels(page, await half(page, figure, 'left'))).toBeGreaterThan(20);
-  expect(await brightPixels(page, await half(page, figure, 'right'))).toBe(0);
+  expect(brightPixels(await half(page, figure, 'left'))).toBeGreaterThan(20);
+  expect(brightPixels(await half(page, figure, 'right'))).toBe(0);
   await setSlider(figure, 'Unterteilung (Sektoren)', '48');
   await expect(readout(figure, 'Vertices pro Kugel')).toHaveText('9216');   // 6 · 48 · 32
-  expect(await brightPixels(page, await half(page, figure, 'right'))).toBeGreaterThan(0);
+  expect(brightPixels(await half(page, figure, 'right'))).toBeGreaterThan(0);
   const before = await pictureWithoutLabels(figure);
   await canvasOf(figure).click();
   await redrawn(figure, () => page.keyboard.press('ArrowLeft'));

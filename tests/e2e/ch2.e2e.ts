@@ -1,7 +1,7 @@
 // Chapter 2 "Vektoren": every figure's picture in test mode (strict baselines), the main control
 // of each demo, the Cheops exercise with its figure, and the page as a whole.
 import type { Locator, Page } from '@playwright/test';
-import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, picture, redrawn, setSlider, test } from './fixtures';
+import { canvasOf, everyFigureAgainstItsBaseline, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, picture, redrawn, setSlider, test } from './fixtures';
 
 const DEMOS = [
   'ortsvektor', 'vector-algebra', 'segment-points', 'trace-points', 'translation', 'standardbasis', 'dot-angle', 'cheops',
@@ -48,12 +48,7 @@ async function at2d(figure: Locator, x: number, y: number, extent = 5): Promise<
 }
 
 test.describe('chapter 2 demos in test mode', () => {
-  for (const name of DEMOS) {
-    test(`${name}: picture`, async ({ page }) => {
-      const figure = await openDemo(page, `ch2/${name}`);
-      await expect(canvasOf(figure)).toHaveScreenshot(`${name}.png`);
-    });
-  }
+  everyFigureAgainstItsBaseline('ch2', DEMOS);
 });
 
 test.describe('chapter 2 demos: behaviour', () => {

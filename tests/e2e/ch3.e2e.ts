@@ -1,7 +1,7 @@
 // Chapter 3 "Matrix-Algebra": every demo's picture in test mode, its main control, the Falk
 // scheme's refusal of incompatible sizes, and the page as a whole.
 import { type Locator } from '@playwright/test';
-import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, readMatrix, redrawn, redrawnBelow, setSlider, test } from './fixtures';
+import { canvasOf, everyFigureAgainstItsBaseline, expect, expectEveryFigureMounted, openDemo, openPage, readMatrix, redrawn, redrawnBelow, setSlider, test } from './fixtures';
 
 const DEMOS = ['bitmap', 'falk', 'laws', 'planes'];
 
@@ -14,12 +14,7 @@ async function setCell(figure: Locator, name: string, row: number, col: number, 
   });
 }
 
-for (const name of DEMOS) {
-  test(`ch3/${name}: picture in test mode`, async ({ page }) => {
-    const figure = await openDemo(page, `ch3/${name}`);
-    await expect(canvasOf(figure)).toHaveScreenshot(`ch3-${name}.png`);
-  });
-}
+everyFigureAgainstItsBaseline('ch3', DEMOS, { prefix: 'ch3-' });
 
 test('bitmap: hovering a number marks its pixel and names a_ij; another picture redraws', async ({ page }) => {
   const figure = await openDemo(page, 'ch3/bitmap');

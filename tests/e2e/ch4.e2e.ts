@@ -1,7 +1,7 @@
 // Chapter 4 "Lineare Abbildungen": every demo's picture in test mode, its main control with
 // the numbers it must show, and the page as a whole.
 import { type Locator } from '@playwright/test';
-import { canvasOf, expect, expectEveryFigureMounted, openDemo, openPage, readMatrix, redrawn, setSlider, sliderOf, test } from './fixtures';
+import { canvasOf, everyFigureAgainstItsBaseline, expect, expectEveryFigureMounted, openDemo, openPage, readMatrix, redrawn, setSlider, sliderOf, test } from './fixtures';
 
 const DEMOS = ['basis-images', 'rotation-2d', 'axis-rotations', 'cross-projection', 'composition', 'inverse', 'rodrigues', 'row-column', 'euler', 'affine'];
 
@@ -21,12 +21,7 @@ function close(actual: number[][], expected: number[][], digits = 2): void {
   actual.forEach((row, i) => row.forEach((x, j) => expect(x).toBeCloseTo(expected[i]![j]!, digits)));
 }
 
-for (const name of DEMOS) {
-  test(`ch4/${name}: picture in test mode`, async ({ page }) => {
-    const figure = await openDemo(page, `ch4/${name}`);
-    await expect(canvasOf(figure)).toHaveScreenshot(`ch4-${name}.png`);
-  });
-}
+everyFigureAgainstItsBaseline('ch4', DEMOS, { prefix: 'ch4-' });
 
 test('basis images: the columns of A are T(e1), T(e2); dragging a tip moves a column; X\' stays a division point', async ({ page }) => {
   const figure = await openDemo(page, 'ch4/basis-images');

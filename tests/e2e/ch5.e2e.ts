@@ -3,7 +3,7 @@
 // controls, and the chapter page as a whole.
 import { type Locator } from '@playwright/test';
 import { Mat4 } from '../../src/math';
-import { canvasOf, expect, expectEveryFigureMounted, hideLabels, openDemo, openPage, pictureWithoutLabels, readMatrix, readout, readoutStartingWith, redrawn, setSlider, test } from './fixtures';
+import { canvasOf, everyFigureAgainstItsBaseline, expect, expectEveryFigureMounted, openDemo, openPage, pictureWithoutLabels, readMatrix, readout, readoutStartingWith, redrawn, setSlider, test } from './fixtures';
 
 const DEMOS = ['drehung-ebene', 'ortsbasis', 'erde', 'absolut-relativ', 'view-matrix', 'flugzeug', 'kamera', 'fernrohr'];
 
@@ -16,13 +16,7 @@ function rows(m: Mat4): number[][] {
   return [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => Number(m.get(r, c).toFixed(2)) + 0));
 }
 
-for (const name of DEMOS) {
-  test(`${name}: the picture matches its baseline`, async ({ page }) => {
-    const figure = await openDemo(page, `ch5/${name}`);
-    await hideLabels(page);
-    await expect(canvasOf(figure)).toHaveScreenshot(`${name}.png`);
-  });
-}
+everyFigureAgainstItsBaseline('ch5', DEMOS, { labels: 'hidden' });
 
 test('absolut-relativ: the switch gives M = S2·S1 or M = S1·S2 for the same steps, and the picture changes', async ({ page }) => {
   const figure = await openDemo(page, 'ch5/absolut-relativ');

@@ -1,7 +1,7 @@
 // Chapter 6 "Die Projektionsmatrix": a strict baseline of every demo's canvas in test mode (labels
 // hidden), behaviour tests of the main controls, and the chapter page as a whole.
 import { Mat4 } from '../../src/math';
-import { canvasOf, expect, expectEveryFigureMounted, hideLabels, openDemo, openPage, parseGerman, pictureWithoutLabels, readMatrix, readoutStartingWith, redrawn, setSlider, test } from './fixtures';
+import { canvasOf, everyFigureAgainstItsBaseline, expect, expectEveryFigureMounted, openDemo, openPage, parseGerman, pictureWithoutLabels, readMatrix, readoutStartingWith, redrawn, setSlider, test } from './fixtures';
 
 const DEMOS = ['fenstermodell', 'perspektive-division', 'frustum-clipping', 'tiefe', 'ortho-perspektive', 'viewport', 'stereo'];
 
@@ -9,13 +9,7 @@ function rows(m: Mat4, decimals = 3): number[][] {
   return [0, 1, 2, 3].map((r) => [0, 1, 2, 3].map((c) => Number(m.get(r, c).toFixed(decimals)) + 0));
 }
 
-for (const name of DEMOS) {
-  test(`${name}: the picture matches its baseline`, async ({ page }) => {
-    const figure = await openDemo(page, `ch6/${name}`);
-    await hideLabels(page);
-    await expect(canvasOf(figure)).toHaveScreenshot(`${name}.png`);
-  });
-}
+everyFigureAgainstItsBaseline('ch6', DEMOS, { labels: 'hidden' });
 
 test('frustum-clipping: moving near or right changes which bodies are cut, and the pictures change', async ({ page }) => {
   const figure = await openDemo(page, 'ch6/frustum-clipping');

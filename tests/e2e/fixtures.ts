@@ -13,8 +13,11 @@
 // or when a request left the site's origin. A test that expects a console error declares it:
 //   test.use({ allowConsoleErrors: [/Shader/] });
 import { test as base, expect, type Locator, type Page } from '@playwright/test';
+import { isReady } from './engines/in-page';
+import { canvasPicture, pixel, type Rgba } from './pixels';
 
 export { expect };
+export * from './pixels';
 
 interface GuardOptions {
   /** Console errors matching one of these do not fail the test. */
@@ -64,37 +67,9 @@ export async function expectEveryFigureMounted(page: Page, count: number): Promi
   await expect(page.locator('figure[data-demo][data-error]')).toHaveCount(0);
 }
 
-/** What a demo's canvas shows, read back through a 2D canvas. */
-export interface CanvasPixels {
-  /** The top-left pixel is opaque (a drawn frame is; an empty canvas is transparent). */
-  opaque: boolean;
-  /** More than one colour. */
-  varied: boolean;
-  /** Pixels whose r + g + b exceeds 150 (of 765): what stands out on a black background. */
-  bright: number;
-}
-
-export async function canvasPixels(canvas: Locator): Promise<CanvasPixels> {
-  return canvas.evaluate((el: HTMLCanvasElement) => {
-    const copy = document.createElement('canvas');
-    copy.width = el.width;
-    copy.height = el.height;
-    const ctx = copy.getContext('2d')!;
-    ctx.drawImage(el, 0, 0);
-    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
-    let varied = false;
-    let bright = 0;
-    for (let i = 0; i < data.length; i += 4) {
-      if (data[i] !== data[0] || data[i + 1] !== data[1] || data[i + 2] !== data[2]) varied = true;
-      if (data[i]! + data[i + 1]! + data[i + 2]! > 150) bright++;
-    }
-    return { opaque: data[3] !== 0, varied, bright };
-  });
-}
-
-/** Waits until the page in test mode reports every visible demo drawn (<html data-ready="true">). */
+/** Waits until the page in test mode reports every visible demo drawn (in-page.ts isReady). */
 export async function waitReady(page: Page): Promise<void> {
-  await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+  await page.waitForFunction(isReady);
 }
 
 /** Waits until the page has shown two more frames: what a change started has been laid out and drawn. */
@@ -131,6 +106,22 @@ export async function openDemoWithoutLabels(page: Page, name: string): Promise<L
   const figure = await openDemo(page, name);
   await hideLabels(page);
   return figure;
+}
+
+/**
+ * One test per demo `<chapter>/<name>` of `names`: its canvas in the gallery in test mode against
+ * the strict baseline `<prefix><name>.png` of the calling test file (playwright.config.ts
+ * snapshotPathTemplate). `labels: 'hidden'`: the HTML labels over the canvas are hidden first,
+ * so fonts stay out of the picture.
+ */
+export function everyFigureAgainstItsBaseline(chapter: string, names: readonly string[], { labels = 'shown', prefix = '' }: { labels?: 'shown' | 'hidden'; prefix?: string } = {}): void {
+  for (const name of names) {
+    // the demo's whole name in the title: Playwright reports these tests at this line, not in the chapter's file
+    test(`${chapter}/${name}: the picture matches its baseline`, async ({ page }) => {
+      const figure = await (labels === 'hidden' ? openDemoWithoutLabels : openDemo)(page, `${chapter}/${name}`);
+      await expect(canvasOf(figure)).toHaveScreenshot(`${prefix}${name}.png`);
+    });
+  }
 }
 
 /** The demo's canvas: the element to screenshot. */
@@ -173,20 +164,10 @@ export function sliderOf(figure: Locator, label: string): { range: Locator; numb
   return { range: control.locator('input[type="range"]'), number: control.locator('input.demo-number') };
 }
 
-/**
- * RGBA of the demo's canvas at (x, y) in canvas pixels (from the top left), read in the page by
- * drawing the canvas into a 2D canvas. Default: the centre.
- */
-export async function pixelAt(figure: Locator, x?: number, y?: number): Promise<[number, number, number, number]> {
-  return canvasOf(figure).evaluate((canvas: HTMLCanvasElement, [px, py]) => {
-    const c = document.createElement('canvas');
-    c.width = canvas.width;
-    c.height = canvas.height;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0);
-    const d = ctx.getImageData(px ?? canvas.width >> 1, py ?? canvas.height >> 1, 1, 1).data;
-    return [d[0]!, d[1]!, d[2]!, d[3]!] as [number, number, number, number];
-  }, [x, y] as const);
+/** RGBA of the demo's canvas at (x, y) in canvas pixels (from the top left). Default: the centre. */
+export async function pixelAt(figure: Locator, x?: number, y?: number): Promise<Rgba> {
+  const p = await canvasPicture(canvasOf(figure));
+  return pixel(p, x ?? p.width >> 1, y ?? p.height >> 1);
 }
 
 /** Types `value` into the number field of the slider `label`, presses Enter and waits for the redraw. */

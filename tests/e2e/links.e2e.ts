@@ -3,47 +3,22 @@
 // other figures at their start. Garbage links, the clipboard refused, no history entries.
 import { type Locator, type Page } from '@playwright/test';
 import { changeFigure, figureState, lastCopied, recordClipboard } from './engines/in-page';
-import { canvasOf, expect, glPathParam, openPage, test, twoFrames, waitReady } from './fixtures';
+import { canvasOf, canvasPicture, channelDifference, expect, fingerprint, glPathParam, openPage, samePixels, test, twoFrames, waitReady } from './fixtures';
 
 /** The text of figure `id` (readouts, matrices, tables, labels). */
 const textOf = async (page: Page, id: string) => (await page.evaluate(figureState, { id })).text;
-
-/** The canvas's pixels as drawn (the HTML labels over it aside): size and a hash, or all of them. */
-async function pixels(figure: Locator, all = false): Promise<{ size: string; hash: number; rgba: Buffer }> {
-  const { size, hash, base64 } = await canvasOf(figure).evaluate((canvas: HTMLCanvasElement, all: boolean) => {
-    const copy = document.createElement('canvas');
-    copy.width = canvas.width;
-    copy.height = canvas.height;
-    const ctx = copy.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0);
-    const { data } = ctx.getImageData(0, 0, copy.width, copy.height);
-    let hash = 0;
-    for (let i = 0; i < data.length; i++) hash = (Math.imul(hash, 31) + data[i]!) | 0;
-    let text = '';
-    for (let i = 0; all && i < data.length; i += 0x8000) text += String.fromCharCode(...data.subarray(i, i + 0x8000));
-    return { size: `${copy.width}x${copy.height}`, hash, base64: btoa(text) };
-  }, all);
-  return { size, hash, rgba: Buffer.from(base64, 'base64') };
-}
 
 /**
  * The same picture: a figure's first frame and a later frame of the same state may round a few
  * channels the other way (by 1 of 255: SwiftShader, as with the chromium-element path), nothing more.
  */
 async function expectSamePicture(first: Locator, second: Locator, what: string): Promise<void> {
-  let [a, b] = [await pixels(first), await pixels(second)];
-  expect(b.size, what).toBe(a.size);
-  if (a.hash === b.hash) return;
-  [a, b] = [await pixels(first, true), await pixels(second, true)];
-  let off = 0;
-  let most = 0;
-  for (let i = 0; i < a.rgba.length; i++) {
-    const d = Math.abs(a.rgba[i]! - b.rgba[i]!);
-    if (d) off++;
-    if (d > most) most = d;
-  }
+  const [a, b] = [await canvasPicture(canvasOf(first)), await canvasPicture(canvasOf(second))];
+  expect(`${b.width}x${b.height}`, what).toBe(`${a.width}x${a.height}`);
+  if (samePixels(a, b)) return;
+  const { most, share } = channelDifference(a, b);
   expect(most, `${what}: the largest difference of a channel`).toBeLessThanOrEqual(1);
-  expect(off / a.rgba.length, `${what}: channels off by 1`).toBeLessThan(0.05);
+  expect(share, `${what}: channels off by 1`).toBeLessThan(0.05);
 }
 
 async function drawn(figure: Locator): Promise<void> {
@@ -66,7 +41,7 @@ for (let n = 1; n <= 8; n++) {
     await openPage(page, `kapitel/${n}.html`);
     const ids = await figureIds(page);
     expect(ids.length).toBeGreaterThan(0);
-    const copied: { id: string; state: Awaited<ReturnType<typeof figureState>>; params: string; hash: number }[] = [];
+    const copied: { id: string; state: Awaited<ReturnType<typeof figureState>>; params: string; picture: string }[] = [];
     for (const id of ids) {
       const figure = page.locator(`#${id}`);
       await drawn(figure);
@@ -77,17 +52,17 @@ for (let n = 1; n <= 8; n++) {
       await expect(figure.locator('.demo-link-line')).toHaveText('Link kopiert.');
       const link = (await page.evaluate(lastCopied))!;
       expect(link, 'the figure\'s anchor, only its own state').toMatch(new RegExp(`/kapitel/${n}\\.html\\?test(&${id}\\.[\\w-]+=[^&#]+)*#${id}$`));
-      copied.push({ id, state, params: link.slice(link.indexOf('?test') + 5, link.indexOf('#')), hash: (await pixels(figure)).hash });
+      copied.push({ id, state, params: link.slice(link.indexOf('?test') + 5, link.indexOf('#')), picture: fingerprint(await canvasPicture(canvasOf(figure))) });
     }
 
     const other = await context.newPage();
     await other.goto(`kapitel/${n}.html?test${glPathParam()}${copied.map((c) => c.params).join('')}#${ids[0]}`);
     await waitReady(other);
-    for (const { id, state, hash } of copied) {
+    for (const { id, state, picture } of copied) {
       const restored = other.locator(`#${id}`);
       await drawn(restored);
       expect(await other.evaluate(figureState, { id }), `${id}: its controls' values and its text`).toEqual(state);
-      if ((await pixels(restored)).hash !== hash) {
+      if (fingerprint(await canvasPicture(canvasOf(restored))) !== picture) {
         await drawn(page.locator(`#${id}`));    // the first page's picture again, to compare pixel by pixel
         await expectSamePicture(page.locator(`#${id}`), restored, `${id}: the same picture`);
       }

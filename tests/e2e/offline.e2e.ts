@@ -12,7 +12,7 @@ import { join, relative, resolve } from 'node:path';
 import type { Browser, BrowserContext, Page } from '@playwright/test';
 import { generateServiceWorker, notPrecached, serviceWorkerFile } from '../../src/site/build/service-worker';
 import { serveSite } from '../../scripts/serve-site.mts';
-import { expect, guardPage, test } from './fixtures';
+import { expect, guardPage, test, waitReady } from './fixtures';
 
 const dist = resolve(process.env.E2E_DIST ?? 'dist');
 const updateText = 'Neue Version verfügbar – neu laden';
@@ -81,7 +81,7 @@ test('after one visit every page reads offline: text, fonts, figures and the sea
       const t0 = Date.now();
       await page.goto(`${path}?test`);
       await expect(page.locator('h1').first(), path).toBeVisible();
-      await page.waitForFunction(() => document.documentElement.dataset.ready === 'true');
+      await waitReady(page);
       const fonts = await page.evaluate(async () => {
         await document.fonts.ready;
         return [...document.fonts].filter((f) => f.status === 'error').map((f) => f.family);

@@ -1,14 +1,9 @@
 // The notes' four programs (1.8): strict screenshots and their behaviour.
-import { canvasOf, expect, openDemo, openPage, pixelAt, readMatrix, redrawn, sliderOf, step, test } from './fixtures';
+import { canvasOf, canvasPicture, everyFigureAgainstItsBaseline, expect, openDemo, openPage, pixelAt, readMatrix, redrawn, samePixels, sliderOf, step, test } from './fixtures';
 
 const PROGRAMS = ['my-first-gl', 'my-first-2d', 'rotating-triangle', 'my-first-3d'];
 
-for (const name of PROGRAMS) {
-  test(`${name}: the picture matches its baseline`, async ({ page }) => {
-    const figure = await openDemo(page, `ch1/${name}`);
-    await expect(canvasOf(figure)).toHaveScreenshot(`${name}.png`);
-  });
-}
+everyFigureAgainstItsBaseline('ch1', PROGRAMS);
 
 test('my-first-gl shows the GL and GLSL versions and its clear colour', async ({ page }) => {
   const figure = await openDemo(page, 'ch1/my-first-gl');
@@ -235,17 +230,8 @@ test('two demos of one shader pair share its program, each with its own uniforms
 
 test('rotating-triangle: frames in motion are drawn without multisampling, the frame at rest with it, as before', async ({ page }) => {
   const figure = await openDemo(page, 'ch1/rotating-triangle');
-  const moving = () => page.evaluate(() => window.__gl!.stats().demos[0]!.moving);
   // Read in the same task as the frame landed, before the frame at rest can replace it.
-  const picture = (steps: number) => page.evaluate(async (n) => {
-    if (n > 0) await window.__gl!.step(n);
-    const shown = document.querySelector<HTMLCanvasElement>('figure canvas.demo-canvas')!;
-    const copy = document.createElement('canvas');
-    copy.width = shown.width;
-    copy.height = shown.height;
-    copy.getContext('2d')!.drawImage(shown, 0, 0);
-    return { moving: window.__gl!.stats().demos[0]!.moving, png: copy.toDataURL() };
-  }, steps);
+  const picture = (steps: number) => canvasPicture(canvasOf(figure), { steps });
   const phi = sliderOf(figure, 'Drehwinkel φ').number;
   const setPhi = (value: string) => redrawn(figure, async () => {
     await phi.fill(value);
@@ -260,10 +246,10 @@ test('rotating-triangle: frames in motion are drawn without multisampling, the f
   await figure.locator('.demo-play').click();
   const rough30 = await picture(30);
   expect(rough30.moving).toBe(true);
-  expect(rough30.png).not.toEqual(still30.png);            // the same triangle at 30°, its edges unsmoothed
+  expect(samePixels(rough30, still30)).toBe(false);        // the same triangle at 30°, its edges unsmoothed
   // At rest: drawn again, multisampled. Polled, as a click may start one more frame in motion
   // just after `moving` was read.
-  const atRest = async () => { const p = await picture(0); return !p.moving && p.png === still30.png; };
+  const atRest = async () => { const p = await picture(0); return !p.moving && samePixels(p, still30); };
   await expect.poll(atRest).toBe(true);
   await figure.locator('.demo-play').click();              // paused
   await expect.poll(atRest).toBe(true);

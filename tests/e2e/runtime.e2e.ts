@@ -1,30 +1,25 @@
 // The GL runtime: one shared context for many demos, state isolation, context loss, shader
 // errors, unknown demos, idle pages, disposal.
 import { type Page } from '@playwright/test';
-import { canvasOf, expect, glPathParam, openDemo, openPage, pixelAt, redrawn, test, twoFrames, waitReady } from './fixtures';
+import { blank, canvasOf, canvasPicture, colours, expect, fingerprint, glPathParam, openDemo, openPage, pixelAt, redrawn, test, twoFrames, waitReady } from './fixtures';
 import { readingPages } from './site-pages';
 
 const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
 
-/** Per canvas: a hash of its pixels and the number of distinct colours (1 = blank or uniform). */
-async function pictures(page: Page): Promise<{ demo: string; hash: number; colours: number; sample: number[] }[]> {
-  return page.locator('figure[data-demo]').evaluateAll((figures) => figures.map((f) => {
-    const canvas = f.querySelector('canvas')!;
-    const c = document.createElement('canvas');
-    c.width = canvas.width;
-    c.height = canvas.height;
-    const ctx = c.getContext('2d')!;
-    ctx.drawImage(canvas, 0, 0);
-    const data = ctx.getImageData(0, 0, c.width, c.height).data;
-    let hash = 0;
-    const colours = new Set<number>();
-    for (let i = 0; i < data.length; i += 4) {
-      const rgba = ((data[i]! << 24) | (data[i + 1]! << 16) | (data[i + 2]! << 8) | data[i + 3]!) >>> 0;
-      hash = (Math.imul(hash, 31) + rgba) | 0;
-      if (colours.size < 50) colours.add(rgba);
-    }
-    return { demo: (f as HTMLElement).dataset.demo!, hash, colours: colours.size, sample: [...colours].slice(0, 3), size: [canvas.width, canvas.height, canvas.clientWidth] };
-  }));
+/**
+ * Per figure: its demo, a fingerprint of its canvas's pixels, the number of distinct colours (1 =
+ * blank or uniform; counted up to 50) with the first three, and the canvas's size.
+ */
+async function pictures(page: Page): Promise<{ demo: string; picture: string; blank: boolean; colours: number; sample: number[]; size: string }[]> {
+  const figures = page.locator('figure[data-demo]');
+  const shown = await figures.evaluateAll((fs) => fs.map((f) => ({ demo: (f as HTMLElement).dataset.demo!, cssWidth: f.querySelector('canvas.demo-canvas')!.clientWidth })));
+  const out = [];
+  for (const [i, { demo, cssWidth }] of shown.entries()) {
+    const p = await canvasPicture(canvasOf(figures.nth(i)));
+    const seen = colours(p, 50);
+    out.push({ demo, picture: fingerprint(p), blank: blank(p), colours: seen.length, sample: seen.slice(0, 3), size: `${p.width}x${p.height}, ${cssWidth} CSS px wide` });
+  }
+  return out;
 }
 
 test('40 demos on one page: one WebGL context, none blank, none lost, equal demos give equal pictures', async ({ page }) => {
@@ -42,12 +37,12 @@ test('40 demos on one page: one WebGL context, none blank, none lost, equal demo
   for (const s of shots) {
     if (s.demo === 'ch1/my-first-gl') expect(s.colours, JSON.stringify(s)).toBe(1);      // the uniform clear colour...
     else expect(s.colours, s.demo).toBeGreaterThan(10);                        // ...the others draw
-    expect(s.hash, `${s.demo} is not all zero`).not.toBe(0);
+    expect(s.blank, `${s.demo} is not all zero`).toBe(false);
   }
   // No demo leaks GL state into the next: all ten copies of a demo look exactly alike.
   for (const name of FOUR.split(',')) {
     const copies = shots.filter((s) => s.demo === name);
-    expect(new Set(copies.map((s) => s.hash)).size, JSON.stringify(copies)).toBe(1);
+    expect(new Set(copies.map((s) => s.picture)).size, JSON.stringify(copies)).toBe(1);
   }
   expect(await page.locator('[data-error]').count()).toBe(0);
 });

@@ -4,9 +4,8 @@
 import { readFileSync, existsSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
-import { PNG } from 'pngjs';
 import { readingPages } from './site-pages';
-import { twoFrames, waitReady } from './fixtures';
+import { countPixels, decodePng, twoFrames, waitReady } from './fixtures';
 
 const pages = ['index.html', 'kapitel/1.html', 'glossar.html'];
 
@@ -327,13 +326,10 @@ test('a link at the edge of a paragraph laid out late shows its whole focus ring
     return { ring: getComputedStyle(a).outlineColor, x: r.left, y: r.top, height: r.height };
   });
   // the strip 2 to 5 px left of the paragraph, where the ring (3 px, 2 px away) is drawn
-  const strip = PNG.sync.read(await page.screenshot({ clip: { x: x - 5, y: y + 2, width: 3, height: height - 4 } }));
+  const strip = decodePng(await page.screenshot({ clip: { x: x - 5, y: y + 2, width: 3, height: height - 4 } }));
   const [r, g, b] = ring.match(/\d+/g)!.map(Number);
-  let ringPixels = 0;
-  for (let k = 0; k < strip.data.length; k += 4) {
-    if (Math.abs(strip.data[k]! - r!) + Math.abs(strip.data[k + 1]! - g!) + Math.abs(strip.data[k + 2]! - b!) < 40) ringPixels++;
-  }
-  expect(ringPixels, `pixels of the ring ${ring} left of the paragraph`).toBeGreaterThan((strip.data.length / 4) / 2);
+  const ringPixels = countPixels(strip, ([sr, sg, sb]) => Math.abs(sr - r!) + Math.abs(sg - g!) + Math.abs(sb - b!) < 40);
+  expect(ringPixels, `pixels of the ring ${ring} left of the paragraph`).toBeGreaterThan((strip.width * strip.height) / 2);
 });
 
 

@@ -22,6 +22,8 @@ export interface Engine {
    * not refer to anything outside itself: it is sent as source text.
    */
   run<T>(fn: (...args: never[]) => T | Promise<T>, ...args: unknown[]): Promise<T>;
+  /** Waits until `predicate` (in-page.ts, e.g. isReady) holds in the page: asked every 20 ms, for at most 60 s. */
+  waitFor(predicate: () => boolean): Promise<void>;
   /** Clicks the element `selector` as the reader would (a real click: the page gets user activation). */
   click(selector: string): Promise<void>;
   /** Presses a key on the element `selector` (focused first) as the reader would. */
@@ -51,6 +53,17 @@ function source(fn: (...args: never[]) => unknown, args: unknown[]): string {
   return `(${fn.toString()})(...${JSON.stringify(args)})`;
 }
 
+/** The source of a wait in the page until `predicate` holds (the polling is the page's own, no driver round trip per look). */
+function waitSource(predicate: () => boolean): string {
+  return `(async (holds) => {
+    const t0 = performance.now();
+    while (!holds()) {
+      if (performance.now() - t0 > 60_000) throw new Error(${JSON.stringify(`${predicate.name} never held in 60 s`)});
+      await new Promise((r) => setTimeout(r, 20));
+    }
+  })(${predicate.toString()})`;
+}
+
 // Firefox reports a MathML element as invalid when it lays the page out while its parser has read
 // only part of that element (a <mover> with its first child so far): now and then, on a long
 // page. The parsed page's MathML is checked on its own (in-page.ts, mathmlProblems).
@@ -76,6 +89,10 @@ class Firefox implements Engine {
 
   async run<T>(fn: (...args: never[]) => T | Promise<T>, ...args: unknown[]): Promise<T> {
     return (await this.page.evaluate(source(fn, args))) as T;
+  }
+
+  async waitFor(predicate: () => boolean): Promise<void> {
+    await this.page.evaluate(waitSource(predicate));
   }
 
   async click(selector: string): Promise<void> {
@@ -125,10 +142,18 @@ class WebKit implements Engine {
     await this.driver.get(url);
   }
 
-  async run<T>(fn: (...args: never[]) => T | Promise<T>, ...args: unknown[]): Promise<T> {
+  run<T>(fn: (...args: never[]) => T | Promise<T>, ...args: unknown[]): Promise<T> {
+    return this.evaluate<T>(source(fn, args));
+  }
+
+  async waitFor(predicate: () => boolean): Promise<void> {
+    await this.evaluate(waitSource(predicate));
+  }
+
+  private async evaluate<T>(expression: string): Promise<T> {
     const answer = (await this.driver.executeAsyncScript(
       `const done = arguments[arguments.length - 1];
-       Promise.resolve().then(() => ${source(fn, args)})
+       Promise.resolve().then(() => ${expression})
          .then((value) => done({ value }), (error) => done({ error: String(error && error.stack || error) }));`,
     )) as { value?: T; error?: string };
     if (answer.error !== undefined) throw new Error(`in WebKit: ${answer.error}`);

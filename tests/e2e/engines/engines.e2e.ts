@@ -10,9 +10,10 @@
 import { writeFileSync } from 'node:fs';
 import { engineTest, ENGINES } from './bench';
 import { type EngineName } from './drivers';
-import { figureNames, type FigureShot, firstSlider, frameCounts, glError, glPath, loseAndRestore, mathmlProblems, pageErrors, ready, shootFigure } from './in-page';
+import { figureNames, firstSlider, frameCounts, glError, glPath, isReady, loseAndRestore, mathmlProblems, pageErrors } from './in-page';
 import { decodeDataUrl, drawsLike, layoutDifference, layoutProblems } from './layout';
-import { expect, test } from '../fixtures';
+import { type FigureShot, inPlaywright, type RunInPage, shootFigure } from './shoot';
+import { expect, test, waitReady } from '../fixtures';
 import { readingPages } from '../site-pages';
 
 /** The path each engine's features lead to today (Firefox 153: cropped bitmaps show uncropped; WebKitGTK: no WebGL2 on OffscreenCanvas). */
@@ -61,23 +62,25 @@ for (const path of readingPages()) {
     test.setTimeout(420_000);
     // Chromium's pictures of the same page: the reference.
     await page.goto(`${path}?test`);
-    await page.evaluate(ready);
+    await waitReady(page);
+    const inChromium = inPlaywright(page);
     const names = await page.evaluate(figureNames);
     expect(await page.evaluate(mathmlProblems), 'MathML in Chromium').toEqual([]);
     const reference: FigureShot[] = [];
-    for (let index = 0; index < names.length; index++) reference.push(await page.evaluate(shootFigure, { index, after: 0 }));
+    for (let index = 0; index < names.length; index++) reference.push(await shootFigure(inChromium, index, 0));
 
     for (const name of ENGINES) {
       const engine = bench.engines[name];
       bench.server.failures.length = 0;
       await engine.open(`${bench.base}${path}?test`);
-      await engine.run(ready);
+      await engine.waitFor(isReady);
+      const inEngine: RunInPage = (fn, arg) => engine.run(fn, arg);
       expect(await engine.run(figureNames)).toEqual(names);
       expect.soft(await engine.run(mathmlProblems), `${name}: MathML`).toEqual([]);
 
       const problems: string[] = [];
       for (let index = 0; index < names.length; index++) {
-        const shot = await engine.run(shootFigure, { index, after: 0 });
+        const shot = await shootFigure(inEngine, index, 0);
         const ref = reference[index]!;
         if (shot.error !== null) {
           problems.push(`${shot.demo}: failed: ${shot.error}`);
@@ -123,7 +126,7 @@ for (const path of readingPages()) {
         const { losses, restores } = await engine.run(loseAndRestore);
         expect.soft([losses, restores], `${name}: context lost and restored`).toEqual([1, 1]);
         for (const index of new Set([names.length - 1, 0])) {
-          const shot = await engine.run(shootFigure, { index, after: before[index]! });
+          const shot = await shootFigure(inEngine, index, before[index]!);
           expect.soft(shot.error, `${name}: ${shot.demo} after the context loss`).toBeNull();
           expect.soft(drawsLike(decodeDataUrl(reference[index]!.png), decodeDataUrl(shot.png)), `${name}: ${shot.demo} draws after the context loss`).toBe(true);
         }

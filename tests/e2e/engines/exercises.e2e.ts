@@ -2,7 +2,7 @@
 // a real click on "Prüfen" (the typed values set as a reader's typing sets them), a figure's state
 // through its link; the progress is kept over a reload.
 import { engineTest, ENGINES } from './bench';
-import { clearVerdict, exercisesReady, exerciseVerdict, figureDrawn, fillExercise, pageErrors, ready } from './in-page';
+import { clearVerdict, exercisesReady, exerciseVerdict, figureDrawn, fillExercise, isReady, pageErrors } from './in-page';
 import { expect, test } from '../fixtures';
 import type { ChapterAnswers, TypedInput } from '../../exercises/answers';
 
@@ -20,7 +20,7 @@ engineTest('every kind of exercise is answered wrong and right in Firefox and We
       const engine = bench.engines[engineName];
       const open = async (query: string): Promise<void> => {
         await engine.open(`${bench.base}kapitel/${chapter}.html${query === '' ? '?test' : `${query}&test`}`);
-        await engine.run(ready);
+        await engine.waitFor(isReady);
         expect(await engine.run(exercisesReady, { count: 4 }), `${engineName}: forms`).toBeGreaterThanOrEqual(4);
       };
       await open('');

@@ -1,14 +1,15 @@
 // Functions that run inside the page, the same in Chromium (Playwright's page.evaluate), Firefox
 // and WebKit (drivers.ts): each takes one JSON argument and refers to nothing outside itself.
 
-export interface FigureShot {
+/** A figure in view as it stands once drawn, besides its picture (canvasPng reads that from `canvas`). */
+export interface FigureShown {
   demo: string;
   error: string | null;
   frames: number;
   width: number;
   height: number;
-  /** The canvas as a PNG data URL, read back through a 2D canvas. */
-  png: string;
+  /** A selector of the figure's canvas. */
+  canvas: string;
   /** Visible labels: text, anchor (the labelled point) and the drawn box, in CSS px from the canvas's top left. */
   labels: { text: string; x: number; y: number; box: [number, number, number, number] }[];
 }
@@ -18,13 +19,12 @@ export function figureNames(): string[] {
   return [...document.querySelectorAll<HTMLElement>('figure[data-demo]')].map((f) => f.dataset.demo ?? '');
 }
 
-/** Waits until test mode reports every visible demo drawn. */
-export async function ready(): Promise<void> {
-  const t0 = performance.now();
-  while (document.documentElement.dataset.ready !== 'true') {
-    if (performance.now() - t0 > 60_000) throw new Error('the page never became ready');
-    await new Promise((r) => setTimeout(r, 20));
-  }
+/**
+ * Test mode reports every visible demo drawn (<html data-ready="true">): what every test waits
+ * for after opening a page, in Chromium by fixtures.ts waitReady, elsewhere by Engine.waitFor.
+ */
+export function isReady(): boolean {
+  return document.documentElement.dataset.ready === 'true';
 }
 
 /** The runtime path the page took (host.ts GlPath); null before any figure drew. */
@@ -32,8 +32,40 @@ export function glPath(): string | null {
   return window.__gl?.path ?? null;
 }
 
-/** Scrolls figure `index` into view, waits for a frame beyond `after` and returns its picture and labels. */
-export async function shootFigure({ index, after }: { index: number; after: number }): Promise<FigureShot> {
+/** What a canvas shows, as it leaves the page: a PNG (pixels.ts decodes it). */
+export interface CanvasPng {
+  width: number;
+  height: number;
+  /** A PNG data URL. */
+  png: string;
+  /** The frame was drawn in motion (host.ts); null outside test mode. */
+  moving: boolean | null;
+}
+
+/**
+ * The picture of a canvas (the HTML labels over it aside), copied into a 2D canvas and read back
+ * as a PNG: the one way the tests read a canvas's pixels. `target`: the canvas or a selector of
+ * it. `steps`: test mode first advances the page's animations by that many frames, and the
+ * picture is read in the same task as the last of them landed.
+ */
+export async function canvasPng(target: HTMLCanvasElement | string, { steps = 0 }: { steps?: number } = {}): Promise<CanvasPng> {
+  const canvas = typeof target === 'string' ? document.querySelector<HTMLCanvasElement>(target) : target;
+  if (!canvas) throw new Error(`no canvas ${String(target)}`);
+  if (steps > 0) await window.__gl!.step(steps);
+  const copy = document.createElement('canvas');
+  copy.width = canvas.width;
+  copy.height = canvas.height;
+  copy.getContext('2d')!.drawImage(canvas, 0, 0);
+  const demo = canvas.closest<HTMLElement>('figure[data-demo]')?.dataset.demo;
+  const moving = window.__gl?.stats().demos.find((d) => d.demo === demo)?.moving ?? null;
+  return { width: canvas.width, height: canvas.height, png: copy.toDataURL('image/png'), moving };
+}
+
+/**
+ * Scrolls figure `index` into view and waits for a frame beyond `after`; its state and labels
+ * then (its picture: canvasPng of `canvas`, as shootFigure in shoot.ts reads both).
+ */
+export async function figureShown({ index, after }: { index: number; after: number }): Promise<FigureShown> {
   const figure = document.querySelectorAll<HTMLElement>('figure[data-demo]')[index]!;
   const canvas = figure.querySelector<HTMLCanvasElement>('canvas.demo-canvas')!;
   canvas.scrollIntoView({ block: 'center' });
@@ -44,10 +76,7 @@ export async function shootFigure({ index, after }: { index: number; after: numb
   }
   // Whatever was scheduled with that frame (readouts, labels) has run after one more frame.
   await new Promise((r) => requestAnimationFrame(() => setTimeout(r, 0)));
-  const copy = document.createElement('canvas');
-  copy.width = canvas.width;
-  copy.height = canvas.height;
-  copy.getContext('2d')!.drawImage(canvas, 0, 0);
+  canvas.id ||= `engine-canvas-${index}`;
   const at = canvas.getBoundingClientRect();
   const labels = [...figure.querySelectorAll<HTMLElement>('.gl-label:not([hidden])')].map((label) => {
     const layer = label.offsetParent as HTMLElement;
@@ -66,7 +95,7 @@ export async function shootFigure({ index, after }: { index: number; after: numb
     frames: Number(figure.dataset.frames),
     width: canvas.width,
     height: canvas.height,
-    png: copy.toDataURL('image/png'),
+    canvas: `#${CSS.escape(canvas.id)}`,
     labels,
   };
 }

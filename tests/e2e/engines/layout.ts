@@ -158,13 +158,17 @@ export function layoutProblems(d: LayoutDifference, tolerance: LayoutDifference 
   return problems;
 }
 
-/** More than one colour, and opaque (a drawn frame is; an empty canvas is transparent). */
-export function drawsSomething(p: Picture): boolean {
-  if (p.data[3] === 0) return false;
+/** More than one colour (alpha aside). */
+export function varied(p: Picture): boolean {
   for (let i = 4; i < p.data.length; i += 4) {
     if (p.data[i] !== p.data[0] || p.data[i + 1] !== p.data[1] || p.data[i + 2] !== p.data[2]) return true;
   }
   return false;
+}
+
+/** More than one colour, and opaque (a drawn frame is; an empty canvas is transparent). */
+export function drawsSomething(p: Picture): boolean {
+  return p.data[3] !== 0 && varied(p);
 }
 
 /** Drawn like Chromium: varied where Chromium's picture is, else (a cleared canvas, 1.8.1) its one colour. */

@@ -5,9 +5,10 @@
 // and a swap (2.3), a matrix editor (3.8), an animation's play state (1.7), radio groups and
 // many sliders (8.2).
 import { engineTest, ENGINES } from './bench';
-import { changeFigure, figureState, lastCopied, linkLine, pageErrors, ready, recordClipboard, shootFigure } from './in-page';
+import { changeFigure, figureState, isReady, lastCopied, linkLine, pageErrors, recordClipboard } from './in-page';
 import { decodeDataUrl, drawsLike, layoutDifference, layoutProblems } from './layout';
-import { expect, test } from '../fixtures';
+import { inPlaywright, shootFigure } from './shoot';
+import { expect, test, waitReady } from '../fixtures';
 
 /** The demos, and buttons pressed after every control was changed (a step list ending in a rotation shows its axis). */
 const DEMOS: [string, string[]][] = [
@@ -26,7 +27,7 @@ for (const [demo, press] of DEMOS) {
     test.setTimeout(240_000);
     const id = `fig-${demo.replace(/\W+/g, '-')}`;
     await page.goto(`demos.html?demo=${demo}&test`);
-    await page.evaluate(ready);
+    await waitReady(page);
     await page.evaluate(recordClipboard);
     expect(await page.evaluate(changeFigure, { id })).toBeGreaterThan(0);
     for (const name of press) await page.locator(`#${id}`).getByRole('button', { name, exact: true }).click();
@@ -36,15 +37,15 @@ for (const [demo, press] of DEMOS) {
 
     // Chromium's own picture of the link: the reference.
     await page.goto(link);
-    await page.evaluate(ready);
-    const reference = await page.evaluate(shootFigure, { index: 0, after: 0 });
+    await waitReady(page);
+    const reference = await shootFigure(inPlaywright(page), 0, 0);
     const state = await page.evaluate(figureState, { id });
 
     for (const name of ENGINES) {
       const engine = bench.engines[name];
       await engine.open(`${bench.base}${link}`);
-      await engine.run(ready);
-      const shot = await engine.run(shootFigure, { index: 0, after: 0 });
+      await engine.waitFor(isReady);
+      const shot = await shootFigure((fn, arg) => engine.run(fn, arg), 0, 0);
       // The text once the figure has drawn (a texture's size is known when its image is in);
       // engines break the text of labels over a canvas into lines differently: its letters must agree.
       const letters = (text: string) => text.replace(/\s+/g, '');

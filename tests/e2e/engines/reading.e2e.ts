@@ -4,7 +4,7 @@
 // Safari), everything is laid out at once. Either way the paragraph in view stays where it is
 // while the reader scrolls up into text not laid out before.
 import { engineTest, ENGINES } from './bench';
-import { pageErrors, ready } from './in-page';
+import { isReady, pageErrors } from './in-page';
 import { expect, test } from '../fixtures';
 
 /** What the engine supports and does with the opening paragraph and one far below. */
@@ -51,7 +51,7 @@ engineTest('a long chapter in Firefox and WebKit: far prose laid out late only w
   for (const name of ENGINES) {
     const engine = bench.engines[name];
     await engine.open(`${bench.base}kapitel/2.html?test`);
-    await engine.run(ready);
+    await engine.waitFor(isReady);
     const layout = await engine.run(proseLayout);
     expect(layout.anchoring, `${name}: scroll anchoring`).toBe(name === 'firefox');
     expect(layout.opening, `${name}: the opening`).toBe('visible');
@@ -60,7 +60,7 @@ engineTest('a long chapter in Firefox and WebKit: far prose laid out late only w
     const late = await engine.run(scrollUp);
     await engine.open(`${bench.base}kapitel/2.html?test`);
     await engine.run(layOutEverything);
-    await engine.run(ready);
+    await engine.waitFor(isReady);
     expect(late, `${name}: moves of the text in view, scrolling up`).toEqual(await engine.run(scrollUp));
     expect.soft(await engine.run(pageErrors), `${name}: errors the page recorded`).toEqual([]);
     expect.soft(engine.consoleProblems(), `${name}: console errors and warnings`).toEqual([]);

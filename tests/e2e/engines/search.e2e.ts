@@ -1,7 +1,7 @@
 // The search in Firefox and WebKit: the key / opens it (its module and index load then), German
 // word forms are found and marked, a hit leads to its place on another page, Escape closes it.
 import { engineTest, ENGINES } from './bench';
-import { followLink, pageErrors, ready, searchFor, searchOpened, searchState } from './in-page';
+import { followLink, isReady, pageErrors, searchFor, searchOpened, searchState } from './in-page';
 import { expect, test } from '../fixtures';
 
 engineTest('the search finds "Matrizen", marks it, goes to the hit and closes with Escape in Firefox and WebKit', async ({ bench }) => {
@@ -9,7 +9,7 @@ engineTest('the search finds "Matrizen", marks it, goes to the hit and closes wi
   for (const engineName of ENGINES) {
     const engine = bench.engines[engineName];
     await engine.open(`${bench.base}glossar.html?test`);
-    await engine.run(ready);
+    await engine.waitFor(isReady);
     await engine.press('main', '/');
     expect(await engine.run(searchOpened), `${engineName}: opened with the focus in the field`).toEqual({ open: true, focus: 'search-input' });
     const found = await engine.run(searchFor, { query: 'Matrizen' });
