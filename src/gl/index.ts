@@ -17,6 +17,8 @@ export { Choice, type Control, Slider, Toggle } from './controls';
 export { PointFields, type PointFieldOptions } from './point-fields';
 export { MatrixReadout, TextReadout, type MatrixLike } from './readouts';
 export { formatNumber, formatQuaternion, formatShort, formatVector, parseNumber } from './format';
+export { whenIdle } from './idle';
+export { beforeSnapshotEvent } from './print';
 export { prefersReducedMotion, recordPageErrors, testMode } from './testmode';
 export * from './meshes';
 export * from './shapes';

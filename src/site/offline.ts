@@ -5,7 +5,7 @@
 // Only in a production build and only where the browser has service workers (detected, never
 // assumed); without them the site works as before, online.
 import './offline.css';
-import { whenIdle } from '../gl/idle';
+import { whenIdle } from '../gl';
 
 export const updateText = 'Neue Version verfügbar – neu laden';
 

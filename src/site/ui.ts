@@ -2,8 +2,7 @@
 // place and exercise progress, and print snapshots of the live figures. Everything else on the page was built at build time.
 import './math.css';
 import './site.css';
-import { whenIdle } from '../gl/idle';
-import { beforeSnapshotEvent } from '../gl/print';
+import { beforeSnapshotEvent, whenIdle } from '../gl';
 import { initProgress } from './progress';
 import { initReadingPlace, rememberSection } from './reading-place';
 import { forgetEvent, readStored, writeStored } from './storage';

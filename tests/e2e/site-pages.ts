@@ -1,10 +1,11 @@
-// The pages of the built site (dist/, or E2E_DIST as in playwright.config.ts), for the suites that must cover every page.
+// The pages of the built site (dist/, or E2E_DIST as in playwright.config.ts), for the suites
+// that must cover every page.
 import { existsSync, readdirSync } from 'node:fs';
 import { join } from 'node:path';
 
 const dist = process.env.E2E_DIST ?? 'dist';
 
-/** Every HTML page of dist/ to read: the top-level pages, then kapitel/1.html … in order (the print edition apart). */
+/** Every HTML page of the built site to read: the top-level pages, then kapitel/1.html … in order (the print edition apart). */
 export function sitePages(): string[] {
   if (!existsSync(join(dist, 'index.html'))) throw new Error(`${dist}/ is missing: build the site first (npm run test:e2e does)`);
   // buch.html is the print edition: the chapters again in one document, printed by scripts/pdf.mts
