@@ -2,7 +2,7 @@
 //   demos.html                                  list of every demo
 //   demos.html?demo=ch1/rotating-triangle       one demo
 //   demos.html?demo=ch1/my-first-2d,ch1/my-first-3d&repeat=10   several, each repeated (stress test)
-//   add &test for test mode (see src/gl/README.md); then window.__mountDemo(name) mounts one more
+//   add &test for test mode (see docs/test-mode.md); then window.__mountDemo(name) mounts one more
 import './gallery.css';
 import { demoLoaders } from './chapters/registry';
 import { mountFigures, recordPageErrors, testMode } from './gl';

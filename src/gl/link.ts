@@ -4,7 +4,7 @@
 // Names are the controls' German labels slugged (slug); values are written by kind (encode):
 // numbers as JavaScript writes them, on/off as `an`/`aus`, a choice as its value, a matrix as
 // rows joined by `~` of entries joined by `_` (`1_0~0_1`), a point as `x_y_z`. Nothing here
-// touches the DOM: demo.ts reads and writes the page's address. See src/gl/README.md.
+// touches the DOM: demo.ts reads and writes the page's address. See docs/figure-links.md.
 
 /** One thing of a figure that a link carries: a control, a dragged point, a demo's own state. */
 export interface LinkPart {

@@ -69,7 +69,7 @@ export function applyCameraStep(V: Mat4, S: Mat4, mode: Mode): Mat4 {
   return mode === 'absolut' ? V.postMultiply(inv) : V.preMultiply(inv);
 }
 
-// Steps in a figure link (demo.state, src/gl/README.md): `d` (Drehung) or `t` (Translation),
+// Steps in a figure link (demo.state, docs/figure-links.md): `d` (Drehung) or `t` (Translation),
 // the axis and the amount, e.g. `dz90` = R₃(90°), `tx-1.5` = T(−1,5; 0; 0); a list joined by `_`,
 // `keine` for none. A camera's or aeroplane's move adds the mode in front: `a` absolut, `r` relativ.
 const STEP_TEXT = /^([dt])([xyz])(-?\d+(?:\.\d+)?)$/;
