@@ -54,11 +54,14 @@ export default defineConfig({
     // The browser's own choice: in Chromium the shared context on an OffscreenCanvas, frames as ImageBitmaps.
     { name: 'chromium', testIgnore: '**/engines/**' },
     // The path WebKit takes (no WebGL2 on an OffscreenCanvas): the same baselines must hold on it.
+    // Only what the path changes runs here (tagged @every-path): every strict baseline, the GL
+    // errors after reading each figure, the shared programs' uniforms, motion and rest. The
+    // controls, readouts and page shell behave the same on every path and run once, above.
     {
       name: 'chromium-element',
       testMatch: ['**/ch[1-8].e2e.ts', '**/programs.e2e.ts', '**/gl-errors.e2e.ts'],
       metadata: { glPath: 'element+2d' },
-      grepInvert: /glossary term|one h1/,     // page-shell checks, the same on every path
+      grep: /@every-path/,
       // The baselines were taken on Chromium's own path, whose frames leave by
       // transferToImageBitmap; read from a <canvas> by drawImage, a few pixels of some pictures
       // round the other way (ch5: 9-67 of 280,000 pixels, each channel off by 1 of 255). This

@@ -46,7 +46,7 @@ test('falk: the notes\' example, hovering a product cell writes out its sum', as
   await expect(C.nth(0).locator('td').nth(0)).toHaveText('19');
 });
 
-test('falk: incompatible sizes are refused with a clear message', async ({ page }) => {
+test('falk: incompatible sizes are refused with a clear message', { tag: '@every-path' }, async ({ page }) => {
   const figure = await openDemo(page, 'ch3/falk');
   const before = await canvasOf(figure).screenshot();
   await setSlider(figure, 'Spalten von A', '3');
@@ -79,7 +79,7 @@ test('laws: AB differs from BA, (AB)^T = B^T A^T, powers; B = I makes them commu
   expect((await canvasOf(figure).screenshot()).equals(before)).toBe(false);
 });
 
-test('planes: x = A^-1 b for the example, singular A says "singulär"', async ({ page }) => {
+test('planes: x = A^-1 b for the example, singular A says "singulär"', { tag: '@every-path' }, async ({ page }) => {
   const figure = await openDemo(page, 'ch3/planes');
   await expect(figure.locator('.ch-note')).toHaveText('Lösung x = A⁻¹ b = (1,000; 2,000; −1,000)');
   // Changing b moves the solution: b = (6, 9, 12) gives x = (0.375, 1.6875, 1.5) (checked by hand: A x = b).

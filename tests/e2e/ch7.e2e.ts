@@ -15,7 +15,7 @@ function expectClose(actual: number[], expected: number[], eps: number): void {
 }
 
 test.describe('7.1-7.3 quaternion calculator', () => {
-  test('baseline and the notes\' examples (7.2), (7.8)', async ({ page }) => {
+  test('baseline and the notes\' examples (7.2), (7.8)', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch7/quaternion-calculator');
     await expect(canvasOf(figure)).toHaveScreenshot('quaternion-calculator.png');
     // Preset of 7.2: a = (3, 1, 4, 5), b = (2, 3, 1, 2).
@@ -57,7 +57,7 @@ async function choose(figure: Locator, group: string, name: string): Promise<voi
 }
 
 test.describe('7.2 the circle i → j → k → i', () => {
-  test('baseline; j·k = i along the arrows, with the cross product e₂ × e₃ = e₁', async ({ page }) => {
+  test('baseline; j·k = i along the arrows, with the cross product e₂ × e₃ = e₁', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch7/einheiten-zyklus');
     await expect(canvasOf(figure)).toHaveScreenshot('einheiten-zyklus.png');
     await expect(readout(figure, 'Quaternionenprodukt (7.1)')).toHaveText('j · k = i');
@@ -83,7 +83,7 @@ test.describe('7.2 the circle i → j → k → i', () => {
 });
 
 test.describe('7.4 axis and angle', () => {
-  test('baseline; q and -q give the same matrix and the same picture', async ({ page }) => {
+  test('baseline; q and -q give the same matrix and the same picture', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch7/axis-angle');
     await expect(canvasOf(figure)).toHaveScreenshot('axis-angle.png');
     // Example 1 of 7.4: 60 degrees about the x1-axis is (sqrt(3)/2, 1/2, 0, 0).
@@ -108,7 +108,7 @@ test.describe('7.4 axis and angle', () => {
 });
 
 test.describe('7.4 rotation by q·x·q̄ and by the matrix', () => {
-  test('baseline; example 3 gives 311.29 degrees about (0.4851, 0.4851, 0.7276)', async ({ page }) => {
+  test('baseline; example 3 gives 311.29 degrees about (0.4851, 0.4851, 0.7276)', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch7/rotate-vector');
     await expect(canvasOf(figure)).toHaveScreenshot('rotate-vector.png');
     await redrawn(figure, () => figure.getByRole('button', { name: /Beispiel 3/ }).click());
@@ -133,7 +133,7 @@ test.describe('7.4 rotation by q·x·q̄ and by the matrix', () => {
 });
 
 test.describe('7.4 composition', () => {
-  test('baseline; x 60 then z 45 is 73.72 degrees about (0.7701, 0.3190, 0.5525)', async ({ page }) => {
+  test('baseline; x 60 then z 45 is 73.72 degrees about (0.7701, 0.3190, 0.5525)', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch7/composition');
     await expect(canvasOf(figure)).toHaveScreenshot('composition.png');
     await expect(readout(figure, 'q = q₂·q₁')).toHaveText('(0,8001; 0,4619; 0,1913; 0,3314)');
@@ -154,7 +154,7 @@ test.describe('7.4 composition', () => {
 });
 
 test.describe('7.5 SLERP', () => {
-  test('baseline; at t = 0 and t = 1 SLERP hits the keys and stays unit length', async ({ page }) => {
+  test('baseline; at t = 0 and t = 1 SLERP hits the keys and stays unit length', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch7/slerp');
     await expect(canvasOf(figure)).toHaveScreenshot('slerp.png');
     await expect(figure.locator('.gl-label:not([hidden])')).toContainText(['x', 'y', 'z', 'q₀', 'q₁', 'φ']);
@@ -173,7 +173,7 @@ test.describe('7.5 SLERP', () => {
     }
   });
 
-  test('naive interpolation: the matrix method distorts (det < 1), NLERP is uneven', async ({ page }) => {
+  test('naive interpolation: the matrix method distorts (det < 1), NLERP is uneven', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch7/slerp');
     await setSlider(figure, 't', '0,5');
     const slerp = await picture(figure);

@@ -13,7 +13,7 @@ async function chooseIn(figure: Locator, group: string, name: string): Promise<v
 }
 
 test.describe('8.1 fog', () => {
-  test('baseline with the notes\' d = 0.015 and fog colour (0, 0, 0.8); s = exp(-(d z)^2)', async ({ page }) => {
+  test('baseline with the notes\' d = 0.015 and fog colour (0, 0, 0.8); s = exp(-(d z)^2)', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch8/fog');
     await expect(canvasOf(figure)).toHaveScreenshot('fog-exp.png');
     await expect(figure.locator('.gl-label:not([hidden])')).toHaveText(['50', '100', '150', 'z', 's', '1', '0,5']);
@@ -21,7 +21,7 @@ test.describe('8.1 fog', () => {
     await expect(readout(figure, 's bei z = 50')).toHaveText('0,57');     // e^-0.5625
   });
 
-  test('linear fog, no fog and the density give different pictures and numbers', async ({ page }) => {
+  test('linear fog, no fog and the density give different pictures and numbers', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch8/fog');
     const exp = await picture(figure);
     await choose(figure, 'linear');
@@ -39,7 +39,7 @@ test.describe('8.1 fog', () => {
 });
 
 test.describe('8.2 textures', () => {
-  test('baselines: checkerboard and picture, square and cube', async ({ page }) => {
+  test('baselines: checkerboard and picture, square and cube', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch8/texture');
     await expect(canvasOf(figure)).toHaveScreenshot('texture-checker.png');
     await choose(figure, 'Bild haus.png');
@@ -51,7 +51,7 @@ test.describe('8.2 textures', () => {
     await expect(canvasOf(figure)).toHaveScreenshot('texture-photo-cube.png');
   });
 
-  test('every wrap mode gives its own picture; inside [0, 1] they agree', async ({ page }) => {
+  test('every wrap mode gives its own picture; inside [0, 1] they agree', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch8/texture');
     await choose(figure, 'Bild haus.png');
     await redrawn(figure, () => figure.getByRole('button', { name: 'Koordinaten [−1, 2]²' }).click());
@@ -70,7 +70,7 @@ test.describe('8.2 textures', () => {
     expect((await picture(figure)).equals(clamp)).toBe(true);
   });
 
-  test('zoomed in, NEAREST shows the texels and LINEAR blends them; mipmaps change the distant picture', async ({ page }) => {
+  test('zoomed in, NEAREST shows the texels and LINEAR blends them; mipmaps change the distant picture', { tag: '@every-path' }, async ({ page }) => {
     const figure = await openDemoWithoutLabels(page, 'ch8/texture');
     await setSlider(figure, 'Zoom', '8');
     const nearest = await picture(figure);

@@ -111,13 +111,13 @@ export async function openDemoWithoutLabels(page: Page, name: string): Promise<L
 /**
  * One test per demo `<chapter>/<name>` of `names`: its canvas in the gallery in test mode against
  * the strict baseline `<prefix><name>.png` of the calling test file (playwright.config.ts
- * snapshotPathTemplate). `labels: 'hidden'`: the HTML labels over the canvas are hidden first,
+ * snapshotPathTemplate), tagged `@every-path`: it runs on every runtime path. `labels: 'hidden'`: the HTML labels over the canvas are hidden first,
  * so fonts stay out of the picture.
  */
 export function everyFigureAgainstItsBaseline(chapter: string, names: readonly string[], { labels = 'shown', prefix = '' }: { labels?: 'shown' | 'hidden'; prefix?: string } = {}): void {
   for (const name of names) {
     // the demo's whole name in the title: Playwright reports these tests at this line, not in the chapter's file
-    test(`${chapter}/${name}: the picture matches its baseline`, async ({ page }) => {
+    test(`${chapter}/${name}: the picture matches its baseline`, { tag: '@every-path' }, async ({ page }) => {
       const figure = await (labels === 'hidden' ? openDemoWithoutLabels : openDemo)(page, `${chapter}/${name}`);
       await expect(canvasOf(figure)).toHaveScreenshot(`${prefix}${name}.png`);
     });

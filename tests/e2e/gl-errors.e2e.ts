@@ -6,7 +6,7 @@ import { canvasPixels, expect, glPathParam, test, waitReady } from './fixtures';
 import { readingPages } from './site-pages';
 
 for (const path of readingPages().filter((p) => p.startsWith('kapitel/'))) {
-  test(`${path}: every figure draws and leaves gl.getError() === NO_ERROR`, async ({ page }) => {
+  test(`${path}: every figure draws and leaves gl.getError() === NO_ERROR`, { tag: '@every-path' }, async ({ page }) => {
     test.setTimeout(120_000);
     await page.goto(`${path}?test${glPathParam()}`);
     await waitReady(page);

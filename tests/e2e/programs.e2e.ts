@@ -206,7 +206,7 @@ test('each canvas has an accessible name and a live description', async ({ page 
   await expect(status).toHaveText('Dreieck mit rotem Lichtstrahl, Azimut 31°, Elevation 10°');
 });
 
-test('two demos of one shader pair share its program, each with its own uniforms', async ({ page }) => {
+test('two demos of one shader pair share its program, each with its own uniforms', { tag: '@every-path' }, async ({ page }) => {
   await page.setViewportSize({ width: 1200, height: 2400 });
   await openPage(page, 'demos.html?demo=ch1/rotating-triangle,ch1/my-first-3d');
   const triangle = page.locator('figure[data-demo="ch1/rotating-triangle"]');
@@ -228,7 +228,7 @@ test('two demos of one shader pair share its program, each with its own uniforms
   expect((await turnCamera()).equals(before)).toBe(true);
 });
 
-test('rotating-triangle: frames in motion are drawn without multisampling, the frame at rest with it, as before', async ({ page }) => {
+test('rotating-triangle: frames in motion are drawn without multisampling, the frame at rest with it, as before', { tag: '@every-path' }, async ({ page }) => {
   const figure = await openDemo(page, 'ch1/rotating-triangle');
   // Read in the same task as the frame landed, before the frame at rest can replace it.
   const picture = (steps: number) => canvasPicture(canvasOf(figure), { steps });
@@ -255,7 +255,7 @@ test('rotating-triangle: frames in motion are drawn without multisampling, the f
   await expect.poll(atRest).toBe(true);
 });
 
-test('my-first-3d: while dragged it draws in motion, at rest multisampled again', async ({ page }) => {
+test('my-first-3d: while dragged it draws in motion, at rest multisampled again', { tag: '@every-path' }, async ({ page }) => {
   const figure = await openDemo(page, 'ch1/my-first-3d');
   await page.evaluate(() => {
     window.__gl!.motion(true);
