@@ -47,7 +47,7 @@ ${parts.intro}
 ${bookToc(site)}
 </section>` });
   for (const ch of site.chapters) {
-    const content = resolveLinks(ch.result.html, ch.info.file, ch.result.labels, site, ch.textFile);
+    const content = resolveLinks(ch.result.html, ch.info.file, ch.result.labels, site, ch.text.name);
     pieces.push({ from: ch.info.file, html: `<section class="book-part book-chapter" id="kapitel-${ch.info.number}">
 <header class="chapter-head"><h1><span class="chapter-nr">Kapitel ${ch.info.number}</span> ${escapeHtml(ch.info.title)}</h1></header>
 <article class="chapter-text">

@@ -1,10 +1,11 @@
-// One chapter text (src/chapters/<id>/text.html) becomes page content: numbered section headings,
+// One chapter text (src/chapters/<id>/text.html, or its parts text/*.html joined: chapter-text.ts) becomes page content: numbered section headings,
 // a table of contents, glossary terms with ids, numbered figures with their Code disclosure, and
 // typeset formulas. The format is documented in src/site/README.md.
+import type { Place } from './chapter-text.ts';
 import { highlightTs, languageOf } from './highlight.ts';
 import { escapeHtml, formatAttributes, lineOf, parseAttributes, SiteBuildError, slugify, stripTags } from './html.ts';
 import { lineCount, listingCode, parseMarks, servedPath } from './listing.ts';
-import { renderMath, type Equation } from './math.ts';
+import { renderMath, type Equation, type MathResult } from './math.ts';
 
 export interface TocEntry {
   readonly nr: string;
@@ -23,6 +24,8 @@ export interface TermUse {
   readonly id: string;
   /** Number of the section the term is explained in, e.g. '1.7'. */
   readonly sectionNr: string | undefined;
+  /** Where the `<dfn>` is written, e.g. 'src/chapters/ch1/text/07-die-rendering-pipeline.html:12'. */
+  readonly written: string;
 }
 
 export interface FigureInfo {
@@ -70,8 +73,10 @@ export interface ChapterResult {
 }
 
 export interface ChapterOptions {
-  /** Path of the text for messages, e.g. 'src/chapters/ch1/text.html'. */
+  /** Path of the text for messages, e.g. 'src/chapters/ch1/text.html' (or its folder 'src/chapters/ch1/text/'). */
   readonly file: string;
+  /** Where line `line` of the source is written, when it is joined from part files (chapter-text.ts); by default that line of `file`. */
+  readonly locate?: (line: number) => Place;
   readonly chapterNumber: number;
   /** Source of a demo module by name ('ch1/my-first-3d'), or undefined if the file does not exist. */
   readonly demoSource: (demo: string) => string | undefined;
@@ -108,8 +113,15 @@ interface OpenSection {
 /** Assemble the content of one chapter page. Throws SiteBuildError naming file and line. */
 export function processChapter(source: string, opts: ChapterOptions): ChapterResult {
   const { file, chapterNumber: n } = opts;
+  const locate = opts.locate ?? ((line: number): Place => ({ file, line }));
+  const placeOf = (offset: number): Place => locate(lineOf(source, offset));
+  const where = (offset: number): string => {
+    const place = placeOf(offset);
+    return `${place.file}:${place.line}`;
+  };
   const fail = (offset: number, message: string): never => {
-    throw new SiteBuildError(file, lineOf(source, offset), message);
+    const place = placeOf(offset);
+    throw new SiteBuildError(place.file, place.line, message);
   };
   const toc: TocEntry[] = [];
   const terms: TermUse[] = [];
@@ -184,7 +196,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     termCount.set(slug, count);
     const id = count === 1 ? `term-${slug}` : `term-${slug}-${count}`;
     const definition = a.get('data-def')?.trim() || undefined;
-    terms.push({ term: name, definition, id, sectionNr: stack[stack.length - 1]?.nr });
+    terms.push({ term: name, definition, id, sectionNr: stack[stack.length - 1]?.nr, written: where(at) });
     labels.set(id, name);
     a.delete('data-def');
     a.set('id', id);
@@ -258,11 +270,11 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     if (code === undefined) {
       if (opts.missingDemo === 'error') fail(at, `figure ${id}: ${demoFile} does not exist`);
       if (opts.missingDemo === 'omit') {
-        opts.warn(`${file}:${lineOf(source, at)}: figure ${id} left out of the build: ${demoFile} does not exist yet`);
+        opts.warn(`${where(at)}: figure ${id} left out of the build: ${demoFile} does not exist yet`);
         omitted.push({ id, demo });
         return '\n'.repeat(lineOf(inner, inner.length) - 1);
       }
-      opts.warn(`${file}:${lineOf(source, at)}: figure ${id}: ${demoFile} does not exist (shown only in dev)`);
+      opts.warn(`${where(at)}: figure ${id}: ${demoFile} does not exist (shown only in dev)`);
     }
     const label = `Abbildung ${n}.${figures.length + 1}`;
     figures.push({ id, demo, label });
@@ -279,7 +291,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     return `<figure${formatAttributes(a)}>${body}\u0000code${codeBlocks.length - 1}\u0000</figure>`;
   }
 
-  const math = renderMath(out, file);
+  const math = typesetText(out, file, locate);
   for (const eq of math.equations) {
     if (labels.has(eq.id)) throw new SiteBuildError(file, undefined, `id "${eq.id}" used twice`);
     labels.set(eq.id, `(${eq.tag})`);
@@ -293,6 +305,17 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   const tocHtml = (entries: TocEntry[]): TocEntry[] =>
     entries.map((e) => ({ ...e, titleHtml: renderMath(e.titleHtml, file).html, children: tocHtml(e.children) }));
   return { html, toc: tocHtml(toc), terms, figures, exercises, listings, equations: math.equations, omitted, labels };
+}
+
+/** renderMath of the whole text: it names a line of the joined text, the error the line's own file. */
+function typesetText(html: string, file: string, locate: (line: number) => Place): MathResult {
+  try {
+    return renderMath(html, file);
+  } catch (error) {
+    if (!(error instanceof SiteBuildError) || error.file !== file || error.line === undefined) throw error;
+    const place = locate(error.line);
+    throw new SiteBuildError(place.file, place.line, error.reason);
+  }
 }
 
 /**

@@ -53,8 +53,15 @@ export function lineOf(text: string, offset: number): number {
 
 /** An error of a page source, naming the file and line. */
 export class SiteBuildError extends Error {
-  constructor(file: string, line: number | undefined, message: string) {
-    super(`${file}${line === undefined ? '' : `:${line}`}: ${message}`);
+  readonly file: string;
+  readonly line: number | undefined;
+  /** The message without its place. */
+  readonly reason: string;
+  constructor(file: string, line: number | undefined, reason: string) {
+    super(`${file}${line === undefined ? '' : `:${line}`}: ${reason}`);
     this.name = 'SiteBuildError';
+    this.file = file;
+    this.line = line;
+    this.reason = reason;
   }
 }

@@ -85,7 +85,7 @@ export function sitePages(): Plugin {
           headers = undefined;
           devRunner?.clearCache();
         }
-        if (/^src\/chapters\/([^/]+\/text|literatur)\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/(site|gl|math)\/.*\.ts$/.test(rel)
+        if (/^src\/chapters\/([^/]+\/text(\/[^/]+)?|literatur)\.html$/.test(rel) || /^src\/chapters\/.*\.demo\.ts$/.test(rel) || /^src\/(site|gl|math)\/.*\.ts$/.test(rel)
           || /\.(vert|frag)$/.test(rel)) {
           server.ws.send({ type: 'full-reload' });
         }

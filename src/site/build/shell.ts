@@ -191,8 +191,8 @@ ${p.after ?? ''}
 
 function chapterPage(info: ChapterInfo, shell: Shell, page: string, site: Site, href: (t: string) => string): string {
   const ch = site.chapters.find((c) => c.info.id === info.id);
-  if (!ch) throw new SiteBuildError(page, undefined, `src/chapters/${info.id}/text.html does not exist`);
-  const content = resolveLinks(ch.result.html, page, ch.result.labels, site, ch.textFile);
+  if (!ch) throw new SiteBuildError(page, undefined, `the chapter text (src/chapters/${info.id}/text.html, or its folder text/) does not exist`);
+  const content = resolveLinks(ch.result.html, page, ch.result.labels, site, ch.text.name);
   const index = site.chapters.indexOf(ch);
   const prev = site.chapters[index - 1];
   const next = site.chapters[index + 1];

@@ -3,6 +3,7 @@
 import { existsSync, readFileSync } from 'node:fs';
 import { posix, resolve } from 'node:path';
 import { chapters, type ChapterInfo } from '../pages.ts';
+import { chapterTextPaths, readChapterText, type ChapterText } from './chapter-text.ts';
 import { processChapter, type ChapterResult } from './chapter.ts';
 import type { DemoAspects } from './headers.ts';
 import { escapeHtml, formatAttributes, parseAttributes, SiteBuildError, slugify } from './html.ts';
@@ -10,8 +11,8 @@ import { quelltextPage, type QuelltextPage } from './quelltext.ts';
 
 export interface SiteChapter {
   readonly info: ChapterInfo;
-  /** 'src/chapters/ch1/text.html'. */
-  readonly textFile: string;
+  /** The text as written: `text.html`, or the parts of `text/` (chapter-text.ts). */
+  readonly text: ChapterText;
   readonly result: ChapterResult;
 }
 
@@ -59,14 +60,16 @@ export function loadSite(opts: SiteOptions): Site {
   };
   const loaded: SiteChapter[] = [];
   for (const info of chapters) {
-    const textFile = `src/chapters/${info.id}/text.html`;
-    if (!fileExists(textFile)) {
-      if (fileExists(info.file)) throw new SiteBuildError(info.file, undefined, `the chapter text ${textFile} does not exist`);
+    const text = readChapterText(root, info.id);
+    if (!text) {
+      const { file, folder } = chapterTextPaths(info.id);
+      if (fileExists(info.file)) throw new SiteBuildError(info.file, undefined, `the chapter text (${file}, or ${folder} one file per section) does not exist`);
       continue;
     }
-    if (!fileExists(info.file)) throw new SiteBuildError(textFile, undefined, `the page shell ${info.file} does not exist`);
-    const result = processChapter(readFileSync(resolve(root, textFile), 'utf8'), {
-      file: textFile,
+    if (!fileExists(info.file)) throw new SiteBuildError(text.name, undefined, `the page shell ${info.file} does not exist`);
+    const result = processChapter(text.source, {
+      file: text.name,
+      locate: text.locate,
       chapterNumber: info.number,
       missingDemo: opts.missingDemo,
       warn: opts.warn,
@@ -74,7 +77,7 @@ export function loadSite(opts: SiteOptions): Site {
       listingSource: projectFile,
       demoAspect: (demo) => opts.demoAspects.get(demo),
     });
-    loaded.push({ info, textFile, result });
+    loaded.push({ info, text, result });
   }
   return { root, chapters: loaded, glossary: collectGlossary(loaded), fileExists, quelltext: quelltextPage(projectFile) };
 }
@@ -87,21 +90,21 @@ function demoFile(root: string, demo: string): string | undefined {
 const collator = new Intl.Collator('de', { sensitivity: 'base', numeric: true });
 
 function collectGlossary(loaded: SiteChapter[]): GlossaryEntry[] {
-  const byKey = new Map<string, { term: string; definition: string | undefined; refs: GlossaryRef[] }>();
+  const byKey = new Map<string, { term: string; definition: string | undefined; refs: GlossaryRef[]; written: string[] }>();
   for (const ch of loaded) {
     for (const use of ch.result.terms) {
       const key = slugify(use.term);
-      const entry = byKey.get(key) ?? { term: use.term, definition: undefined, refs: [] };
+      const entry = byKey.get(key) ?? { term: use.term, definition: undefined, refs: [], written: [] };
       entry.definition ??= use.definition;
       entry.refs.push({ chapter: ch.info, id: use.id, sectionNr: use.sectionNr });
+      entry.written.push(use.written);
       byKey.set(key, entry);
     }
   }
   const entries: GlossaryEntry[] = [];
   for (const [key, e] of byKey) {
     if (e.definition === undefined) {
-      const where = e.refs.map((r) => `src/chapters/${r.chapter.id}/text.html#${r.id}`).join(', ');
-      throw new SiteBuildError(where, undefined, `glossary term "${e.term}" has no data-def anywhere`);
+      throw new SiteBuildError(e.written.join(', '), undefined, `glossary term "${e.term}" has no data-def anywhere`);
     }
     entries.push({ term: e.term, id: `g-${key}`, definition: e.definition, refs: e.refs });
   }

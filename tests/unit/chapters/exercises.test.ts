@@ -1,8 +1,9 @@
 // Every exercise of every chapter against what readers type (tests/exercises/chN.answers.ts),
 // through checkTyped, the page's own reading of an answer.
-import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import { describe, expect, it } from 'vitest';
 import { checkTyped, type Exercise, type TypedAnswer } from '../../../src/gl/exercise';
+import { readChapterText } from '../../../src/site/build/chapter-text.ts';
 import { type ChapterAnswers, stateOf, type TypedInput } from '../../exercises/answers';
 
 const modules = import.meta.glob<{ exercises: Record<string, Exercise> }>('../../../src/chapters/*/exercises.ts', { eager: true });
@@ -21,7 +22,7 @@ function typed(ex: Exercise, input: TypedInput, initial: Readonly<Record<string,
 for (const [path, { exercises }] of Object.entries(modules)) {
   const chapter = chapterOf(path);
   describe(`exercises of ${chapter}`, () => {
-    const text = readFileSync(new URL(`../../../src/chapters/${chapter}/text.html`, import.meta.url), 'utf8');
+    const text = readChapterText(resolve(__dirname, '../../..'), chapter)?.source ?? '';
     it('the text places every exercise once, as aufgabe-<name>, and no other', () => {
       const placed = [...text.matchAll(new RegExp(`<aside class="aufgabe" id="aufgabe-([a-z0-9-]+)" data-exercise="${chapter}/([a-z0-9-]+)"`, 'g'))];
       expect(placed.every((m) => m[1] === m[2])).toBe(true);

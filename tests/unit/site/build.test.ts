@@ -1,6 +1,7 @@
 // The build-time page assembly: math, sections/TOC, glossary terms, figures, links.
 import { describe, expect, it } from 'vitest';
 import { processChapter, type ChapterOptions } from '../../../src/site/build/chapter.ts';
+import { joinParts } from '../../../src/site/build/chapter-text.ts';
 import { highlightTs } from '../../../src/site/build/highlight.ts';
 import { slugify } from '../../../src/site/build/html.ts';
 import { renderMath } from '../../../src/site/build/math.ts';
@@ -89,8 +90,8 @@ $$X = Mx \\tag{1.1}$$
   it('gives glossary terms ids and the section they are explained in', () => {
     const r = processChapter(text, opts());
     expect(r.terms).toEqual([
-      { term: 'Viewport', definition: 'Das Rechteck.', id: 'term-viewport', sectionNr: '1.1' },
-      { term: 'Viewport', definition: undefined, id: 'term-viewport-2', sectionNr: '1.1' },
+      { term: 'Viewport', definition: 'Das Rechteck.', id: 'term-viewport', sectionNr: '1.1', written: 'text.html:3' },
+      { term: 'Viewport', definition: undefined, id: 'term-viewport-2', sectionNr: '1.1', written: 'text.html:3' },
     ]);
     expect(r.html).toContain('<dfn data-term="Viewport" id="term-viewport">Viewport</dfn>');
     expect(r.html).not.toContain('data-def');
@@ -185,7 +186,7 @@ describe('resolveLinks', () => {
   const r = processChapter('<section id="s-1-1" data-nr="1.1"><h2>A</h2>$$x\\tag{1.1}$$</section>', opts());
   const site: Site = {
     root: '.',
-    chapters: [{ info: chapters[0]!, textFile: 'src/chapters/ch1/text.html', result: r }],
+    chapters: [{ info: chapters[0]!, text: joinParts('src/chapters/ch1/text.html', []), result: r }],
     glossary: [{ term: 'Viewport', id: 'g-viewport', definition: 'd', refs: [] }],
     fileExists: (p) => p === 'demos.html',
   };

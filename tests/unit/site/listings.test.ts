@@ -68,9 +68,9 @@ describe('the shader listings of the chapters', () => {
     const figure = figureHtml(chapter.result.html, `id="${listing.id}"`);
     const marked = linesOf(codeOf(figure)).filter(([, cls]) => cls === 'mark').map(([id]) => Number(id.split('-').pop()));
     expect(marked).toEqual(listing.marks);
-    const text = read(chapter.textFile);
+    const text = chapter.text.source;
     const asked = new RegExp(`data-listing="${listing.file}"(?: data-mark="([^"]*)")? id="${listing.id}"`).exec(text);
-    expect(asked, `the <pre> of ${listing.id} in ${chapter.textFile}`).not.toBeNull();
+    expect(asked, `the <pre> of ${listing.id} in ${chapter.text.name}`).not.toBeNull();
     expect(parseMarks(asked![1] ?? '', listing.lines)).toEqual({ lines: new Set(listing.marks) });
     const served = listing.file.startsWith('public/') ? listing.file.slice('public/'.length) : undefined;
     expect(figure).toContain(served === undefined
@@ -82,16 +82,16 @@ describe('the shader listings of the chapters', () => {
 
   it('the text links only to marked lines, and every listing is linked from the text', () => {
     for (const { chapter } of listed) {
-      const text = read(chapter.textFile);
+      const text = chapter.text.source;
       for (const m of text.matchAll(/href="#(listing-[a-z0-9]+)-(\d+)"/g)) {
         const listing = chapter.result.listings.find((l) => l.id === m[1]);
         expect(listing, m[0]).toBeDefined();
-        expect(listing!.marks, `${chapter.textFile}: ${m[0]} links to an unmarked line`).toContain(Number(m[2]));
+        expect(listing!.marks, `${chapter.text.name}: ${m[0]} links to an unmarked line`).toContain(Number(m[2]));
       }
     }
     for (const { chapter, listing } of listed) {
       if (listing.id === 'listing-fshader2') continue; // the pass-through half of the Gouraud pair: nothing to explain
-      expect(read(chapter.textFile), listing.id).toMatch(new RegExp(`href="#${listing.id}-\\d+"`));
+      expect(chapter.text.source, listing.id).toMatch(new RegExp(`href="#${listing.id}-\\d+"`));
     }
   });
 
@@ -140,7 +140,7 @@ describe('the shader listings of the chapters', () => {
 
   it('a linked line gets the label "Zeile n"; a written link text stays', () => {
     const ch1 = site.chapters.find((c) => c.info.number === 1)!;
-    const html = resolveLinks(ch1.result.html, 'kapitel/1.html', ch1.result.labels, site, ch1.textFile);
+    const html = resolveLinks(ch1.result.html, 'kapitel/1.html', ch1.result.labels, site, ch1.text.name);
     expect(html).toContain('<a href="#listing-fshader1-31">Zeile 31</a>');
     expect(html).toContain('<a href="#listing-fshader1-36">Zeile 36</a>');
     expect(html).toContain('<a href="#listing-fshader1-23">Zeilen 23–25</a>');
@@ -332,7 +332,7 @@ describe('the Quelltext page', () => {
 
   it('chapter links to it are checked against its anchors and labelled', () => {
     const ch1 = site.chapters.find((c) => c.info.number === 1)!;
-    const resolve1 = (html: string) => resolveLinks(html, 'kapitel/1.html', ch1.result.labels, site, ch1.textFile);
+    const resolve1 = (html: string) => resolveLinks(html, 'kapitel/1.html', ch1.result.labels, site, ch1.text.name);
     expect(resolve1('<a href="../quelltext.html#quelltext-transform-pushM"></a> <a href="../quelltext.html"></a>'))
       .toBe('<a href="../quelltext.html#quelltext-transform-pushM">Transform.pushM</a> <a href="../quelltext.html">Quelltext</a>');
     expect(() => resolve1('<a href="../quelltext.html#quelltext-transform-nope">x</a>')).toThrow(/the Quelltext page has no anchor "quelltext-transform-nope"/);
@@ -340,7 +340,7 @@ describe('the Quelltext page', () => {
     expect(resolve1('<a href="../shaders/fShader1.frag">f</a>')).toBe('<a href="../shaders/fShader1.frag">f</a>');
     expect(() => resolve1('<a href="../shaders/nope.frag">f</a>')).toThrow(/shaders\/nope\.frag is not a page of the site/);
     // the links of chapter 1's 1.8.x sections lead into it
-    const text = read(ch1.textFile);
+    const text = ch1.text.source;
     for (const id of ['quelltext-shaders-initShaders', 'quelltext-vertex-array', 'quelltext-transform', 'quelltext-transform-pushM', 'quelltext-vec3', 'quelltext-mat4', 'quelltext-mat4-lookAt']) {
       expect(text).toContain(`href="../quelltext.html#${id}"`);
     }
