@@ -3,11 +3,14 @@
 // never at once.
 import { mkdirSync, mkdtempSync, rmSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join } from 'node:path';
+import { join, resolve } from 'node:path';
 import { afterEach, describe, expect, it } from 'vitest';
 import { joinParts, readChapterText, type TextPart } from '../../../src/site/build/chapter-text.ts';
 import { processChapter, type ChapterOptions } from '../../../src/site/build/chapter.ts';
 import { loadSite } from '../../../src/site/build/site.ts';
+import { chapters } from '../../../src/site/pages.ts';
+
+const root = resolve(__dirname, '../../..');
 
 const parts: TextPart[] = [
   { file: 'text/00-einleitung.html', source: '<p class="lead">Vorweg.</p>\n\n' },
@@ -160,5 +163,28 @@ describe('loadSite of a chapter in parts', () => {
 
   it('fails for a shell without its text, naming both forms', () => {
     expect(site({})).toThrow(/^kapitel\/1\.html: the chapter text \(src\/chapters\/ch1\/text\.html, or src\/chapters\/ch1\/text\/ one file per section\) does not exist/);
+  });
+});
+
+describe('the chapters written in parts', () => {
+  const split = chapters.map((info) => ({ info, text: readChapterText(root, info.id) })).filter((c) => c.text && c.text.parts.length > 1);
+
+  it('are the long ones, 1 and 2', () => {
+    expect(split.map((c) => c.info.id)).toEqual(expect.arrayContaining(['ch1', 'ch2']));
+  });
+
+  it.each(split.map((c) => [c.info.id, c] as const))('%s: part NN holds section N.NN and nothing else, 00 the opening', (_, { info, text }) => {
+    for (const part of text!.parts) {
+      const nn = Number(/\/(\d\d)-[^/]+$/.exec(part.file)![1]);
+      const topLevel = [...part.source.matchAll(/<section id="s-(\d+)-(\d+)" data-nr="[\d.]+">/g)].map((m) => `${m[1]}.${m[2]}`);
+      if (nn === 0) {
+        expect(part.source, part.file).not.toContain('<section');
+        continue;
+      }
+      expect(part.source.startsWith(`<section id="s-${info.number}-${nn}" `), part.file).toBe(true);
+      expect(new Set(topLevel), part.file).toEqual(new Set([`${info.number}.${nn}`]));
+      // its section closes at its end: what follows the last </section> is blank
+      expect(part.source.slice(part.source.lastIndexOf('</section>') + '</section>'.length).trim(), part.file).toBe('');
+    }
   });
 });
