@@ -4,6 +4,7 @@
 import { readFileSync, existsSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
+import { readChapterText } from '../../src/site/build/chapter-text';
 import { readingPages } from './site-pages';
 import { countPixels, decodePng, twoFrames, waitReady } from './fixtures';
 
@@ -28,7 +29,7 @@ function guard(page: Page, baseURL: string | undefined): { problems: string[] } 
 
 /** The ch1 figures the build must contain: those in the text whose demo module exists. */
 function expectedFigures(chapter: string): string[] {
-  const text = readFileSync(`src/chapters/${chapter}/text.html`, 'utf8');
+  const text = readChapterText(process.cwd(), chapter)!.source;
   return [...text.matchAll(/<figure class="demo" id="([^"]+)" data-demo="([^"]+)"/g)]
     .filter((m) => existsSync(`src/chapters/${m[2]}.demo.ts`))
     .map((m) => m[1]!);
@@ -41,7 +42,7 @@ test('start page lists all 8 chapters; only written ones are links', async ({ pa
   await expect(items.nth(0).locator('a')).toHaveAttribute('href', 'kapitel/1.html');
   await expect(items.nth(0)).toContainText('Grundlagen von OpenGL');
   for (let n = 2; n <= 8; n++) {
-    const written = existsSync(`src/chapters/ch${n}/text.html`);
+    const written = readChapterText(process.cwd(), `ch${n}`) !== undefined;
     const item = items.nth(n - 1);
     if (written) await expect(item.locator('a')).toHaveAttribute('href', `kapitel/${n}.html`);
     else {
@@ -76,7 +77,7 @@ test('chapter 1: TOC numbers match the sections of the notes and every entry lin
   // breadcrumbs and prev/next
   await expect(page.locator('.breadcrumbs li')).toHaveText(['Start', 'Kapitel 1']);
   await expect(page.locator('.prevnext a[rel="prev"]')).toHaveAttribute('href', '../index.html');
-  const next = existsSync('src/chapters/ch2/text.html') ? 'kapitel/2.html' : 'glossar.html';
+  const next = readChapterText(process.cwd(), 'ch2') ? 'kapitel/2.html' : 'glossar.html';
   const nextHref = await page.locator('.prevnext a[rel="next"]').evaluate((a) => (a as HTMLAnchorElement).href);
   expect(nextHref).toBe(new URL(next, page.url().replace(/kapitel\/1\.html.*$/, '')).href);
 });
