@@ -1,6 +1,7 @@
-// One chapter text (src/chapters/<id>/text.html, or its parts text/*.html joined: chapter-text.ts) becomes page content: numbered section headings,
-// a table of contents, glossary terms with ids, numbered figures with their Code disclosure, and
-// typeset formulas. The format is documented in src/site/README.md.
+// One chapter text (src/chapters/<id>/text.html, or its parts text/*.html joined by
+// chapter-text.ts) becomes page content: numbered section headings, a table of contents, glossary
+// terms with ids, numbered figures with their Code disclosure, and typeset formulas. The format is
+// documented in src/site/README.md.
 import type { Place } from './chapter-text.ts';
 import { highlightTs, languageOf } from './highlight.ts';
 import { escapeHtml, formatAttributes, lineOf, parseAttributes, SiteBuildError, slugify, stripTags } from './html.ts';
@@ -307,7 +308,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   return { html, toc: tocHtml(toc), terms, figures, exercises, listings, equations: math.equations, omitted, labels };
 }
 
-/** renderMath of the whole text: it names a line of the joined text, the error the line's own file. */
+/** renderMath of the whole text; its error names a line of the joined text, rethrown naming that line's part. */
 function typesetText(html: string, file: string, locate: (line: number) => Place): MathResult {
   try {
     return renderMath(html, file);
