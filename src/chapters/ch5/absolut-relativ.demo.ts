@@ -14,7 +14,8 @@ const STEP_SECONDS = 0.7;   // duration of one animated step
 export const header = figureHeader({ aspect: 16 / 10, shaders: { phong: PHONG_SHADERS } });
 
 export function mount(figure: HTMLElement): Dispose {
-  // Played on the host's clock: ▶/‖ plays and holds the steps, off-screen they stand still.
+  // Played on the host's clock: ▶ plays the steps (again from the first once all are played), ‖ holds
+  // them; off-screen they stand still.
   const demo = new Demo(figure, header, { animated: true, autoplay: false });
   const mode = demo.radio<Mode>({
     label: 'Schritte ausführen', value: 'absolut',
@@ -49,7 +50,6 @@ export function mount(figure: HTMLElement): Dispose {
   for (const axis of ['x', 'y', 'z'] as const) demo.button({ label: `Translation in ${axis}`, onClick: () => add('translate', axis) });
   demo.button({ label: '↶ Rückgängig', onClick: () => { steps.pop(); stop(); } });
   demo.button({ label: 'Alle Schritte löschen', onClick: () => { steps = []; stop(); } });
-  demo.button({ label: '▶ Nochmals abspielen', onClick: () => animate(0) });
   demo.onReset(() => { steps = [...initial]; stop(); });
   demo.state({
     name: 'Schritte',
