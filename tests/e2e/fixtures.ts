@@ -13,7 +13,7 @@
 // or when a request left the site's origin. A test that expects a console error declares it:
 //   test.use({ allowConsoleErrors: [/Shader/] });
 import { test as base, expect, type Locator, type Page } from '@playwright/test';
-import { isReady } from './engines/in-page';
+import { animationFrames as animationFramesInPage, isReady, scrollAtRest as scrollAtRestInPage, settled as settledInPage } from './engines/in-page';
 import { canvasPicture, pixel, type Rgba } from './pixels';
 
 export { expect };
@@ -74,7 +74,25 @@ export async function waitReady(page: Page): Promise<void> {
 
 /** Waits until the page has shown two more frames: what a change started has been laid out and drawn. */
 export async function twoFrames(page: Page): Promise<void> {
-  await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+  await animationFrames(page, 2);
+}
+
+/** Waits until the page has shown `n` more frames (outside test mode, where `settled` is not there). */
+export async function animationFrames(page: Page, n: number): Promise<void> {
+  await page.evaluate(animationFramesInPage, { n });
+}
+
+/**
+ * Test mode: waits until nothing of the runtime is scheduled (in-page.ts settled): before a test
+ * asserts that something did not happen (no frame drawn, no figure mounted, no jump).
+ */
+export async function settled(page: Page, timeoutMs?: number): Promise<void> {
+  await page.evaluate(settledInPage, { timeoutMs });
+}
+
+/** Waits until the page's scroll position stood still over two frames (in-page.ts scrollAtRest). */
+export async function scrollAtRest(page: Page): Promise<void> {
+  await page.evaluate(scrollAtRestInPage);
 }
 
 /**

@@ -27,6 +27,42 @@ export function isReady(): boolean {
   return document.documentElement.dataset.ready === 'true';
 }
 
+/**
+ * Test mode: resolves once nothing of the runtime is scheduled for two animation frames in a row
+ * (no render pass, idle task, figure to mount, image to load, awaited phase: debug.ts settled).
+ * What a test waits for before it asserts that something did not happen.
+ */
+export async function settled({ timeoutMs = 20_000 }: { timeoutMs?: number } = {}): Promise<void> {
+  if (!window.__gl) throw new Error('window.__gl missing: not in test mode?');
+  await window.__gl.settled(timeoutMs);
+}
+
+/**
+ * Waits until `n` animation frames have passed: where a test's point is "n frames pass and
+ * nothing is drawn" and no hook tells what is scheduled (outside test mode).
+ */
+export async function animationFrames({ n }: { n: number }): Promise<void> {
+  for (let frame = 0; frame < n; frame++) await new Promise((done) => requestAnimationFrame(done));
+}
+
+/**
+ * Waits until the page's scroll position stood still over two animation frames: a scroll in
+ * motion (a wheel's, which the browser animates) has ended. (scrollend would tell only when a
+ * scroll was still under way, and not every engine has it.)
+ */
+export async function scrollAtRest(): Promise<void> {
+  const t0 = performance.now();
+  let at = [scrollX, scrollY].join();
+  let still = 0;
+  while (still < 2) {
+    if (performance.now() - t0 > 10_000) throw new Error(`the page still scrolled after 10 s (at ${at})`);
+    await new Promise((done) => requestAnimationFrame(done));
+    const now = [scrollX, scrollY].join();
+    still = now === at ? still + 1 : 0;
+    at = now;
+  }
+}
+
 /** The runtime path the page took (host/presenter.ts GlPath); null before any figure drew. */
 export function glPath(): string | null {
   return window.__gl?.path ?? null;
