@@ -1,7 +1,7 @@
 // The GL runtime: one shared context for many demos, state isolation, context loss, shader
 // errors, unknown demos, idle pages, disposal.
 import { type Page } from '@playwright/test';
-import { blank, canvasOf, canvasPicture, colours, expect, fingerprint, glPathParam, openDemo, openPage, pixelAt, redrawn, test, twoFrames, waitReady } from './fixtures';
+import { animationFrames, blank, canvasOf, canvasPicture, colours, expect, fingerprint, glPathParam, openDemo, openPage, pixelAt, redrawn, settled, test, twoFrames, waitReady } from './fixtures';
 import { readingPages } from './site-pages';
 
 const FOUR = 'ch1/my-first-gl,ch1/my-first-2d,ch1/rotating-triangle,ch1/my-first-3d';
@@ -101,7 +101,9 @@ test('an idle page does no GL work', async ({ page }) => {
   await openPage(page, `demos.html?demo=${FOUR}`);
   const count = () => page.evaluate(() => [window.__gl!.drawCalls, window.__gl!.frames]);
   const before = await count();
-  await page.waitForTimeout(1000);
+  // every figure has drawn: from here on nothing may draw, and the runtime comes to rest
+  // (settled rejects while it keeps asking for frames)
+  await settled(page);
   expect(await count()).toEqual(before);
 });
 
@@ -111,10 +113,20 @@ test('an animation stops drawing off-screen and resumes on-screen', async ({ pag
   const frames = async () => Number(await triangle.getAttribute('data-frames'));
   await expect.poll(frames, { timeout: 30_000 }).toBeGreaterThan(3);   // playing
   await page.locator('figure').last().scrollIntoViewIfNeeded();
-  await twoFrames(page);
-  await page.waitForTimeout(300);                              // a frame in flight may still land
+  // the browser reports the canvas off the screen (to the host's observer first, made earlier)
+  await canvasOf(triangle).evaluate((canvas) => new Promise<void>((done) => {
+    const observer = new IntersectionObserver(([entry]) => {
+      if (entry!.isIntersecting) return;
+      observer.disconnect();
+      done();
+    });
+    observer.observe(canvas);
+  }));
+  await twoFrames(page);                                       // a frame drawn before may still land
   const off = await frames();
-  await page.waitForTimeout(1000);
+  // outside test mode (a playing animation is frozen in it): 30 frames in which a playing
+  // animation on the screen would have drawn in each
+  await animationFrames(page, 30);
   expect(await frames()).toBe(off);                            // off-screen: stands still
   await triangle.scrollIntoViewIfNeeded();
   await expect.poll(frames, { timeout: 30_000 }).toBeGreaterThan(off + 3);
@@ -237,13 +249,16 @@ test('a reader who leaves the first screen before its figures mount gets the fig
       if (!list.getEntries().some((e) => e.name === 'first-contentful-paint')) return;
       observer.disconnect();
       document.querySelector('.chapter-text > section:last-of-type')!.scrollIntoView();
+      // two frames later the page's IntersectionObservers have reported where the figures are now
+      requestAnimationFrame(() => requestAnimationFrame(() => ((window as unknown as { __wentOn: boolean }).__wentOn = true)));
     }).observe({ type: 'paint', buffered: true });
   });
-  // the worker that sets up the GPU link (mount.ts waits for it) comes late, as on a slow machine
+  // the worker that sets up the GPU link (mount.ts waits for it) comes late, as on a slow
+  // machine: only once the reader has gone on
   let delayed = 0;
   await page.route(/warmup\.worker-[\w-]+\.js$/, async (route) => {
     delayed++;
-    await new Promise((done) => setTimeout(done, 1000));
+    await page.waitForFunction(() => (window as unknown as { __wentOn?: boolean }).__wentOn === true);
     await route.continue();
   });
   await page.goto(`kapitel/2.html?test${glPathParam()}`);
