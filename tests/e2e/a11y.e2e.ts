@@ -1,7 +1,7 @@
 // Accessibility over EVERY page: axe-core (figures included), keyboard reachability with a
 // visible focus ring, accessible names and live descriptions of the canvases, reduced motion.
 import AxeBuilder from '@axe-core/playwright';
-import { expect, guardPage, redrawn, test, waitReady } from './fixtures';
+import { animationFrames, expect, guardPage, redrawn, test, waitReady } from './fixtures';
 import { readingPages, sitePages } from './site-pages';
 
 // A page holds up to ~25 figures, each drawn in SwiftShader: give each page test room.
@@ -114,7 +114,9 @@ for (const path of readingPages()) {
       }
       const counts = () => page.locator('figure[data-demo]').evaluateAll((fs) => fs.map((f) => f.getAttribute('data-frames')));
       const before = await counts();
-      await page.waitForTimeout(1000);
+      // outside test mode, where nothing tells what is scheduled: in 10 frames an animation that
+      // started would have drawn (the host draws a playing figure on the screen every frame)
+      await animationFrames(page, 10);
       expect(await counts()).toEqual(before);
       check();
       await context.close();

@@ -1,5 +1,5 @@
 // The notes' four programs (1.8): strict screenshots and their behaviour.
-import { canvasOf, canvasPicture, everyFigureAgainstItsBaseline, expect, openDemo, openPage, pixelAt, readMatrix, redrawn, samePixels, sliderOf, step, test } from './fixtures';
+import { animationFrames, canvasOf, canvasPicture, everyFigureAgainstItsBaseline, expect, frames, openDemo, openPage, pixelAt, readMatrix, redrawn, samePixels, sliderOf, step, test } from './fixtures';
 
 const PROGRAMS = ['my-first-gl', 'my-first-2d', 'rotating-triangle', 'my-first-3d'];
 
@@ -81,8 +81,13 @@ test('rotating-triangle plays by itself outside test mode and stops on pause', a
   await expect(figure.locator('.demo-play')).toHaveText(/Anhalten/);
   await expect.poll(async () => Number((await phi.inputValue()).replace(',', '.'))).toBeGreaterThan(5);
   await figure.locator('.demo-play').click();
+  // a frame drawn after the pause (the pause's own, or the still one after it) shows where it stopped
+  const paused = await frames(figure);
+  await expect.poll(() => frames(figure)).toBeGreaterThan(paused);
   const stopped = await phi.inputValue();
-  await page.waitForTimeout(300);
+  // while it plays its readouts follow ten times a second (demo.ts): 20 frames take longer
+  // than 100 ms below 200 frames a second
+  await animationFrames(page, 20);
   expect(await phi.inputValue()).toBe(stopped);
 });
 
@@ -92,8 +97,10 @@ test('rotating-triangle does not start by itself with prefers-reduced-motion', a
   const figure = page.locator('figure').first();
   await expect(figure).toHaveAttribute('data-frames', /^[1-9]/);
   await expect(figure.locator('.demo-play')).toHaveText(/Abspielen/);
-  await page.waitForTimeout(300);
-  await expect(sliderOf(figure, 'Drehwinkel φ').number).toHaveValue('0');
+  // outside test mode, where nothing tells what is scheduled: in 20 frames a playing
+  // animation would have shown its angle at least once (readouts ten times a second, demo.ts)
+  await animationFrames(page, 20);
+  expect(await sliderOf(figure, 'Drehwinkel φ').number.inputValue()).toBe('0');
 });
 
 test('my-first-3d: the arrow keys change the picture and V', async ({ page }) => {
