@@ -3,7 +3,7 @@
 // other figures at their start. Garbage links, the clipboard refused, no history entries.
 import { type Locator, type Page } from '@playwright/test';
 import { changeFigure, figureState, lastCopied, recordClipboard } from './engines/in-page';
-import { canvasOf, canvasPicture, channelDifference, expect, fingerprint, glPathParam, openPage, samePixels, test, twoFrames, waitReady } from './fixtures';
+import { canvasOf, canvasPicture, channelDifference, expect, fingerprint, glPathParam, openPage, samePixels, scrollAtRest, settled, test, twoFrames, waitReady } from './fixtures';
 
 /** The text of figure `id` (readouts, matrices, tables, labels). */
 const textOf = async (page: Page, id: string) => (await page.evaluate(figureState, { id })).text;
@@ -168,7 +168,10 @@ test('a link to a figure far down its page shows that figure at the top once the
   await page.mouse.move(600, 450);
   await page.mouse.wheel(0, 500);
   await expect.poll(top).toBeLessThan(-300);
-  await page.waitForTimeout(500);
+  // the wheel's scroll has ended, and the figures it brought into view have drawn and grown by
+  // their readouts: a hold still on would have put the figure back at the top by then
+  await scrollAtRest(page);
+  await settled(page);
   expect(await top(), 'no jump back after the reader scrolled').toBeLessThan(-300);
 });
 
@@ -184,7 +187,8 @@ test('a scroll that sends no input (the scroll bar dragged) ends a link\'s hold 
     grown.style.height = '600px';
     document.querySelector('main')!.append(grown);
   });
-  await twoFrames(page);
-  await page.waitForTimeout(300);
+  // the figures still mounting grow the page as well: once they all have, and drawn, a hold
+  // still on would have pulled the page back (its ResizeObserver scrolls at once)
+  await settled(page);
   expect(await page.evaluate(() => scrollY), 'still where the reader went').toBeLessThan(50);
 });

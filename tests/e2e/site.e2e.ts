@@ -5,7 +5,7 @@ import { readFileSync, existsSync } from 'node:fs';
 import { expect, test, type Page } from '@playwright/test';
 import AxeBuilder from '@axe-core/playwright';
 import { readingPages } from './site-pages';
-import { countPixels, decodePng, twoFrames, waitReady } from './fixtures';
+import { countPixels, decodePng, settled, twoFrames, waitReady } from './fixtures';
 
 const pages = ['index.html', 'kapitel/1.html', 'glossar.html'];
 
@@ -337,19 +337,25 @@ test('phone: nothing on the page shifts while it loads (the header buttons keep 
   const context = await browser.newContext({ viewport: { width: 412, height: 823 }, deviceScaleFactor: 1.75, isMobile: true, hasTouch: true, serviceWorkers: 'block' });
   const page = await context.newPage();
   await page.addInitScript(() => {
-    const w = window as unknown as { __shifts: string[] };
-    w.__shifts = [];
-    new PerformanceObserver((list) => {
-      for (const e of list.getEntries() as (PerformanceEntry & { value: number; sources?: { node?: Node | null }[] })[]) {
-        w.__shifts.push(`${e.value.toFixed(4)} ${(e.sources ?? []).map((s) => (s.node as Element | null)?.className ?? s.node?.nodeName).join(', ')}`);
+    const w = window as unknown as { __shifts: () => string[] };
+    const shifts: string[] = [];
+    const record = (entries: PerformanceEntryList): void => {
+      for (const e of entries as (PerformanceEntry & { value: number; sources?: { node?: Node | null }[] })[]) {
+        shifts.push(`${e.value.toFixed(4)} ${(e.sources ?? []).map((s) => (s.node as Element | null)?.className ?? s.node?.nodeName).join(', ')}`);
       }
-    }).observe({ type: 'layout-shift', buffered: true });
+    };
+    const observer = new PerformanceObserver((list) => record(list.getEntries()));
+    observer.observe({ type: 'layout-shift', buffered: true });
+    // with the shifts of the last frames, which the observer may not have been told of yet
+    w.__shifts = () => (record(observer.takeRecords()), [...shifts]);
   });
   for (const path of ['kapitel/2.html', 'kapitel/5.html', 'glossar.html']) {
     await page.goto(`${path}?test`);
     await waitReady(page);
-    await page.waitForTimeout(500);
-    expect(await page.evaluate(() => (window as unknown as { __shifts: string[] }).__shifts), path).toEqual([]);
+    // the fonts are in, and what the page still had to do (idle work, frames and their readouts) is done
+    await page.evaluate(() => document.fonts.ready);
+    await settled(page);
+    expect(await page.evaluate(() => (window as unknown as { __shifts: () => string[] }).__shifts()), path).toEqual([]);
     await expect(page.locator('.search-open')).toBeVisible();
     if (path.startsWith('kapitel/')) await expect(page.locator('.toc-details')).not.toHaveAttribute('open');
   }
@@ -374,6 +380,20 @@ async function waitFigureModules(page: Page): Promise<void> {
     const loaded = performance.getEntriesByType('resource').map((r) => r.name);
     return fs.filter((f) => !loaded.some((url) => url.includes(`/${f.getAttribute('data-demo')!.split('/')[1]}.demo-`))).length;
   }), { message: 'figures whose module has not loaded', timeout: 20_000 }).toBe(0);
+}
+
+/**
+ * Outside test mode: waits until every figure within a screen of the screen (where figures mount,
+ * mount.ts) has mounted, then two more frames, in which a figure the mount took for near as well
+ * would have mounted next (one per task, nearest first).
+ */
+async function nearFiguresMounted(page: Page): Promise<void> {
+  await twoFrames(page);   // the page's IntersectionObservers have reported where the figures are now
+  await expect.poll(() => page.locator('figure.demo').evaluateAll((fs) => fs.filter((f) => {
+    const box = f.getBoundingClientRect();
+    return box.bottom > -innerHeight && box.top < 2 * innerHeight && f.querySelector(':scope > .demo-placeholder');
+  }).map((f) => f.id)), { message: 'figures near the screen not mounted yet', timeout: 20_000 }).toEqual([]);
+  await twoFrames(page);
 }
 
 /** The ids of the figures whose demo has mounted (the place kept for it is gone). */
@@ -408,7 +428,9 @@ test('without scroll anchoring (Safari) the text in view stays in place when a f
   const h = await page.evaluate(() => innerHeight);
   // the figure's lower edge 1.4 screens above the screen's top edge, beyond where figures mount
   await page.evaluate((h) => scrollTo(0, document.getElementById('fig-modelview')!.getBoundingClientRect().bottom + scrollY + 1.4 * h), h);
-  await page.waitForTimeout(1500);
+  // the figures within a screen of where the reader went have mounted: had the figure been
+  // counted as near, it would have been among them
+  await nearFiguresMounted(page);
   await expect(figure.locator('.demo-placeholder')).toHaveCount(1);
   const unmounted = await figure.evaluate((f) => f.getBoundingClientRect().height);
   // the first paragraph whose top is in the lower half of the screen: in view after the scroll
@@ -419,7 +441,8 @@ test('without scroll anchoring (Safari) the text in view stays in place when a f
   // scrolled up by half a screen: the figure is within a screen above the top edge now, and mounts
   await page.evaluate((h) => scrollBy({ top: -h / 2, behavior: 'instant' }), h);
   await expect(figure.locator('.demo-placeholder')).toHaveCount(0);
-  await page.waitForTimeout(300);
+  // and every other figure the scroll brought near, each of which may move the text as well
+  await nearFiguresMounted(page);
   expect(await figure.evaluate((f) => f.getBoundingClientRect().bottom)).toBeLessThan(0);
   expect(await figure.evaluate((f) => f.getBoundingClientRect().height)).toBeGreaterThan(unmounted + 50);
   expect(Math.abs(await paragraph.evaluate((p) => p.getBoundingClientRect().top) - (top + h / 2))).toBeLessThanOrEqual(1);
