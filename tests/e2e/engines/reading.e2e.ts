@@ -21,19 +21,25 @@ const proseLayout = () => {
 /**
  * From the last section up, half a screen at a time: how far the block in the middle of the
  * screen moved beyond the scroll, each step (a figure drawn for the first time grows by its
- * readouts and moves the text below it: that happens with or without late layout).
+ * readouts and moves the text below it: that happens with or without late layout). Each step
+ * is measured once the page has laid out what came near and the runtime has drawn the figures
+ * that came into view (test mode's __gl.settled, as in-page.ts settled: the driver sends this
+ * function's source alone).
  */
 const scrollUp = async () => {
+  const settled = async () => {
+    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    await window.__gl!.settled(20_000);
+  };
   document.querySelector('.chapter-text > section:last-of-type p')!.scrollIntoView({ block: 'start' });
-  await new Promise((r) => setTimeout(r, 300));
+  await settled();
   const moves: number[] = [];
   for (let step = 0; step < 8; step++) {
     const hit = document.elementFromPoint(innerWidth / 2, innerHeight / 2)!;
     const block = hit.closest('p, .equation, figure, h2, h3, li, pre, table, aside') ?? hit;
     const before = block.getBoundingClientRect().top;
     scrollBy({ top: -innerHeight / 2, behavior: 'instant' });
-    await new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
-    await new Promise((r) => setTimeout(r, 300));
+    await settled();
     moves.push(Math.round(block.getBoundingClientRect().top - before - innerHeight / 2));
   }
   return moves;
