@@ -168,9 +168,15 @@ test('a link to a figure far down its page shows that figure at the top once the
   await page.mouse.move(600, 450);
   await page.mouse.wheel(0, 500);
   await expect.poll(top).toBeLessThan(-300);
-  // the wheel's scroll has ended, and the figures it brought into view have drawn and grown by
-  // their readouts: a hold still on would have put the figure back at the top by then
-  await scrollAtRest(page);
+  await scrollAtRest(page);   // the wheel's scroll, which the browser animates, has ended
+  // the page grows (every figure has mounted by now: as one would that grows by its readouts
+  // when first drawn); once that is laid out and the page settled, a hold still on would have
+  // put the figure back at the top
+  await page.evaluate(() => {
+    const grown = document.createElement('div');
+    grown.style.height = '600px';
+    document.querySelector('main')!.append(grown);
+  });
   await settled(page);
   expect(await top(), 'no jump back after the reader scrolled').toBeLessThan(-300);
 });
