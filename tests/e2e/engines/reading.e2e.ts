@@ -40,7 +40,7 @@ const scrollUp = async () => {
     const before = block.getBoundingClientRect().top;
     scrollBy({ top: -innerHeight / 2, behavior: 'instant' });
     await settled();
-    moves.push(Math.round(block.getBoundingClientRect().top - before - innerHeight / 2));
+    moves.push(Math.round(block.getBoundingClientRect().top - before - innerHeight / 2) + 0);   // + 0: no -0, which toEqual tells from 0
   }
   return moves;
 };
