@@ -101,7 +101,7 @@ test('an idle page does no GL work', async ({ page }) => {
   await openPage(page, `demos.html?demo=${FOUR}`);
   const count = () => page.evaluate(() => [window.__gl!.drawCalls, window.__gl!.frames]);
   const before = await count();
-  // every figure has drawn: from here on nothing may draw, and the runtime comes to rest
+  // the figures on the screen have drawn: from here on nothing may draw, and the runtime comes to rest
   // (settled rejects while it keeps asking for frames)
   await settled(page);
   expect(await count()).toEqual(before);
