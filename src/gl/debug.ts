@@ -36,7 +36,8 @@ export interface GlDebug {
   /**
    * Resolves once nothing is scheduled for two animation frames in a row: no render pass, no idle
    * task, no figure to mount or image to load, no page phase waited for. Rejects after `timeoutMs`
-   * (default 10 s), naming what still was. A playing animation never settles.
+   * (default 10 s), naming what still was. (Time is frozen in test mode: an animation set playing
+   * draws only when stepped, so it does not keep the page from settling.)
    */
   settled(timeoutMs?: number): Promise<void>;
   /** What is scheduled right now (empty when nothing). */

@@ -130,6 +130,9 @@ class Host {
   scheduled(): string[] {
     const pending: string[] = [];
     if (this.raf) pending.push('an animation frame');
+    if (this.shared.gl && !this.presenter.path) pending.push('the browser\'s answer how frames reach the figures');
+    const undrawn = [...this.slots.values()].filter((c) => c.visible && !c.failed && c.width > 0 && c.frames === 0).length;
+    if (undrawn > 0) pending.push(`${undrawn} figures on the screen not drawn yet`);
     if (this.inFlight > 0) pending.push(`${this.inFlight} frames on their way`);
     if (idleTasksPending() > 0) pending.push(`${idleTasksPending()} idle tasks`);
     if (this.readiness.held > 0) pending.push(`${this.readiness.held} holds (figures to mount, images to load)`);
