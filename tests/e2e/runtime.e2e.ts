@@ -272,7 +272,7 @@ test('a reader who leaves the first screen before its figures mount gets the fig
 /** A CSS aspect-ratio as the browser gives it back ("1.33333 / 1") as a number. */
 const ratio = (css: string): number => css.split('/').map(Number).reduce((a, b) => a / b);
 
-// The page keeps each picture's place (build: src/site/build/aspect.ts) so the text does not jump
+// The page keeps each picture's place (build: src/site/build/headers.ts reads each module's header) so the text does not jump
 // when the demo mounts: the place kept is exactly as wide and high as the demo's picture.
 test('every figure\'s picture has its place kept before the demo mounts, at the demo\'s aspect', async ({ page }) => {
   test.setTimeout(120_000);
@@ -382,7 +382,7 @@ test.describe('the GPU link set up in a worker', () => {
 });
 
 // Right after a scroll, every GL call that waits for the GPU process waits behind it showing the
-// page: so a page links the shader pairs its demo modules name (DemoModule.shaders) ahead of time,
+// page: so a page links the shader pairs its demo modules name (their headers' shaders) ahead of time,
 // once the GPU process is quiet. The pairs a module names must be those its demo links: none
 // missing (its first frame would link), none extra (a link for nothing).
 for (const path of readingPages().filter((p) => p.startsWith('kapitel/'))) {
