@@ -3,7 +3,8 @@
 // when a new version is waiting: "Neue Version verfügbar – neu laden". The new worker waits until
 // the reader clicks; then it takes over and the page reloads, so old and new files never mix.
 // Only in a production build and only where the browser has service workers (detected, never
-// assumed); without them the site works as before, online.
+// assumed); without them the site works as before, online. Once the registration has answered,
+// <html data-offline> says how: "registered" or "unavailable" (what the offline tests wait for).
 import './offline.css';
 import { whenIdle } from '../gl';
 
@@ -53,9 +54,11 @@ async function register(doc: Document, script: string, scope: string): Promise<v
   });
   try {
     await wb.register({ immediate: true });
+    doc.documentElement.dataset.offline = 'registered';
   } catch (error) {
     // e.g. storage switched off: the site works online as before
     console.info('Offline-Lesen nicht verfügbar:', error);
+    doc.documentElement.dataset.offline = 'unavailable';
   }
 }
 

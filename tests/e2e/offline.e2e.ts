@@ -2,7 +2,8 @@
 // page installs the service worker, which precaches every file of the built site; then the
 // server is stopped and the context goes offline, and every reading page still loads, its
 // fonts load and its figures draw. And a rebuilt site with one changed file makes the open page
-// say "Neue Version verfügbar – neu laden"; the click reloads it under the new worker.
+// say "Neue Version verfügbar – neu laden"; the click reloads it under the new worker. A chapter
+// opened while the first worker still installs does not say so (tests/e2e/first-visit.ts).
 //
 // Each test runs its own server (scripts/serve.mjs) on a free port, so it can stop it (nothing
 // can then come from the network) or change the files it serves.
@@ -13,6 +14,7 @@ import type { Browser, BrowserContext, Page } from '@playwright/test';
 import { generateServiceWorker, notPrecached, serviceWorkerFile } from '../../src/site/build/service-worker';
 import { serveSite } from '../../scripts/serve-site.mts';
 import { expect, guardPage, test, waitReady } from './fixtures';
+import { holdBack, recordRegistration, registering, settledFirstInstall } from './first-visit';
 
 const dist = resolve(process.env.E2E_DIST ?? 'dist');
 const updateText = 'Neue Version verfügbar – neu laden';
@@ -153,5 +155,31 @@ test('a rebuilt site with a changed file shows "Neue Version verfügbar – neu 
     await context.close();
     server.kill();
     rmSync(dir, { recursive: true, force: true });
+  }
+});
+
+test('a chapter opened while the first worker installs shows no update notice', async ({ browser }) => {
+  test.setTimeout(90_000);
+  const { base: upstream, server } = await serveSite(dist);
+  const held = await holdBack(upstream);
+  const { context, page, check } = await openContext(browser, held.base);
+  try {
+    await page.goto('index.html');
+    // The start page registered the worker and its precache is under way (and held back).
+    await held.requested;
+    await page.locator('a[href="kapitel/1.html"]').first().click();
+    await page.waitForURL('**/kapitel/1.html');
+    await page.waitForFunction(registering);
+    const before = await page.evaluate(recordRegistration);
+    held.release();
+    const after = await page.evaluate(settledFirstInstall);
+    test.info().annotations.push({ type: 'chromium', description: `chapter page, before the install ended: ${before}; then ${after.trace.join(' | ')}` });
+    expect(after).toEqual({ notice: null, controller: `${held.base}${serviceWorkerFile}`, waiting: false, offline: 'registered', trace: after.trace });
+    await expect(page.getByRole('button', { name: updateText })).toHaveCount(0);
+    check();
+  } finally {
+    await context.close();
+    held.close();
+    server.kill();
   }
 });
