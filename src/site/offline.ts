@@ -1,6 +1,7 @@
 // Offline reading: registers the service worker the build wrote at the site root (sw.js, from
 // src/site/build/service-worker.ts), which precaches the whole book on the first visit, and says
-// when a new version is waiting: "Neue Version verfügbar – neu laden". The new worker waits until
+// when a new version is waiting for the one that controls the page: "Neue Version verfügbar – neu
+// laden" (never on the first visit, whose worker is the first version). The new worker waits until
 // the reader clicks; then it takes over and the page reloads, so old and new files never mix.
 // Only in a production build and only where the browser has service workers (detected, never
 // assumed); without them the site works as before, online. Once the registration has answered,
@@ -40,6 +41,11 @@ async function register(doc: Document, script: string, scope: string): Promise<v
     setTimeout(() => location.reload(), 5000);    // should it never take over, reload anyway
   });
   wb.addEventListener('waiting', () => {
+    // Only a worker newer than the page's controller waits for a reason. Without a controller it
+    // is the first installation, which passes the waiting slot on its way to active: Firefox
+    // answers the register() of a page opened during the install the start page began only once
+    // that install has ended, with the worker still there, and Workbox reports it as waiting.
+    if (!navigator.serviceWorker.controller) return;
     waiting = true;
     notice.show();
   });

@@ -76,10 +76,14 @@ const noticeShown = (): boolean => document.querySelector('.update-notice button
 /** In the page: the rebuilt start page has loaded. */
 const newVersionLoaded = (): boolean => document.readyState === 'complete' && document.querySelector('meta[name="lehrbuch-version"]') !== null;
 
-/** In the page: what the registration holds, and who controls the page. */
+/**
+ * In the page: what the registration holds, and the page's controller. Not its state: in
+ * WebKitGTK a page loaded while the worker activates at times keeps seeing it 'activating' (no
+ * statechange comes; the next page sees 'activated').
+ */
 const registrationNow = async (): Promise<{ waiting: boolean; controller: string | null; notice: boolean }> => {
   const registration = await navigator.serviceWorker.getRegistration();
-  return { waiting: Boolean(registration?.waiting), controller: navigator.serviceWorker.controller?.state ?? null, notice: document.querySelector('.update-notice button') !== null };
+  return { waiting: Boolean(registration?.waiting), controller: navigator.serviceWorker.controller?.scriptURL ?? null, notice: document.querySelector('.update-notice button') !== null };
 };
 
 /** Rejects after `ms` with `message`: a guard against waiting for ever, not a wait. */
@@ -161,7 +165,7 @@ engineTest('Firefox and WebKit: a rebuilt site with a changed file shows the upd
       expect(await engine.run(newVersionLoaded), `${name}: the old page from the old worker`).toBe(false);
       await engine.waitFor(noticeShown);
       await reloadedByNotice(engine);
-      expect.soft(await engine.run(registrationNow), `${name}: after the click, the new worker controls the new page`).toEqual({ waiting: false, controller: 'activated', notice: false });
+      expect.soft(await engine.run(registrationNow), `${name}: after the click, the new worker controls the new page`).toEqual({ waiting: false, controller: `${base}sw.js`, notice: false });
       expect.soft(engine.consoleProblems(), `${name}: console errors and warnings`).toEqual([]);
       await engine.run(forget);
       test.info().annotations.push({ type: name, description: 'update shown, reloaded under the new worker' });
