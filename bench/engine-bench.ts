@@ -43,7 +43,8 @@ async function showAllAndRead(): Promise<FirstFrame[]> {
 
 /** In the page: intervals between the frames the gallery's one figure drew over 3 s. */
 async function frameIntervals(): Promise<number[]> {
-  const figure = document.querySelector<HTMLElement>('figure[data-demo]')!;
+  const figure = document.querySelector<HTMLElement>('figure[data-demo]');
+  if (!figure) throw new Error(`no figure in ${location.href} (${document.readyState})`);
   const t00 = performance.now();
   while (Number(figure.dataset.frames ?? 0) === 0 && performance.now() - t00 < 20_000) await new Promise((r) => requestAnimationFrame(r));
   const out: number[] = [];

@@ -140,6 +140,9 @@ class WebKit implements Engine {
 
   async open(url: string): Promise<void> {
     await this.driver.get(url);
+    // WebKitWebDriver's navigation at times answers once the document is parsed (readyState
+    // 'interactive', module scripts not run yet), seen on a busy machine: wait for the load event.
+    await this.evaluate(`document.readyState === 'complete' || new Promise((loaded) => addEventListener('load', loaded, { once: true }))`);
   }
 
   run<T>(fn: (...args: never[]) => T | Promise<T>, ...args: unknown[]): Promise<T> {
@@ -154,7 +157,7 @@ class WebKit implements Engine {
     const answer = (await this.driver.executeAsyncScript(
       `const done = arguments[arguments.length - 1];
        Promise.resolve().then(() => ${expression})
-         .then((value) => done({ value }), (error) => done({ error: String(error && error.stack || error) }));`,
+         .then((value) => done({ value }), (error) => done({ error: String(error) + '\\n' + (error && error.stack || '') }));`,
     )) as { value?: T; error?: string };
     if (answer.error !== undefined) throw new Error(`in WebKit: ${answer.error}`);
     return answer.value as T;
