@@ -142,7 +142,7 @@ class WebKit implements Engine {
     await this.driver.get(url);
     // WebKitWebDriver's navigation at times answers once the document is parsed (readyState
     // 'interactive', module scripts not run yet), seen on a busy machine: wait for the load event.
-    await this.evaluate(`document.readyState === 'complete' || new Promise((loaded) => addEventListener('load', loaded, { once: true }))`);
+    await this.evaluate(`document.readyState === 'complete' || new Promise((loaded) => addEventListener('load', () => loaded(true), { once: true }))`);
   }
 
   run<T>(fn: (...args: never[]) => T | Promise<T>, ...args: unknown[]): Promise<T> {
