@@ -85,12 +85,30 @@ const wrong = (hint: string): Verdict => ({ status: 'wrong', hint });
 
 /**
  * Numbers are compared as rounded in the notes: `decimals` is how many decimals the notes give
- * (63,4° has one). An answer is right when it is the exact value rounded to at least that many
- * decimals: |typed − exact| ≤ half a unit of that decimal (plus a hair for the last digit's
- * rounding). An answer right only to fewer decimals gets the hint to round more finely.
+ * (63,4° has one). A value is close at that many decimals when |typed − exact| ≤ half a unit of
+ * that decimal (plus a hair for the last digit's rounding). Used for the known mistakes; an
+ * answer must also get its further digits right (roundedRight).
  */
 export function closeTo(typed: number, exact: number, decimals: number): boolean {
   return Math.abs(typed - exact) <= 0.5 * 10 ** -decimals * (1 + 1e-9) + 1e-12;
+}
+
+/**
+ * The decimals a typed number is written with: 0.326 -> 3, 120 -> 0, 1e-3 -> 3. Trailing zeros
+ * are not seen (0,50 is 0.5), a fraction has as many as a double holds.
+ */
+export function writtenDecimals(x: number): number {
+  const [mantissa = '', exponent = '0'] = String(Math.abs(x)).split('e');
+  return Math.max(0, (mantissa.split('.')[1]?.length ?? 0) - Number(exponent));
+}
+
+/**
+ * A right answer is the exact value rounded to at least `decimals` decimals, and every digit it
+ * writes beyond them is right too: with exact 0.3266 and 2 decimals, 0,33, 0,327 and 0,3266 are
+ * right, 0,326 is not (at three decimals it is 0,327).
+ */
+export function roundedRight(typed: number, exact: number, decimals: number): boolean {
+  return closeTo(typed, exact, Math.max(decimals, writtenDecimals(typed)));
 }
 
 export interface NumberCheck {
@@ -108,7 +126,8 @@ export interface NumberCheck {
 
 /** The usual checks of a number: right, too coarsely rounded, a known mistake, the sign, radians. */
 export function checkNumber(typed: number, c: NumberCheck): Verdict {
-  if (closeTo(typed, c.exact, c.decimals)) return right;
+  if (roundedRight(typed, c.exact, c.decimals)) return right;
+  if (closeTo(typed, c.exact, c.decimals)) return wrong(wronglyRounded(c.decimals));
   for (const m of c.mistakes ?? []) if (closeTo(typed, m.value, c.decimals)) return wrong(m.hint);
   if (c.exact !== 0 && closeTo(-typed, c.exact, c.decimals)) return wrong('Das Vorzeichen stimmt nicht.');
   if (c.angle === 'deg' && closeTo(typed, (c.exact * Math.PI) / 180, Math.max(c.decimals, 2) + 1)) {
@@ -116,6 +135,11 @@ export function checkNumber(typed: number, c: NumberCheck): Verdict {
   }
   if (closeTo(typed, c.exact, c.decimals - 1)) return wrong(almost(c.decimals));
   return wrong(c.otherwise);
+}
+
+/** An answer right at the asked decimals whose further digits are not (0,326 for 0,3266). */
+function wronglyRounded(decimals: number): string {
+  return `Auf ${decimalWords(decimals)} stimmt es, aber Sie schreiben mehr Stellen hin, und die letzte ist falsch gerundet. Runden Sie den ungerundeten Wert (ab 5 aufwärts) oder geben Sie nur ${decimalWords(decimals)} an.`;
 }
 
 /** An answer right only to one decimal fewer than the notes give. */
@@ -141,9 +165,15 @@ function allClose(a: readonly number[], b: readonly number[], decimals: number):
   return a.length === b.length && a.every((x, i) => closeTo(x, b[i]!, decimals));
 }
 
-/** A vector: right when it is one of `accept` componentwise; then known mistakes, its negative, right to one decimal fewer. */
+/** Every component a right rounding of its exact value (roundedRight). */
+function allRoundedRight(typed: readonly number[], exact: readonly number[], decimals: number): boolean {
+  return typed.length === exact.length && typed.every((x, i) => roundedRight(x, exact[i]!, decimals));
+}
+
+/** A vector: right when it is one of `accept` componentwise, each component rounded right (roundedRight); then wrongly rounded, known mistakes, its negative, right to one decimal fewer. */
 export function checkVector(typed: readonly number[], c: ListCheck<readonly number[]>): Verdict {
-  if (c.accept.some((v) => allClose(typed, v, c.decimals))) return right;
+  if (c.accept.some((v) => allRoundedRight(typed, v, c.decimals))) return right;
+  if (c.accept.some((v) => allClose(typed, v, c.decimals))) return wrong(wronglyRounded(c.decimals));
   for (const m of c.mistakes ?? []) if (allClose(typed, m.value, c.decimals)) return wrong(m.hint);
   if (c.accept.some((v) => allClose(typed.map((x) => -x), v, c.decimals))) return wrong('Alle Vorzeichen sind vertauscht: Sie haben das Negative des gesuchten Vektors.');
   if (c.accept.some((v) => allClose(typed, v, c.decimals - 1))) return wrong(almost(c.decimals));
@@ -152,9 +182,10 @@ export function checkVector(typed: readonly number[], c: ListCheck<readonly numb
   return wrong(c.otherwise);
 }
 
-/** A matrix: right when it is one of `accept`; then known mistakes, the transpose of a right one, right to one decimal fewer. */
+/** A matrix: right when it is one of `accept`, each element rounded right; then wrongly rounded, known mistakes, the transpose of a right one, right to one decimal fewer. */
 export function checkMatrix(typed: Matrix, c: ListCheck<Matrix>): Verdict {
-  if (c.accept.some((m) => allClose(flat(typed), flat(m), c.decimals))) return right;
+  if (c.accept.some((m) => allRoundedRight(flat(typed), flat(m), c.decimals))) return right;
+  if (c.accept.some((m) => allClose(flat(typed), flat(m), c.decimals))) return wrong(wronglyRounded(c.decimals));
   for (const m of c.mistakes ?? []) if (allClose(flat(typed), flat(m.value), c.decimals)) return wrong(m.hint);
   const transposed = (m: Matrix): number[][] => m[0]!.map((_, j) => m.map((row) => row[j]!));
   if (c.accept.some((m) => allClose(flat(typed), flat(transposed(m)), c.decimals))) {

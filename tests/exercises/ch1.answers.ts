@@ -41,9 +41,10 @@ export const answers: ChapterAnswers = {
     ],
   },
   'viewport-pixel': {
-    right: [['700', '275'], ['700,0', '275,0'], [' 700 ', '275.0'], ['700.04', '274.96']],
+    right: [['700', '275'], ['700,0', '275,0'], [' 700 ', '275.0'], ['700,00', '275,000']],
     wrong: [
       { input: ['500', '-100'], hint: '(x + 1) / 2' },
+      { input: ['700.04', '274.96'], hint: 'falsch gerundet' },
       { input: ['1300', '500'], hint: 'Faktor 1/2' },
       { input: ['600', '225'], hint: 'linke untere Ecke' },
       { input: ['700', '425'], hint: 'von unten nach oben' },

@@ -23,11 +23,12 @@ export const answers: ChapterAnswers = {
     ],
   },
   cheops: {
-    right: ['63,5', '63.5', '63,5°', ' 63.50 ', '63,496', '63.45'],
+    right: ['63,5', '63.5', '63,5°', ' 63.50 ', '63,496', '63,4961'],
     wrong: [
       { input: '116,5', hint: 'Nebenwinkel' },
       { input: '1,108', hint: 'Bogenmass' },
       { input: '63,4', hint: 'ungerundeten' },
+      { input: '63.45', hint: 'falsch gerundet' },
       { input: '-63,5', hint: 'Vorzeichen' },
       { input: '60', hint: 'Nullpunkt' },
     ],
@@ -67,9 +68,10 @@ export const answers: ChapterAnswers = {
     ],
   },
   'diffuse-helligkeit': {
-    right: ['0,33', '0.33', '0,327', '0,3266', ' 0.326 '],
+    right: ['0,33', '0.33', '0,327', '0,3266', ' 0.32660 '],
     wrong: [
       { input: '1,6', hint: 'Einheitsvektor' },
+      { input: ' 0.326 ', hint: 'falsch gerundet' },
       { input: '0,82', hint: 'cos α' },
       { input: '0', hint: 'L − D' },
       { input: '0,23', hint: 'Sinus' },

@@ -47,9 +47,10 @@ export const answers: ChapterAnswers = {
     ],
   },
   gleichungssystem: {
-    right: [['2', '-1', '1'], ['2,0', '−1,0', '1,00'], ['2.001', '-0.999', '1'], ['32/16', '-16/16', '16/16']],
+    right: [['2', '-1', '1'], ['2,0', '−1,0', '1,00'], ['32/16', '-16/16', '16/16']],
     wrong: [
       { input: ['33', '30', '101'], hint: 'A · b' },
+      { input: ['2.001', '-0.999', '1'], hint: 'falsch gerundet' },
       { input: ['-19,69', '6,44', '7,31'], hint: 'Spalten von A⁻¹' },
       { input: ['32', '-16', '16'], hint: '1/16' },
       { input: ['-2', '1', '-1'], hint: 'Vorzeichen' },

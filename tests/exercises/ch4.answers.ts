@@ -27,7 +27,7 @@ export const answers: ChapterAnswers = {
     ],
   },
   'spur-drehwinkel': {
-    right: ['120', '120,0', '120°', ' 120.0 ', '120,04', '119.96'],
+    right: ['120', '120,0', '120°', ' 120.0 ', '120,000'],
     wrong: [
       { input: '90', hint: 'zuerst die 1 ab' },
       { input: '180', hint: 'durch 2' },
@@ -36,6 +36,8 @@ export const answers: ChapterAnswers = {
       { input: '2,094', hint: 'Bogenmass' },
       { input: '-120', hint: 'Vorzeichen' },
       { input: '120,4', hint: 'eine Nachkommastelle' },
+      { input: '120,04', hint: 'falsch gerundet' },
+      { input: '119.96', hint: 'falsch gerundet' },
       { input: '45', hint: 'Spur' },
     ],
   },
@@ -56,9 +58,10 @@ export const answers: ChapterAnswers = {
     ],
   },
   'affin-homogen': {
-    right: [['2', '-1', '7', '1'], ['2,0', '−1', '7,00', '1'], ['2.001', '-1', '7', '1.0']],
+    right: [['2', '-1', '7', '1'], ['2,0', '−1', '7,00', '1'], ['2.000', '-1', '7', '1.0']],
     wrong: [
       { input: ['3', '-3', '11', '0'], hint: 'homogene Koordinate 1' },
+      { input: ['2.001', '-1', '7', '1.0'], hint: 'falsch gerundet' },
       { input: ['3', '-3', '11', '1'], hint: 'Translation fehlt' },
       { input: ['-3', '-4', '-1', '1'], hint: 'zuerst verschoben' },
       { input: ['3', '-3', '11', '-7'], hint: 'vierte Spalte' },

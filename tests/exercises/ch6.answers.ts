@@ -65,9 +65,10 @@ export const answers: ChapterAnswers = {
     ],
   },
   'viewport-ecke': {
-    right: [['200', '194'], ['200,0', '194,0'], ['200.2', '193.8']],
+    right: [['200', '194'], ['200,0', '194,0'], ['200.00', '194']],
     wrong: [
       { input: ['100', '114'], hint: '+1' },
+      { input: ['200.2', '193.8'], hint: 'falsch gerundet' },
       { input: ['100', '144'], hint: 'linke untere Ecke' },
       { input: ['300', '338'], hint: 'w/2 und h/2' },
       { input: ['180', '230'], hint: 'vertauscht' },

@@ -38,8 +38,17 @@ export const answers: ChapterAnswers = {
       { input: [['0', '0', '1'], ['1', '0', '0'], ['0', '0', '0']], hint: 'Element (3, 2)' },
     ],
   },
+  'drehmatrix-spalten': {
+    right: ['zyklisch-120'],
+    wrong: [
+      { input: 'zyklisch-60', hint: 'halbe Winkel' },
+      { input: 'zyklisch-90', hint: 'R³ = I' },
+      { input: 'rueckwaerts', hint: 'Zeilen statt der Spalten' },
+      { input: 'spiegelung', hint: 'det R = 1' },
+    ],
+  },
   'zusammensetzung-winkel': {
-    right: ['120', '120°', '120,0', '120.00', ' 120,004 '],
+    right: ['120', '120°', '120,0', '120.00', ' 120,000 '],
     wrong: [
       { input: '60', hint: 'halbe Winkel' },
       { input: '180', hint: 'dieselbe Achse' },
@@ -47,6 +56,7 @@ export const answers: ChapterAnswers = {
       { input: '2,094', hint: 'Bogenmass' },
       { input: '-120', hint: 'Vorzeichen' },
       { input: '119,96', hint: 'ungerundeten' },
+      { input: ' 120,004 ', hint: 'falsch gerundet' },
       { input: '73,72', hint: 'halben Winkel 45°' },
     ],
   },
@@ -59,6 +69,14 @@ export const answers: ChapterAnswers = {
       { input: ['-0,5774', '-0,5774', '0,5774'], hint: 'Vorzeichen' },
       { input: ['0,577', '0,577', '-0,577'], hint: 'Fast' },
       { input: ['1', '1', '-1'], hint: 'j⃗·i⃗' },
+    ],
+  },
+  'zusammensetzung-umgekehrt': {
+    right: ['andere-achse'],
+    wrong: [
+      { input: 'gleich', hint: 'vertauschen aber nicht' },
+      { input: 'gegenachse', hint: 'inverse Zusammensetzung' },
+      { input: 'winkel', hint: 'Skalaranteil q₀' },
     ],
   },
   vierteldrehungen: {

@@ -29,12 +29,13 @@ export const answers: ChapterAnswers = {
     ],
   },
   nebelfarbe: {
-    right: [['0,513', '0,142', '0,458'], ['0.513', '0.142', '0.458'], ['0,5128', '0,1424', '0,4582']],
+    right: [['0,513', '0,142', '0,458'], ['0.513', '0.142', '0.458'], ['0,5128', '0,1424', '0,4581']],
     wrong: [
       { input: ['0,387', '0,108', '0,542'], hint: 'vertauscht' },
       { input: ['0,513', '0,142', '0,114'], hint: 'Es fehlt der Anteil' },
       { input: ['0,513', '0,142', '0,914'], hint: 'Gewicht 1 − s' },
       { input: ['0,51', '0,14', '0,46'], hint: 'Fast' },
+      { input: ['0,5128', '0,1424', '0,4582'], hint: 'falsch gerundet' },
       { input: ['0,9', '0,25', '0,2'], hint: 'Berechnen Sie zuerst s' },
       { input: ['0,513', '0,142', '0,8'], hint: 'Nur die 3. Komponente' },
     ],
@@ -42,15 +43,18 @@ export const answers: ChapterAnswers = {
   'nebel-haelfte': {
     initial: fog,
     right: [
-      { figure: '?fig-fog.nebeldichte-d=0.008&fig-fog.linear-s-0-bei-z=200' },
+      { figure: '?fig-fog.nebeldichte-d=0.0083&fig-fog.linear-s-0-bei-z=200' },
       { figure: '?fig-fog.nebeldichte-d=0.0083&fig-fog.linear-s-0-bei-z=200&fig-fog.nebel=linear' },
-      { figure: '?fig-fog.nebeldichte-d=0.00833&fig-fog.linear-s-0-bei-z=201&fig-fog.blau=0.5' },
+      { figure: '?fig-fog.nebeldichte-d=0.00833&fig-fog.linear-s-0-bei-z=200&fig-fog.blau=0.5' },
     ],
     wrong: [
+      { input: { figure: '?fig-fog.nebeldichte-d=0.008&fig-fog.linear-s-0-bei-z=200' }, hint: 'z ≈ 118,2' },
+      { input: { figure: '?fig-fog.nebeldichte-d=0.00832&fig-fog.linear-s-0-bei-z=200' }, hint: 'falsch gerundet' },
+      { input: { figure: '?fig-fog.nebeldichte-d=0.0083&fig-fog.linear-s-0-bei-z=201' }, hint: 'Die Dichte stimmt' },
       { input: { figure: '?fig-fog.nebeldichte-d=0.007&fig-fog.linear-s-0-bei-z=200' }, hint: 'e^(−d·z)' },
       { input: { figure: '?fig-fog.linear-s-0-bei-z=200' }, hint: 'noch auf d = 0,015' },
-      { input: { figure: '?fig-fog.nebeldichte-d=0.008&fig-fog.linear-s-0-bei-z=100' }, hint: 'Die Dichte stimmt' },
-      { input: { figure: '?fig-fog.nebeldichte-d=0.008' }, hint: 's = 1 − z / Grenzdistanz' },
+      { input: { figure: '?fig-fog.nebeldichte-d=0.0083&fig-fog.linear-s-0-bei-z=100' }, hint: 'Die Dichte stimmt' },
+      { input: { figure: '?fig-fog.nebeldichte-d=0.0083' }, hint: 's = 1 − z / Grenzdistanz' },
       { input: { figure: '?fig-fog.nebeldichte-d=0.005&fig-fog.linear-s-0-bei-z=200' }, hint: 'nicht d·z' },
       { input: { figure: '?fig-fog.nebeldichte-d=0.012&fig-fog.linear-s-0-bei-z=200' }, hint: 'zu dicht' },
       { input: { figure: '?fig-fog.nebeldichte-d=0.003&fig-fog.linear-s-0-bei-z=150' }, hint: 'zu dünn' },

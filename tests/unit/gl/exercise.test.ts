@@ -2,7 +2,7 @@
 // matrices with their typical mistakes, choices, figure states, and reading what readers type.
 import { describe, expect, it } from 'vitest';
 import fc from 'fast-check';
-import { checkChoice, checkMatrix, checkNumber, checkTyped, checkVector, closeTo, type Exercise, readNumber, stateNumber } from '../../../src/gl/exercise';
+import { checkChoice, checkMatrix, checkNumber, checkTyped, checkVector, closeTo, type Exercise, readNumber, roundedRight, stateNumber, writtenDecimals } from '../../../src/gl/exercise';
 
 describe('reading a typed number', () => {
   it('takes comma and point, a real minus, a unit, a fraction', () => {
@@ -25,7 +25,27 @@ describe('numbers rounded like the notes', () => {
   const c = { exact: 63.4961, decimals: 1, angle: 'deg' as const, mistakes: [{ value: 116.5039, hint: 'Nebenwinkel' }], otherwise: 'Tipp' };
 
   it('accepts the value rounded to the notes\' decimals or finer', () => {
-    for (const v of [63.5, 63.496, 63.45, 63.54]) expect(checkNumber(v, c).status, String(v)).toBe('right');
+    for (const v of [63.5, 63.496, 63.4961, 63.50]) expect(checkNumber(v, c).status, String(v)).toBe('right');
+  });
+
+  it('refuses further digits rounded wrongly: 63,45 for 63,4961 is 63,5 at one decimal, but 63,50 at two', () => {
+    for (const v of [63.45, 63.54, 63.49, 63.495]) {
+      const r = checkNumber(v, c);
+      expect(r.status, String(v)).toBe('wrong');
+      expect(r.status === 'wrong' ? r.hint : '').toContain('falsch gerundet');
+    }
+    // the brief's example: 0,3266 with two decimals
+    const d = { exact: 0.32660, decimals: 2, otherwise: 'Tipp' };
+    expect(['0.33', '0.327', '0.3266', '0.32660'].map((t) => checkNumber(Number(t), d).status)).toEqual(['right', 'right', 'right', 'right']);
+    expect(checkNumber(0.326, d)).toMatchObject({ status: 'wrong', hint: expect.stringContaining('falsch gerundet') });
+  });
+
+  it('writtenDecimals: the decimals a typed number shows; roundedRight asks every one of them to be right', () => {
+    expect([0.326, 120, 63.5, 1e-3, 1.5e-7, 1e21, -2.25].map(writtenDecimals)).toEqual([3, 0, 1, 3, 8, 0, 2]);
+    expect(roundedRight(1 / 3, 1 / 3, 2)).toBe(true);        // a fraction typed is the value itself
+    expect(roundedRight(0.3, 1 / 3, 2)).toBe(false);         // too coarse for two decimals
+    expect(roundedRight(0.3333, 1 / 3, 2)).toBe(true);
+    expect(roundedRight(0.3334, 1 / 3, 2)).toBe(false);
   });
 
   it('names the mistake, the sign, radians, a rounding off in the last digit', () => {
@@ -55,6 +75,7 @@ describe('vectors and matrices', () => {
     expect(checkVector([-1, -2, -2], v)).toMatchObject({ hint: expect.stringContaining('Negative') });
     expect(checkVector([1, 2, 5], v)).toMatchObject({ hint: expect.stringContaining('3. Komponente') });
     expect(checkVector([1, 2, 2], { ...v, accept: [[0, 0, 1], [1, 2, 2]] }).status).toBe('right');
+    expect(checkVector([1.001, 2, 2], v)).toMatchObject({ hint: expect.stringContaining('falsch gerundet') });
   });
 
   const m = { accept: [[[0, -1], [1, 0]]], decimals: 2, otherwise: 'Tipp' };
@@ -63,6 +84,7 @@ describe('vectors and matrices', () => {
     expect(checkMatrix([[0, 1], [-1, 0]], m)).toMatchObject({ hint: expect.stringContaining('transponierte') });
     expect(checkMatrix([[0, -1], [1, 1]], m)).toMatchObject({ hint: expect.stringContaining('dem Element (2, 2)') });
     expect(checkMatrix([[5, 5], [5, 5]], m)).toMatchObject({ hint: 'Tipp' });
+    expect(checkMatrix([[0, -1], [1, 0.004]], m)).toMatchObject({ hint: expect.stringContaining('falsch gerundet') });
   });
 
   it('a choice gives each option its own feedback', () => {
