@@ -1,9 +1,10 @@
 // The exercises of chapter 8 (src/gl/exercise.ts): the fog factor at a distance and the blended
-// colour (8.1), density and end distance for half the colour at z = 100 set in the fog figure,
+// colour (8.1), density and end distance for half the colour at z = 100 set in the fog figure
+// (where its two curves then cross),
 // a texture upside down set by its corners' coordinates, and CLAMP_TO_EDGE predicted (8.2). The
 // fog values are computed with the chapter's ./fog, the formulas of fShaderFog.frag.
 import {
-  checkChoice, checkNumber, checkVector, type Exercise, type FigureState, type ListCheck, show, stateNumber, type Verdict,
+  checkChoice, checkNumber, checkVector, closeTo, type Exercise, type FigureState, type ListCheck, roundedRight, show, stateNumber, type Verdict,
 } from '../../gl';
 import { fogBlend, fogDistance, fogFactor } from './fog';
 
@@ -53,9 +54,31 @@ const S_HALF = 0.5;
 const dHalf = fogDistance(S_HALF, 1) / Z_HALF;                 // e^(-(d z)^2) = s  <=>  d = sqrt(-ln s) / z
 const dWithoutSquare = -Math.log(S_HALF) / Z_HALF;             // the mistake e^(-d z) = s
 const endHalf = Z_HALF / (1 - S_HALF);                         // s = 1 - z / z_end
-/** The sliders of fig-fog: d in steps of 0.001, the end of linear fog in steps of 5; half a step counts as right. */
-const D_TOLERANCE = 0.0005 * (1 + 1e-9);
-const END_TOLERANCE = 2.5 * (1 + 1e-9);
+/**
+ * Decimals of d the task asks for. Near z = 100 the two curves run almost parallel, so where they
+ * cross moves far with d: d = 0,008 (three decimals, a step of the slider) crosses the line of
+ * end 200 only near z = 118. Four decimals, typed into the slider's field, cross within 3 of z = 100.
+ */
+const D_DECIMALS = 4;
+const D_DECIMALS_WORD = 'vier';
+/** The end of linear fog is a whole number: 200; one slider step off (195, 205) moves the crossing by 7. */
+const END_DECIMALS = 0;
+
+/** The first z > 0 where the exponential curve falls below the linear one (their crossing in the plot), or null. */
+export function fogCrossing(d: number, end: number): { z: number; s: number } | null {
+  const above = (z: number) => fogFactor('exp2', z, d, end) > fogFactor('linear', z, d, end);
+  for (let z = 1; z < Math.max(end, 1); z++) {
+    if (!above(z) || above(z + 1)) continue;
+    let [lo, hi] = [z, z + 1];
+    for (let i = 0; i < 50; i++) [lo, hi] = above((lo + hi) / 2) ? [(lo + hi) / 2, hi] : [lo, (lo + hi) / 2];
+    return { z: lo, s: fogFactor('exp2', lo, d, end) };
+  }
+  return null;
+}
+const crossingText = (d: number, end: number): string => {
+  const c = fogCrossing(d, end);
+  return c ? `die beiden Kurven schneiden sich bei z ≈ ${short(c.z, 1)}, s ≈ ${short(c.s, 3)}` : 'die beiden Kurven schneiden sich nicht';
+};
 
 // ---- 8.2: texture coordinates of the square's corners A (bottom left), B, C, D (top left) ----
 
@@ -176,19 +199,22 @@ export const exercises: Record<string, Exercise> = {
     check: (state: FigureState): Verdict => {
       const d = stateNumber(state, 'nebeldichte-d');
       const end = stateNumber(state, 'linear-s-0-bei-z');
-      const dOk = Math.abs(d - dHalf) <= D_TOLERANCE;
-      const endOk = Math.abs(end - endHalf) <= END_TOLERANCE;
+      const dOk = roundedRight(d, dHalf, D_DECIMALS);
+      const endOk = roundedRight(end, endHalf, END_DECIMALS);
       const sExp = exp2(Z_HALF, d);
       const sLin = fogFactor('linear', Z_HALF, d, end);
       if (dOk && endOk) {
-        return { status: 'right', text: `Richtig: Bei z = ${Z_HALF} ist s = ${show(sExp, 3)} (exponentiell) und s = ${show(sLin, 3)} (linear); die beiden Kurven schneiden sich dort auf halber Höhe.` };
+        return { status: 'right', text: `Richtig: Bei z = ${Z_HALF} ist s = ${show(sExp, 3)} (exponentiell) und s = ${show(sLin, 3)} (linear); ${crossingText(d, end)}, auf halber Höhe.` };
       }
+      const near = (x: number) => closeTo(d, x, 3);
       let dHint: string;
-      if (Math.abs(d - D) <= D_TOLERANCE) dHint = `Die Dichte steht noch auf d = ${short(D)} der Notizen; damit ist s bei z = ${Z_HALF} erst ${show(sExp, 3)}.`;
-      else if (Math.abs(d - dWithoutSquare) <= D_TOLERANCE) dHint = `Sie haben e^(−d·z) = ${short(S_HALF)} gelöst. Im Exponenten steht aber (d·z)², also (${Z_HALF} d)² = ln 2.`;
-      else if (Math.abs(d - S_HALF / Z_HALF) <= D_TOLERANCE) dHint = `Mit d = ${short(S_HALF / Z_HALF)} wird d·z = ${short(S_HALF)}, aber s ist e^(−(d·z)²) = ${show(sExp, 3)}, nicht d·z. Lösen Sie e^(−(${Z_HALF} d)²) = ${short(S_HALF)} nach d auf.`;
-      else dHint = `Mit d = ${short(d, 4)} ist beim exponentiellen Nebel s bei z = ${Z_HALF} gleich ${show(sExp, 3)}, ${sExp < S_HALF ? 'der Nebel ist zu dicht' : 'der Nebel ist zu dünn'}. Lösen Sie e^(−(${Z_HALF} d)²) = ${short(S_HALF)} nach d auf.`;
-      const endHint = Math.abs(end - Z_HALF) <= END_TOLERANCE
+      if (closeTo(d, dHalf, D_DECIMALS)) dHint = `Die Dichte stimmt auf ${D_DECIMALS_WORD} Nachkommastellen, aber die letzte der Stellen, die Sie angeben, ist falsch gerundet: d = √(ln 2) / ${Z_HALF} = ${show(dHalf, 7)}.`;
+      else if (closeTo(d, Number(dHalf.toFixed(3)), 6)) dHint = `d = ${short(d)} ist die Dichte auf drei Nachkommastellen. Damit ist s bei z = ${Z_HALF} noch ${show(sExp, 3)}, und ${crossingText(d, endHalf)}: Nahe z = ${Z_HALF} laufen die Kurven fast parallel, so verschiebt schon die dritte Stelle von d ihren Schnittpunkt weit. Tippen Sie d auf ${D_DECIMALS_WORD} Nachkommastellen in sein Zahlenfeld; der Regler rückt nur in Tausendsteln vor.`;
+      else if (near(D)) dHint = `Die Dichte steht noch auf d = ${short(D)} der Notizen; damit ist s bei z = ${Z_HALF} erst ${show(sExp, 3)}.`;
+      else if (near(dWithoutSquare)) dHint = `Sie haben e^(−d·z) = ${short(S_HALF)} gelöst. Im Exponenten steht aber (d·z)², also (${Z_HALF} d)² = ln 2.`;
+      else if (near(S_HALF / Z_HALF)) dHint = `Mit d = ${short(S_HALF / Z_HALF)} wird d·z = ${short(S_HALF)}, aber s ist e^(−(d·z)²) = ${show(sExp, 3)}, nicht d·z. Lösen Sie e^(−(${Z_HALF} d)²) = ${short(S_HALF)} nach d auf.`;
+      else dHint = `Mit d = ${short(d, 5)} ist beim exponentiellen Nebel s bei z = ${Z_HALF} gleich ${show(sExp, 3)}, ${sExp < S_HALF ? 'der Nebel ist zu dicht' : 'der Nebel ist zu dünn'}. Lösen Sie e^(−(${Z_HALF} d)²) = ${short(S_HALF)} nach d auf.`;
+      const endHint = Math.abs(end - Z_HALF) <= 2.5
         ? `Beim linearen Nebel ist s an der Grenzdistanz schon 0; bei z = ${Z_HALF} soll erst die Hälfte verschwunden sein.`
         : `Beim linearen Nebel ist bei z = ${Z_HALF} jetzt s = ${show(sLin, 3)}. Es gilt s = 1 − z / Grenzdistanz.`;
       if (dOk) return { status: 'wrong', hint: `Die Dichte stimmt. ${endHint}` };
@@ -199,12 +225,17 @@ export const exercises: Record<string, Exercise> = {
       `Setzen Sie beide Formeln für z = ${Z_HALF} gleich ${short(S_HALF)} und lösen Sie nach der Unbekannten auf.`,
       `Exponentiell: e^(−(${Z_HALF} d)²) = ${short(S_HALF)} heisst (${Z_HALF} d)² = ln 2. Linear: 1 − ${Z_HALF} / Grenzdistanz = ${short(S_HALF)}.`,
     ],
-    solution: () => [
-      `Exponentiell: e^(−(${Z_HALF} d)²) = ${short(S_HALF)}, also (${Z_HALF} d)² = ln 2 = ${show(Math.LN2, 4)} und d = √(ln 2) / ${Z_HALF} = ${show(dHalf, 5)}; der Regler steht auf ${short(Math.round(dHalf * 1000) / 1000)}.`,
-      `Linear: 1 − ${Z_HALF} / Grenzdistanz = ${short(S_HALF)}, also Grenzdistanz = ${short(endHalf)}.`,
-      `Bei d = ${short(Math.round(dHalf * 1000) / 1000)} zeigt die Abbildung bei z = ${Z_HALF} den Wert s = ${show(exp2(Z_HALF, Math.round(dHalf * 1000) / 1000), 3)}; genau ${short(S_HALF)} wird es mit d = ${show(dHalf, 5)}.`,
-      `Obwohl beide Nebel bei z = ${Z_HALF} gleich stark sind, verlaufen sie verschieden: Bei z = 50 lässt der exponentielle noch s = ${show(exp2(50, dHalf), 3)} übrig, der lineare nur noch ${show(fogFactor('linear', 50, dHalf, endHalf), 3)}.`,
-    ],
+    solution: () => {
+      const typed = Number(dHalf.toFixed(D_DECIMALS));
+      const coarse = Number(dHalf.toFixed(3));
+      return [
+        `Exponentiell: e^(−(${Z_HALF} d)²) = ${short(S_HALF)}, also (${Z_HALF} d)² = ln 2 = ${show(Math.LN2, 4)} und d = √(ln 2) / ${Z_HALF} = ${show(dHalf, 7)}, auf ${D_DECIMALS_WORD} Nachkommastellen ${show(typed, D_DECIMALS)}.`,
+        `Linear: 1 − ${Z_HALF} / Grenzdistanz = ${short(S_HALF)}, also Grenzdistanz = ${short(endHalf)}.`,
+        `Mit d = ${show(typed, D_DECIMALS)} zeigt die Abbildung bei z = ${Z_HALF} den Wert s = ${show(exp2(Z_HALF, typed), 3)}, und ${crossingText(typed, endHalf)}.`,
+        `Mit d = ${short(coarse)}, auf drei Stellen gerundet, ist s bei z = ${Z_HALF} noch ${show(exp2(Z_HALF, coarse), 3)}, und ${crossingText(coarse, endHalf)}: Nahe z = ${Z_HALF} laufen die Kurven fast parallel, darum wandert ihr Schnittpunkt schon mit kleinen Änderungen von d weit.`,
+        `Obwohl beide Nebel bei z = ${Z_HALF} gleich stark sind, verlaufen sie verschieden: Bei z = 50 lässt der exponentielle noch s = ${show(exp2(50, dHalf), 3)} übrig, der lineare nur noch ${show(fogFactor('linear', 50, dHalf, endHalf), 3)}.`,
+      ];
+    },
   },
 
   // 8.2, fig-texture: the picture once, upside down as without flipping it on loading
