@@ -1,5 +1,6 @@
 // The exercises of chapter 7 (src/gl/exercise.ts): the product in the other order (7.2), an
-// inverse (7.8), the matrix of a quaternion (7.16), angle and axis of a composition (7.4), the
+// inverse (7.8), the matrix of a quaternion (7.16) and what its columns show, angle and axis of a
+// composition and whether the axis changes with the order (7.4), the
 // composition set in its figure, a SLERP midpoint (7.17) and the shorter way (7.5). Every
 // expected value is computed here with src/math and the chapter's ./interpolation.
 import {
@@ -164,8 +165,36 @@ export const exercises: Record<string, Exercise> = {
     solution: () => [
       'Jedes Produkt zweier Komponenten ist ¼. Diagonale: 2(¼ + ¼) − 1 = 0. Ausserhalb: 2(¼ − ¼) = 0 oder 2(¼ + ¼) = 1.',
       { name: 'R', matrix: rows(R_CYCLIC), decimals: 0 },
+      'Probe: Jede Spalte hat die Länge 1, je zwei stehen senkrecht aufeinander, wie es sich für eine Drehmatrix gehört.',
+    ],
+  },
+
+  // 7.4: what the columns of that R show, and its angle and axis by (7.11) (choice: work it out, then choose)
+  'drehmatrix-spalten': {
+    kind: 'choice',
+    figure: 'fig-rotate-vector',
+    options: [
+      { value: 'zyklisch-120', label: 'Die Spalten sind e⃗₂, e⃗₃, e⃗₁: R vertauscht die Achsen zyklisch, e⃗₁ → e⃗₂ → e⃗₃ → e⃗₁, und dreht um 120° um die Achse (1, 1, 1)/√3.' },
+      { value: 'zyklisch-60', label: 'Die Spalten sind e⃗₂, e⃗₃, e⃗₁: R vertauscht die Achsen zyklisch und dreht um 60° um die Achse (1, 1, 1)/√3.' },
+      { value: 'zyklisch-90', label: 'Die Spalten sind e⃗₂, e⃗₃, e⃗₁: R vertauscht die Achsen zyklisch, mit einer Vierteldrehung, 90° um die Achse (1, 1, 1)/√3.' },
+      { value: 'rueckwaerts', label: 'Die Spalten sind e⃗₃, e⃗₁, e⃗₂: R bringt e⃗₁ nach e⃗₃ und dreht um 120° um die Achse −(1, 1, 1)/√3.' },
+      { value: 'spiegelung', label: 'Die Spalten sind die Basisvektoren in anderer Reihenfolge: R ist eine Spiegelung und hat keine Drehachse.' },
+    ],
+    check: (value) => checkChoice(value, 'zyklisch-120', {
+      'zyklisch-120': `Richtig: Die Spalten sind die Bilder der Basisvektoren, R e⃗₁ = e⃗₂, R e⃗₂ = e⃗₃, R e⃗₃ = e⃗₁. Nach (7.11) ist φ = 2·arccos(½) = ${short(cyclicAngle, 2)}° und n⃗ = q⃗ / |q⃗| = (½, ½, ½) / (√3/2) = (1, 1, 1)/√3.`,
+      'zyklisch-60': 'arccos(q₀) = arccos(½) = 60° ist erst der halbe Winkel: Nach (7.11) ist φ = 2·arccos(q₀).',
+      'zyklisch-90': 'Dreimal ausgeführt bringt R jede Achse an ihren Platz zurück, e⃗₁ → e⃗₂ → e⃗₃ → e⃗₁: R³ = I, also 3φ = 360°. Dasselbe liefert (7.11): φ = 2·arccos(½).',
+      rueckwaerts: 'Sie lesen die Zeilen statt der Spalten. Die erste Spalte von R ist (0, 1, 0), das Bild von e⃗₁: R bringt e⃗₁ nach e⃗₂. Die Drehung um −(1, 1, 1)/√3 wäre die inverse Drehung Rᵀ.',
+      spiegelung: 'Jedes Einheitsquaternion stellt eine Drehung dar, und hier ist det R = 1. Die Achsen zyklisch zu vertauschen ist eine Drehung; nur zwei Achsen allein zu vertauschen wäre eine Spiegelung.',
+    }),
+    hints: [
+      'Die Spalten einer Matrix sind die Bilder der Basisvektoren: Lesen Sie ab, wohin R die Vektoren e⃗₁, e⃗₂ und e⃗₃ bringt.',
+      'Nach (7.11) ist φ = 2·arccos(q₀) und n⃗ = q⃗ / |q⃗|, hier mit q₀ = ½ und q⃗ = (½, ½, ½).',
+    ],
+    solution: () => [
       'Die Spalten sind die Bilder der Basisvektoren: R bringt e⃗₁ nach e⃗₂, e⃗₂ nach e⃗₃ und e⃗₃ nach e⃗₁, vertauscht die Achsen also zyklisch.',
       `Nach (7.11) ist das die Drehung um φ = 2·arccos(½) = ${short(cyclicAngle, 2)}° um n⃗ = ${vec(cyclicAxis)} = (1; 1; 1)/√3.`,
+      'Die Achse (1, 1, 1) bleibt fest, denn sie ist die Summe von e⃗₁, e⃗₂, e⃗₃, und R vertauscht nur die Summanden. Dreimal ausgeführt kehrt jede Achse zurück: 3 · 120° = 360°.',
     ],
   },
 
@@ -222,7 +251,33 @@ export const exercises: Record<string, Exercise> = {
     solution: () => [
       `q = q₂·q₁ = ${quat(Q21)}, also q⃗ = ${vec(Q21.vector())} und |q⃗| = ${short(Q21.vector().length())} = √3/2`,
       `n⃗ = q⃗ / |q⃗| = ${vec(composed.axis)} = (1; 1; −1)/√3`,
-      `In der anderen Reihenfolge wäre q₁·q₂ = ${quat(Q12)} mit der Achse ${vec(reversed.axis)}: derselbe Winkel ${short(reversed.angle, 2)}°, aber eine andere Achse.`,
+    ],
+  },
+
+  // 7.4: does the axis change when the two rotations are swapped? (choice: work it out, then look in fig-composition)
+  'zusammensetzung-umgekehrt': {
+    kind: 'choice',
+    figure: 'fig-composition',
+    options: [
+      { value: 'gleich', label: 'Nichts ändert sich: dieselbe Achse n⃗ und derselbe Winkel.' },
+      { value: 'gegenachse', label: 'Die Achse wird −n⃗ bei demselben Winkel: Die Zusammensetzung läuft rückwärts.' },
+      { value: 'andere-achse', label: 'Der Winkel bleibt derselbe, aber die Achse ist eine andere.' },
+      { value: 'winkel', label: 'Die Achse bleibt, aber der Winkel ist ein anderer.' },
+    ],
+    check: (value) => checkChoice(value, 'andere-achse', {
+      'andere-achse': 'Richtig: Vertauscht man die Faktoren, wechselt in (7.3) nur das Vektorprodukt q⃗₁ × q⃗₂ sein Vorzeichen. Der Skalaranteil und damit der Winkel bleiben, der Vektoranteil und damit die Achse nicht. Stellen Sie in der Abbildung R₁ um y und R₂ um x ein und vergleichen Sie die gelbe Achse.',
+      gleich: 'Dann wären R₁R₂ und R₂R₁ gleich. Drehungen um verschiedene Achsen vertauschen aber nicht: q₁·q₂ und q₂·q₁ unterscheiden sich nach (7.3) im Vektorprodukt q⃗₁ × q⃗₂.',
+      gegenachse: 'Die Drehung um −n⃗ wäre die inverse Zusammensetzung (R₂R₁)⁻¹ = R₁⁻¹R₂⁻¹, aus Drehungen um −90°. Hier werden dieselben Drehungen um +90° nur in der anderen Reihenfolge ausgeführt.',
+      winkel: 'Der Winkel hängt nach (7.11) nur vom Skalaranteil q₀ ab, und der ist in beiden Reihenfolgen derselbe: das Produkt der Skalaranteile minus q⃗₁·q⃗₂.',
+    }),
+    hints: [
+      'Erst um y, dann um x heisst: Die Zusammensetzung ist R₁R₂ mit dem Quaternion q₁·q₂. Vergleichen Sie es nach (7.3) mit q₂·q₁.',
+      'Vertauscht man in (7.3) die Faktoren a und b, bleiben a₀b₀ − a⃗·b⃗ und a₀b⃗ + b₀a⃗, wie sie sind; nur das Vektorprodukt wechselt das Vorzeichen, b⃗ × a⃗ = −(a⃗ × b⃗).',
+    ],
+    solution: () => [
+      `q₂·q₁ = ${quat(Q21)} (erst um x, dann um y), q₁·q₂ = ${quat(Q12)} (erst um y, dann um x)`,
+      `Der Skalaranteil ist derselbe, also auch der Winkel: ${short(composed.angle, 2)}° und ${short(reversed.angle, 2)}°. Die Achsen sind ${vec(composed.axis)} und ${vec(reversed.axis)}: Die z-Komponente wechselt ihr Vorzeichen, denn sie stammt aus dem Vektorprodukt i⃗ × j⃗ = k⃗.`,
+      'In der Abbildung zur Zusammensetzung: R₁ um die y-Achse mit φ₁ = 90°, R₂ um die x-Achse mit φ₂ = 90°.',
     ],
   },
 
