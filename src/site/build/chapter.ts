@@ -4,7 +4,7 @@
 // documented in src/site/README.md.
 import type { Place } from './chapter-text.ts';
 import { highlightTs, languageOf } from './highlight.ts';
-import { escapeHtml, formatAttributes, lineOf, parseAttributes, SiteBuildError, slugify, stripTags } from './html.ts';
+import { decodeEntities, escapeHtml, formatAttributes, lineOf, parseAttributes, SiteBuildError, slugify, stripTags } from './html.ts';
 import { lineCount, listingCode, parseMarks, servedPath } from './listing.ts';
 import { renderMath, type Equation, type MathResult } from './math.ts';
 
@@ -59,6 +59,17 @@ export interface ListingInfo {
   readonly lines: number;
 }
 
+export interface SignatureMark {
+  /** The member it names, e.g. 'Transform.rotateM', 'Vec3.constructor', 'Vec3.x', 'initShaders'. */
+  readonly name: string;
+  /** 'signature': the text writes the member's parameters (`rotateM(gl, angleDeg, x, y, z)`); 'call': a call of it (`rotateM(gl, phi, 0, 0, 1)`). */
+  readonly kind: 'signature' | 'call';
+  /** The code as the reader sees it (entities decoded). */
+  readonly text: string;
+  /** Where it is written, e.g. 'src/chapters/ch1/text/08-jogl-programme.html:79'. */
+  readonly written: string;
+}
+
 export interface ChapterResult {
   readonly html: string;
   readonly toc: TocEntry[];
@@ -66,6 +77,8 @@ export interface ChapterResult {
   readonly figures: FigureInfo[];
   readonly exercises: ExerciseInfo[];
   readonly listings: ListingInfo[];
+  /** The signatures and calls of our classes the text marks (`<code data-signature="…">`). */
+  readonly signatures: SignatureMark[];
   readonly equations: Equation[];
   /** Figures left out because their demo module does not exist yet (production build). */
   readonly omitted: { id: string; demo: string }[];
@@ -85,6 +98,8 @@ export interface ChapterOptions {
   readonly demoAspect?: (demo: string) => number | undefined;
   /** Text of a file of the project by its path from the root ('public/shaders/fShader1.frag'), or undefined if it does not exist. */
   readonly listingSource?: (path: string) => string | undefined;
+  /** The Quelltext page's anchor of a member by its mark's name ('Transform.rotateM'), or undefined if it has none. */
+  readonly sourceAnchor?: (name: string) => string | undefined;
   /** A figure whose demo does not exist: leave it out (build), show a warning (dev), or fail (strict build). */
   readonly missingDemo: 'omit' | 'placeholder' | 'error';
   readonly warn: (message: string) => void;
@@ -129,6 +144,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   const figures: FigureInfo[] = [];
   const exercises: ExerciseInfo[] = [];
   const listings: ListingInfo[] = [];
+  const signatures: SignatureMark[] = [];
   const omitted: { id: string; demo: string }[] = [];
   const codeBlocks: string[] = [];
   const labels = new Map<string, string>();
@@ -145,6 +161,8 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
 
     if (m[1] === 'pre' && /^<pre\b[^>]*\sclass="(?:[^"]*\s)?listing(?:\s[^"]*)?"/.test(text)) {
       out += listing(at, text);
+    } else if (m[1] === 'code' && /^<code\b[^>]*\sdata-(?:signature|call)=/.test(text)) {
+      out += signature(at, text);
     } else if (text.startsWith('<!--') || m[1] !== undefined) {
       out += text;
     } else if (m[2] !== undefined) {
@@ -255,6 +273,26 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     return `<figure class="listing" id="${id}" data-file="${escapeHtml(path)}"><figcaption><a class="listing-nr" href="#${id}">${label}</a> ${fileName}${caption ? ` ${escapeHtml(caption)}` : ''}</figcaption>\u0000code${codeBlocks.length - 1}\u0000</figure>${'\n'.repeat(lineOf(text, text.length) - 1)}`;
   }
 
+  /**
+   * `<code data-signature="Transform.rotateM">rotateM(gl, angleDeg, x, y, z)</code>`, or
+   * `data-call` for a call, becomes a link to the member on the Quelltext page; the mark is kept
+   * for the unit test that holds it against the member's declaration (tests/unit/site/signatures.test.ts).
+   */
+  function signature(at: number, text: string): string {
+    const parts = /^<code\b((?:[^>"']|"[^"]*"|'[^']*')*)>([\s\S]*?)<\/code\s*>$/.exec(text) ?? fail(at, 'malformed <code data-signature>');
+    const a = parseAttributes(parts[1]!);
+    if (a.has('data-signature') && a.has('data-call')) fail(at, '<code> with both data-signature and data-call');
+    const kind = a.has('data-signature') ? 'signature' : 'call';
+    const name = a.get(`data-${kind}`)!;
+    if (!/^(?:[A-Z][\w$]*\.)?[A-Za-z_$][\w$]*$/.test(name)) fail(at, `data-${kind}="${name}" must name a member (Transform.rotateM, Vec3.constructor) or a function (initShaders)`);
+    const inner = parts[2]!;
+    if (inner.includes('<')) fail(at, `data-${kind}="${name}": the code is plain text, no tags`);
+    const anchor = opts.sourceAnchor?.(name) ?? fail(at, `data-${kind}="${name}": the Quelltext page has no public ${name}`);
+    signatures.push({ name, kind, text: decodeEntities(inner), written: where(at) });
+    a.delete(`data-${kind}`);
+    return `<a href="../quelltext.html#${anchor}"><code${formatAttributes(a)}>${inner}</code></a>`;
+  }
+
   function figure(at: number, attrText: string, inner: string): string {
     const a = parseAttributes(attrText);
     const classes = (a.get('class') ?? '').split(/\s+/);
@@ -305,7 +343,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   }
   const tocHtml = (entries: TocEntry[]): TocEntry[] =>
     entries.map((e) => ({ ...e, titleHtml: renderMath(e.titleHtml, file).html, children: tocHtml(e.children) }));
-  return { html, toc: tocHtml(toc), terms, figures, exercises, listings, equations: math.equations, omitted, labels };
+  return { html, toc: tocHtml(toc), terms, figures, exercises, listings, signatures, equations: math.equations, omitted, labels };
 }
 
 /** renderMath of the whole text; its error names a line of the joined text, rethrown naming that line's part. */

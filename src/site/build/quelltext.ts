@@ -67,17 +67,21 @@ const modifiers = String.raw`(?:(?:public|private|protected|static|readonly|over
 const topLevelRe = /^(?:export\s+)?(?:default\s+)?(?:declare\s+)?(?:abstract\s+)?(?:async\s+)?(class|function\*?|interface|type|enum|const|let)\s+([A-Za-z_$][\w$]*)/;
 const methodRe = new RegExp(String.raw`^  (${modifiers})(constructor|[A-Za-z_$][\w$]*)\s*(?:<[^>]*>)?\(`);
 const constantRe = new RegExp(String.raw`^  ((?:(?:public|private|protected|readonly)\s+)*static\s+(?:readonly\s+)?)([A-Za-z_$][\w$]*)\s*[=:]`);
+/** A parameter property of a constructor whose parameters stand one a line: `    readonly x: number,`. */
+const parameterPropertyRe = /^    ((?:(?:public|private|protected|readonly|override)\s+)+)([A-Za-z_$][\w$]*)\s*[?:]/;
 
 /**
  * The classes, functions, methods and class constants of a TypeScript source, found by the shape
- * of our code: top-level declarations at column 0, members two spaces in. Overloads and a name
- * used twice count once, at the first.
+ * of our code: top-level declarations at column 0, members two spaces in, and the parameter
+ * properties of a constructor written one a line (`readonly x: number`, the fields of Vec3).
+ * Overloads and a name used twice count once, at the first.
  */
 export function membersOf(source: string): Member[] {
   const lines = source.split('\n');
   const found: Member[] = [];
   const seen = new Set<string>();
   let owner: string | undefined;
+  let inConstructorParameters = false;
   const commentStart = (index: number): number => {
     let j = index;
     while (j > 0 && /^\s*(\/\/|\/\*\*?|\*)/.test(lines[j - 1]!)) j--;
@@ -95,12 +99,21 @@ export function membersOf(source: string): Member[] {
       if (kind === 'class' || /^function/.test(kind!) || exported) name = topName;
       isPrivate = !exported;
       if (kind === 'class' && !/}\s*$/.test(text)) owner = topName;
+    } else if (owner !== undefined && inConstructorParameters) {
+      if (/^  \)/.test(text)) inConstructorParameters = false;
+      const p = parameterPropertyRe.exec(text);
+      if (p) {
+        name = p[2];
+        memberOf = owner;
+        isPrivate = /\b(private|protected)\b/.test(p[1]!);
+      }
     } else if (owner !== undefined) {
       const m = methodRe.exec(text) ?? constantRe.exec(text);
       if (m) {
         name = m[2];
         memberOf = owner;
         isPrivate = /\b(private|protected)\b/.test(m[1]!);
+        if (name === 'constructor' && /\($/.test(text)) inConstructorParameters = true;
       }
     }
     if (name === undefined) return;
@@ -117,6 +130,11 @@ export interface QuelltextPage {
   readonly html: string;
   /** Every anchor of the page with the text an empty link to it is given. */
   readonly labels: Map<string, string>;
+  /**
+   * The anchor of every public class, function and member by the name a chapter's signature mark
+   * gives it (`data-signature="Transform.rotateM"`, `Vec3.constructor`, `Vec3.x`, `initShaders`).
+   */
+  readonly members: Map<string, string>;
 }
 
 /** The anchor of a member: `quelltext-transform-pushM`; a name used in two classes of one file gets its class too. */
@@ -138,6 +156,7 @@ function memberLabel(member: Member): string {
  */
 export function quelltextPage(read: (path: string) => string | undefined, files: readonly SourceFile[] = sourceFiles): QuelltextPage {
   const labels = new Map<string, string>();
+  const marks = new Map<string, string>();
   const parts: string[] = [];
   const listings: string[] = [];
   for (const f of files) {
@@ -156,7 +175,10 @@ export function quelltextPage(read: (path: string) => string | undefined, files:
       if (labels.has(mid)) throw new SiteBuildError(f.file, m.line, `the anchor ${mid} is taken`);
       labels.set(mid, memberLabel(m));
       anchors.set(m.anchorLine, [...(anchors.get(m.anchorLine) ?? []), mid]);
-      if (!m.isPrivate) index.push(`<a href="#${mid}"><code>${escapeHtml(memberLabel(m))}</code></a>`);
+      if (!m.isPrivate) {
+        index.push(`<a href="#${mid}"><code>${escapeHtml(memberLabel(m))}</code></a>`);
+        marks.set(m.owner === undefined ? m.name : `${m.owner}.${m.name}`, mid);
+      }
     }
     listings.push(listingCode(source, 'ts', id, new Set(), anchors));
     parts.push(`<section class="source-file" id="${id}">
@@ -174,5 +196,5 @@ export function quelltextPage(read: (path: string) => string | undefined, files:
 ${parts.join('\n')}`;
   const html = renderMath(prose, 'src/site/build/quelltext.ts').html
     .replace(/\u0000listing(\d+)\u0000/g, (_, i: string) => listings[Number(i)]!);
-  return { html, labels };
+  return { html, labels, members: marks };
 }

@@ -58,6 +58,9 @@ export function loadSite(opts: SiteOptions): Site {
     const full = resolve(root, path);
     return existsSync(full) ? readFileSync(full, 'utf8') : undefined;
   };
+  // Built at the first signature mark of a chapter (its anchors are the marks' targets), or at the end.
+  let quelltext: QuelltextPage | undefined;
+  const quelltextOnce = (): QuelltextPage => (quelltext ??= quelltextPage(projectFile));
   const loaded: SiteChapter[] = [];
   for (const info of chapters) {
     const text = readChapterText(root, info.id);
@@ -76,10 +79,11 @@ export function loadSite(opts: SiteOptions): Site {
       demoSource: (demo) => demoFile(root, demo),
       listingSource: projectFile,
       demoAspect: (demo) => opts.demoAspects.get(demo),
+      sourceAnchor: (name) => quelltextOnce().members.get(name),
     });
     loaded.push({ info, text, result });
   }
-  return { root, chapters: loaded, glossary: collectGlossary(loaded), fileExists, quelltext: quelltextPage(projectFile) };
+  return { root, chapters: loaded, glossary: collectGlossary(loaded), fileExists, quelltext: quelltextOnce() };
 }
 
 function demoFile(root: string, demo: string): string | undefined {

@@ -339,10 +339,9 @@ describe('the Quelltext page', () => {
     // the files of public/ are pages of the site where they are served
     expect(resolve1('<a href="../shaders/fShader1.frag">f</a>')).toBe('<a href="../shaders/fShader1.frag">f</a>');
     expect(() => resolve1('<a href="../shaders/nope.frag">f</a>')).toThrow(/shaders\/nope\.frag is not a page of the site/);
-    // the links of chapter 1's 1.8.x sections lead into it
-    const text = ch1.text.source;
+    // the links of chapter 1's 1.8.x sections lead into it, written or made from a signature mark
     for (const id of ['quelltext-shaders-initShaders', 'quelltext-vertex-array', 'quelltext-transform', 'quelltext-transform-pushM', 'quelltext-vec3', 'quelltext-mat4', 'quelltext-mat4-lookAt']) {
-      expect(text).toContain(`href="../quelltext.html#${id}"`);
+      expect(ch1.result.html).toContain(`href="../quelltext.html#${id}"`);
     }
   });
 
