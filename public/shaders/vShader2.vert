@@ -2,6 +2,7 @@
 // Gouraud variant of vShader1 (notes 1.9, 2.4.4): the same lighting model as fShader1, but
 // evaluated once per vertex; the rasteriser then interpolates the resulting colours.
 uniform mat4 M, V, P;
+uniform mat4 normalMatrix;   // (M^-1)^T of M's upper-left 3x3 (Transform), as in vShader1
 
 uniform vec4 lightPosition;   // light source in the Kamera-System
 uniform int shadingLevel;     // 0: no lighting, 1: lighting
@@ -31,7 +32,7 @@ void main() {
   if (shadingLevel < 1) {
     fColor = vColor;
   } else {
-    vec3 normal = normalize((V * M * vec4(vNormal, 0.0)).xyz);
+    vec3 normal = normalize((V * normalMatrix * vec4(vNormal, 0.0)).xyz);
     fColor = vec4(lit(vEyeCoord.xyz, normal, vColor.rgb), 1.0);
   }
 }

@@ -1,13 +1,34 @@
 // The notes' class Transform (1.8.4): the model matrix M (Objekt-System), the view matrix V
 // (Kamera-System), the projection matrix P, the light source and the shading parameters.
 // Every method updates the CPU-side value and uploads it to the program's uniforms at once,
-// as the notes' methods do. Uniform names are those of vShader1/fShader1 (and vShader2).
+// as the notes' methods do. Uniform names are those of vShader1/fShader1 (and vShader2); with M
+// goes its normal matrix (1.9), the matrix the vertex shader turns normals with.
 import { Mat4, SHADING_DEFAULTS, type Vec3, Vec4 } from '../math';
+
+type MatrixUniform = 'M' | 'V' | 'P' | 'normalMatrix';
+
+/**
+ * The normal matrix of M (1.9): the inverse transpose of its upper-left 3 x 3, N = (M₃⁻¹)ᵀ. A
+ * normal n is perpendicular to every tangent t of the surface, and N n stays perpendicular to
+ * M t, since (N n)·(M₃ t) = n·(M₃⁻¹ M₃ t) = n·t = 0; M n itself does not under a non-uniform
+ * scaling. Where M₃ is a rotation times a uniform scaling s (M₃ᵀ M₃ = s² I), N = M₃ / s² points
+ * every normal the way M does, and the shader normalises: M itself is returned, the very numbers
+ * the shader used before. A singular M₃ (a body flattened into a plane) has no inverse: M too.
+ */
+export function normalMatrixOf(M: Mat4): Mat4 {
+  const A = M.toMat3();
+  const AtA = A.transpose().postMultiply(A);
+  const s2 = AtA.trace() / 3;
+  const similarity = [0, 1, 2].every((r) => [0, 1, 2].every((c) => Math.abs(AtA.get(r, c) - (r === c ? s2 : 0)) <= 1e-9 * s2));
+  if (similarity || !A.isInvertible()) return M;
+  return Mat4.affine(A.inverse().transpose());
+}
 
 export class Transform {
   private readonly program: WebGLProgram;
-  private readonly loc: Record<'M' | 'V' | 'P' | 'lightPosition' | 'shadingLevel' | 'ambient' | 'diffuse' | 'specular' | 'specExp', WebGLUniformLocation | null>;
+  private readonly loc: Record<MatrixUniform | 'lightPosition' | 'shadingLevel' | 'ambient' | 'diffuse' | 'specular' | 'specExp', WebGLUniformLocation | null>;
   private M = Mat4.identity();
+  private N = Mat4.identity();
   private V = Mat4.identity();
   private P = Mat4.identity();
   private readonly stack: Mat4[] = [];
@@ -17,10 +38,11 @@ export class Transform {
     this.program = program;
     const u = (name: string) => gl.getUniformLocation(program, name);
     this.loc = {
-      M: u('M'), V: u('V'), P: u('P'), lightPosition: u('lightPosition'), shadingLevel: u('shadingLevel'),
+      M: u('M'), V: u('V'), P: u('P'), normalMatrix: u('normalMatrix'), lightPosition: u('lightPosition'), shadingLevel: u('shadingLevel'),
       ambient: u('ambient'), diffuse: u('diffuse'), specular: u('specular'), specExp: u('specExp'),
     };
     this.upload(gl, 'M', this.M);
+    this.upload(gl, 'normalMatrix', this.N);
     this.upload(gl, 'V', this.V);
     this.upload(gl, 'P', this.P);
     this.setLightPosition(gl, 0, 0, 10);
@@ -70,14 +92,26 @@ export class Transform {
     return top;
   }
 
-  /** Sets M directly. */
+  /** Sets M directly, and with it the normal matrix N of M. */
   setM(gl: WebGL2RenderingContext, M: Mat4): void {
     this.M = M;
     this.upload(gl, 'M', M);
+    this.setNormalMatrix(gl, normalMatrixOf(M));
   }
 
   getM(): Mat4 {
     return this.M;
+  }
+
+  /** The matrix the shaders turn normals with: the normal matrix of M (normalMatrixOf), unless set otherwise since. */
+  getNormalMatrix(): Mat4 {
+    return this.N;
+  }
+
+  /** Sets the normal matrix directly, until M changes: to show what another matrix does to the normals. */
+  setNormalMatrix(gl: WebGL2RenderingContext, N: Mat4): void {
+    this.N = N;
+    this.upload(gl, 'normalMatrix', N);
   }
 
   // ---------------------------------------------------------------- V, the Kamera-System
@@ -161,7 +195,7 @@ export class Transform {
     gl.uniform1f(this.loc.specExp, specExp);
   }
 
-  private upload(gl: WebGL2RenderingContext, name: 'M' | 'V' | 'P', m: Mat4): void {
+  private upload(gl: WebGL2RenderingContext, name: MatrixUniform, m: Mat4): void {
     gl.useProgram(this.program);
     gl.uniformMatrix4fv(this.loc[name], false, m.toArray());
   }

@@ -85,17 +85,17 @@ test('quelltext.html: every helper class in full, and reachable from the navigat
 
 test('a link from the text to a line scrolls that line into view; into the closed Gouraud disclosure too', async ({ page }) => {
   await openPage(page, 'kapitel/1.html');
-  for (const id of ['listing-fshader1-31', 'listing-fshader1-36', 'listing-vshader1-20']) {
+  for (const id of ['listing-fshader1-31', 'listing-fshader1-36', 'listing-vshader1-22']) {
     await page.locator(`main p a[href="#${id}"], main li a[href="#${id}"]`).first().click();
     await expect.poll(() => isTarget(page, id), id).toBe(true);
     await expect(page.locator(`#${id}`)).toBeInViewport();
   }
   const gouraud = page.locator('details.listings');
   await expect(gouraud).not.toHaveAttribute('open');
-  await page.locator('main p a[href="#listing-vshader2-35"]').click();
+  await page.locator('main p a[href="#listing-vshader2-36"]').click();
   await expect(gouraud).toHaveAttribute('open');
-  await expect.poll(() => isTarget(page, 'listing-vshader2-35')).toBe(true);
-  await expect(page.locator('#listing-vshader2-35')).toBeInViewport();
+  await expect.poll(() => isTarget(page, 'listing-vshader2-36')).toBe(true);
+  await expect(page.locator('#listing-vshader2-36')).toBeInViewport();
 });
 
 test('an address with a line of a listing opens the page at that line', async ({ page }) => {

@@ -5,7 +5,7 @@
 import { beforeEach, describe, expect, it } from 'vitest';
 import { Mat4, Vec3 } from '../../../src/math';
 import { initShaders, MyShaders } from '../../../src/gl/shaders';
-import { Transform } from '../../../src/gl/transform';
+import { normalMatrixOf, Transform } from '../../../src/gl/transform';
 import { FakeGL } from './fake-gl';
 
 const EPS = 1e-6; // the uploads are Float32Arrays
@@ -28,7 +28,7 @@ function rowsOf(a: ArrayLike<number>): number[][] {
 }
 
 /** The matrix last uploaded to uniform `name`, as rows. */
-function uploaded(name: 'M' | 'V' | 'P'): number[][] {
+function uploaded(name: 'M' | 'V' | 'P' | 'normalMatrix'): number[][] {
   const last = fake.uploadsOf(name).at(-1);
   expect(last).toBeDefined();
   const [transpose, data] = last as [boolean, Float32Array];
@@ -325,5 +325,57 @@ describe('Transform: light and shading', () => {
     t0.setLightPosition(bare.gl, 1, 1, 1);
     expect(bare.callsOf('uniformMatrix4fv').every((c) => c.args[0] === null)).toBe(true);
     expect(bare.errors).toEqual([]);
+  });
+});
+
+describe('Transform: the normal matrix (1.9) goes with M', () => {
+  /** The float32 values of the last upload to `name`, exactly. */
+  const raw = (name: 'M' | 'normalMatrix') => Array.from((fake.uploadsOf(name).at(-1) as [boolean, Float32Array])[1]);
+
+  it('starts as I and follows every change of M; for motions and uniform scalings it is M itself, the same floats', () => {
+    expect(uploaded('normalMatrix')).toBeCloseToMat(I, 0);
+    t.rotateM(gl, 30, 1, 2, 3);
+    t.translateM(gl, 1, -2, 0.5);
+    t.scaleM(gl, 0.25, 0.25, 0.25);
+    expect(raw('normalMatrix')).toEqual(raw('M'));
+    expect(t.getNormalMatrix()).toBe(t.getM());
+    t.setM(gl, Mat4.lookAt2(8, 30, 20).inverse());   // a camera's Lage-Matrix: a rigid motion
+    expect(raw('normalMatrix')).toEqual(raw('M'));
+    expect(fake.uploadsOf('normalMatrix').length).toBe(fake.uploadsOf('M').length);
+  });
+
+  it('under scaleM(1, 2, 1) it is (M₃⁻¹)ᵀ = diag(1, 1/2, 1): the normal (1, 1, 0) of the plane x + y = 0 stays perpendicular to it', () => {
+    t.translateM(gl, 5, 0, 0);
+    t.scaleM(gl, 1, 2, 1);
+    expect(uploaded('normalMatrix')).toBeCloseToMat([[1, 0, 0, 0], [0, 0.5, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], 6);
+    // the tangent (1, -1, 0) of the plane goes to M t = (1, -2, 0); M n = (1, 2, 0) is not perpendicular to it, N n = (1, 0.5, 0) is
+    const t2 = apply(uploaded('M'), [1, -1, 0, 0]);
+    const byM = apply(uploaded('M'), [1, 1, 0, 0]);
+    const byN = apply(uploaded('normalMatrix'), [1, 1, 0, 0]);
+    const dot = (a: number[], b: number[]) => a.reduce((s, x, i) => s + x * b[i]!, 0);
+    expect(dot(byM, t2)).toBeCloseTo(-3, 6);
+    expect(dot(byN, t2)).toBeCloseTo(0, 6);
+  });
+
+  it('for a rotation after a non-uniform scaling it is the rotation times the inverse scaling, as (R S)⁻ᵀ = R S⁻¹', () => {
+    t.rotateM(gl, 90, 0, 0, 1);
+    t.scaleM(gl, 3, 1, 1);
+    // R = Rz(90°) maps x to y; N = R · diag(1/3, 1, 1)
+    expect(uploaded('normalMatrix')).toBeCloseToMat([[0, -1, 0, 0], [1 / 3, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], 6);
+  });
+
+  it('a flattened M (scale 0 in one axis) has no inverse: M stands in; a mirror is handled as any matrix', () => {
+    expect(normalMatrixOf(Mat4.scale(1, 0, 1))).toEqual(Mat4.scale(1, 0, 1));
+    expect(normalMatrixOf(Mat4.scale(1, 1, -1))).toEqual(Mat4.scale(1, 1, -1));                 // orthogonal: itself
+    expect(normalMatrixOf(Mat4.scale(2, 1, -1)).equals(Mat4.scale(0.5, 1, -1))).toBe(true);
+  });
+
+  it('setNormalMatrix sets it directly until M changes (to show what M itself would do to the normals)', () => {
+    t.scaleM(gl, 1, 2, 1);
+    t.setNormalMatrix(gl, t.getM());
+    expect(raw('normalMatrix')).toEqual(raw('M'));
+    t.translateM(gl, 1, 0, 0);
+    expect(uploaded('normalMatrix')).toBeCloseToMat([[1, 0, 0, 0], [0, 0.5, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]], 6);
+    expect(fake.errors).toEqual([]);
   });
 });
