@@ -2,10 +2,11 @@
 // Every demo: a strict screenshot of its canvas in test mode (the HTML labels over the canvas are
 // hidden there, so fonts do not enter the baselines), and behaviour tests of its main controls.
 import { type Locator, type Page } from '@playwright/test';
+import { canvasPicture } from './pixels';
 import { canvasOf, countPixels, decodePng, everyFigureAgainstItsBaseline, expect, expectEveryFigureMounted, hideLabels, openDemo, openPage, parseGerman, pictureWithoutLabels, pixel, readMatrix, readout, redrawn, setSlider, sliderOf, test } from './fixtures';
 
 const DEMOS = [
-  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud', 'homogeneous',
+  'coordinate-systems', 'modelview', 'ortho-volume', 'default-config', 'azimuth-elevation', 'lighting', 'primitives', 'pipeline', 'transform-order', 'phong-gouraud', 'normal-matrix', 'homogeneous',
 ];
 
 /** The visible 3D labels over the canvas. */
@@ -241,6 +242,46 @@ test('transform-order: left M = R·T, right M = T·R (1.8.4); phi and d change b
 function brightPixels(png: Buffer): number {
   return countPixels(decodePng(png), ([r]) => r > 100, 4);
 }
+
+/** Are the two views of a figure drawn side by side (sideBySide: equally wide, 4 px apart) the same, pixel for pixel? */
+async function viewsAlike(figure: Locator): Promise<boolean> {
+  const p = await canvasPicture(canvasOf(figure));
+  const w = Math.floor((p.width - 4) / 2);
+  if (p.width - 4 - w !== w) throw new Error(`a canvas ${p.width} px wide has views of different widths`);
+  for (let y = 0; y < p.height; y++) {
+    for (let x = 0; x < w; x++) {
+      const i = (y * p.width + x) * 4;
+      const j = i + (w + 4) * 4;
+      for (let k = 0; k < 4; k++) if (p.data[i + k] !== p.data[j + k]) return false;
+    }
+  }
+  return true;
+}
+
+test('normal-matrix: under a stretch M·n leaves the perpendicular and shades wrong, (M₀⁻¹)ᵀ·n stays normal; at s = 1 both pictures agree', async ({ page }) => {
+  const figure = await openDemo(page, 'ch1/normal-matrix');
+  const withM = readout(figure, 'Winkel Normale – Fläche bei 45°, mit M');
+  const withN = readout(figure, 'Winkel Normale – Fläche bei 45°, mit (M₀⁻¹)ᵀ');
+  // s = 2: the tangent at 45° goes to (−1, 2, 0)/√2, M·n to (1, 2, 0)/√2: cos = (−1 + 4)/5 = 0.6, 53.1°
+  expect(await readMatrix(figure, 'M₀')).toEqual([[1, 0, 0], [0, 2, 0], [0, 0, 1]]);
+  expect(await readMatrix(figure, '(M₀⁻¹)ᵀ')).toEqual([[1, 0, 0], [0, 0.5, 0], [0, 0, 1]]);
+  await expect(withM).toHaveText('53,1°');
+  await expect(withN).toHaveText('90,0°');
+  expect(await viewsAlike(figure)).toBe(false);
+  // without the strokes the shading alone still differs: the normals reach the lighting
+  await redrawn(figure, () => figure.getByLabel('Normalen zeigen').uncheck());
+  expect(await viewsAlike(figure)).toBe(false);
+  // s = 1: M = I, both normal matrices are I and the two pictures are the same pixels
+  await setSlider(figure, 'Streckung s in y-Richtung', '1');
+  await expect(withM).toHaveText('90,0°');
+  expect(await viewsAlike(figure)).toBe(true);
+  // flattened, s = 0.5: cos = (0.25 − 1)/1.25 = −0.6, 126.9°; the inverse scales y by 2
+  await setSlider(figure, 'Streckung s in y-Richtung', '0,5');
+  await expect(withM).toHaveText('126,9°');
+  await expect(withN).toHaveText('90,0°');
+  expect((await readMatrix(figure, '(M₀⁻¹)ᵀ'))[1]).toEqual([0, 2, 0]);
+  expect(await viewsAlike(figure)).toBe(false);
+});
 
 test('phong-gouraud: the highlight between the vertices shows with Phong and is lost with Gouraud, until the mesh is fine', async ({ page }) => {
   const figure = await openDemo(page, 'ch1/phong-gouraud');
