@@ -331,14 +331,14 @@ test('labels sit at their projected points, also when a taller demo has grown th
 
 // ------------------------------------------------------------------ the chapter page
 
-test('kapitel/1.html: all 15 figures mount in place, formulas are typeset, no console errors or foreign requests', async ({ page }) => {
+test('kapitel/1.html: all 16 figures mount in place, formulas are typeset, no console errors or foreign requests', async ({ page }) => {
   await openPage(page, 'kapitel/1.html');
   const figures = page.locator('figure.demo[data-demo]');
   const names = await figures.evaluateAll((fs) => fs.map((f) => (f as HTMLElement).dataset.demo));
   expect(names).toEqual([
     'ch1/coordinate-systems', 'ch1/modelview', 'ch1/ortho-volume', 'ch1/default-config', 'ch1/azimuth-elevation', 'ch1/lighting',
     'ch1/primitives', 'ch1/pipeline', 'ch1/my-first-gl', 'ch1/my-first-2d', 'ch1/transform-order', 'ch1/rotating-triangle',
-    'ch1/my-first-3d', 'ch1/phong-gouraud', 'ch1/homogeneous',
+    'ch1/my-first-3d', 'ch1/normal-matrix', 'ch1/phong-gouraud', 'ch1/homogeneous',
   ]);
   await expectEveryFigureMounted(page, names.length);
   // KaTeX at build time: the equations (1.1) and (1.2) with their anchors, and no typesetting errors.
