@@ -100,14 +100,14 @@ describe('the shader listings of the chapters', () => {
     ['listing-vshader0', 4, 'in vec4 vPosition'], ['listing-vshader0', 5, 'in vec4 vColor'],
     ['listing-vshader0', 7, 'out vec4 fColor'], ['listing-vshader0', 10, 'gl_Position = vPosition'], ['listing-vshader0', 11, 'fColor = vColor'],
     ['listing-fshader0', 3, 'precision highp float'], ['listing-fshader0', 9, 'fragColor = fColor'],
-    ['listing-vshader1', 5, 'uniform mat4 M, V, P'], ['listing-vshader1', 16, 'V * M * vPosition'],
-    ['listing-vshader1', 18, 'gl_Position = P * vEyeCoord'], ['listing-vshader1', 20, 'vec4(vNormal, 0.0)'],
+    ['listing-vshader1', 5, 'uniform mat4 M, V, P'], ['listing-vshader1', 6, 'uniform mat4 normalMatrix'], ['listing-vshader1', 17, 'V * M * vPosition'],
+    ['listing-vshader1', 19, 'gl_Position = P * vEyeCoord'], ['listing-vshader1', 22, 'V * normalMatrix * vec4(vNormal, 0.0)'],
     ['listing-fshader1', 19, 'shadingLevel < 1'], ['listing-fshader1', 23, 'toEye = -normalize(fPosition.xyz)'],
     ['listing-fshader1', 24, 'normal = normalize(fNormal.xyz)'], ['listing-fshader1', 25, 'toLight = normalize(lightPosition.xyz - fPosition.xyz)'],
     ['listing-fshader1', 31, 'ndotl < 0.0 || ndotl * ndote < 0.0'], ['listing-fshader1', 35, '(ambient + diffuse * ndotl)'],
     ['listing-fshader1', 36, 'halfway = normalize(toLight + toEye)'], ['listing-fshader1', 38, 'ndoth > 0.0'],
     ['listing-fshader1', 39, 'pow(ndoth, specExp)'], ['listing-fshader1', 41, 'min(color, vec3(1.0))'],
-    ['listing-vshader2', 16, 'vec3 lit('], ['listing-vshader2', 35, 'lit(vEyeCoord.xyz'],
+    ['listing-vshader2', 17, 'vec3 lit('], ['listing-vshader2', 35, 'V * normalMatrix * vec4(vNormal, 0.0)'], ['listing-vshader2', 36, 'lit(vEyeCoord.xyz'],
     ['listing-fshaderfog', 36, 'z = -fPosition.z'], ['listing-fshaderfog', 38, 'fogMode == 1'], ['listing-fshaderfog', 40, 'exp(-dz * dz)'],
     ['listing-fshaderfog', 42, '1.0 - z / fogEnd'], ['listing-fshaderfog', 44, 's * computedColor + (1.0 - s) * fogColor'],
     ['listing-vshadertex', 10, 'layout(location = 3) in vec2 vTexCoord'], ['listing-vshadertex', 23, 'fTexCoord = vTexCoord'],
@@ -339,10 +339,9 @@ describe('the Quelltext page', () => {
     // the files of public/ are pages of the site where they are served
     expect(resolve1('<a href="../shaders/fShader1.frag">f</a>')).toBe('<a href="../shaders/fShader1.frag">f</a>');
     expect(() => resolve1('<a href="../shaders/nope.frag">f</a>')).toThrow(/shaders\/nope\.frag is not a page of the site/);
-    // the links of chapter 1's 1.8.x sections lead into it
-    const text = ch1.text.source;
+    // the links of chapter 1's 1.8.x sections lead into it, written or made from a signature mark
     for (const id of ['quelltext-shaders-initShaders', 'quelltext-vertex-array', 'quelltext-transform', 'quelltext-transform-pushM', 'quelltext-vec3', 'quelltext-mat4', 'quelltext-mat4-lookAt']) {
-      expect(text).toContain(`href="../quelltext.html#${id}"`);
+      expect(ch1.result.html).toContain(`href="../quelltext.html#${id}"`);
     }
   });
 
