@@ -286,7 +286,7 @@ function glossaryMain(site: Site, href: (t: string) => string): string {
   });
   const jump = letters.map((l) => `<a href="#buchstabe-${l === '#' ? 'ziffern' : l.toLowerCase()}">${l}</a>`).join(' ');
   return `<h1>Glossar</h1>
-<p class="lead">Die Fachbegriffe, die die Notizen am Rand hervorheben, mit einer kurzen Erklärung. Jeder Verweis führt an die Stelle im Text, an der der Begriff eingeführt wird.</p>
+<p class="lead">Die Fachbegriffe des Buches, jeder mit einer kurzen Erklärung. Jeder Verweis führt an die Stelle im Text, an der der Begriff eingeführt wird.</p>
 <nav class="letters" aria-label="Buchstaben">${jump}</nav>
 ${groups.join('\n')}`;
 }
