@@ -60,6 +60,7 @@ export const extraPages: readonly ExtraPageInfo[] = [
   { id: 'start', file: 'index.html', title: 'Mathematische Grundlagen der 3D-Grafik' },
   { id: 'glossar', file: 'glossar.html', title: 'Glossar' },
   { id: 'literatur', file: 'literatur.html', title: 'Literatur' },
+  { id: 'korrekturen', file: 'korrekturen.html', title: 'Korrekturen zum Skript' },
   { id: 'quelltext', file: 'quelltext.html', title: 'Quelltext' },
   { id: 'demos', file: 'demos.html', title: 'Demo-Galerie' },
   // the print edition: the whole book in one document, printed to mathe-3d-grafik.pdf by `npm run pdf`; not a reading page

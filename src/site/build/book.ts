@@ -1,6 +1,7 @@
 // The print edition: buch.html holds the whole book in one document (the start text, the eight
 // chapters, glossary and literature), so that `npm run pdf` (scripts/pdf.mts) prints it as one
-// PDF whose section numbers, equation numbers and cross-references are links inside the PDF.
+// PDF whose section numbers, equation numbers and cross-references are links inside the PDF;
+// after the chapters, the glossary, the literature and the corrections of the notes.
 // Links between the pages of the site become links to the same ids in this one page; an id that a
 // later part repeats gets that part's prefix (uniqueIds), and a link to an id the book lacks fails the build.
 import { posix } from 'node:path';
@@ -20,11 +21,13 @@ export interface BookParts {
   readonly glossary: string;
   /** The literature's content, as on literatur.html. */
   readonly literature: string;
+  /** The corrections of the notes, as on korrekturen.html. */
+  readonly corrections: string;
 }
 
 /** Where each page of the site stands in the book: its id there. */
 function partIds(site: Site): Map<string, string> {
-  const ids = new Map<string, string>([['index.html', 'buch-start'], ['glossar.html', 'glossar'], ['literatur.html', 'literatur']]);
+  const ids = new Map<string, string>([['index.html', 'buch-start'], ['glossar.html', 'glossar'], ['literatur.html', 'literatur'], ['korrekturen.html', 'korrekturen']]);
   for (const ch of site.chapters) ids.set(ch.info.file, `kapitel-${ch.info.number}`);
   return ids;
 }
@@ -57,6 +60,7 @@ ${content}
   }
   pieces.push({ from: 'glossar.html', html: `<section class="book-part page-glossary" id="glossar">\n${parts.glossary}\n</section>` });
   pieces.push({ from: 'literatur.html', html: `<section class="book-part page-references" id="literatur">\n${parts.literature}\n</section>` });
+  pieces.push({ from: 'korrekturen.html', html: `<section class="book-part page-corrections" id="korrekturen">\n${parts.corrections}\n</section>` });
   const renames = uniqueIds(pieces, ids);
   const html = pieces.map((p) => bookLinks(renameIds(p.html, renames.get(p.from)), p.from, ids, renames)).join('\n')
     // a listing closed on its page prints open, so the links to its lines have their target
@@ -114,6 +118,7 @@ function bookToc(site: Site): string {
 ${chapters.join('\n')}
 <li><a class="book-toc-chapter" href="#glossar">Glossar</a></li>
 <li><a class="book-toc-chapter" href="#literatur">Literatur</a></li>
+<li><a class="book-toc-chapter" href="#korrekturen">Korrekturen zum Skript</a></li>
 </ol>`;
 }
 

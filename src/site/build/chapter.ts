@@ -3,6 +3,7 @@
 // terms with ids, numbered figures with their Code disclosure, and typeset formulas. The format is
 // documented in src/site/README.md.
 import type { Place } from './chapter-text.ts';
+import { correctionMarkerPattern, readCorrectionMark, type CorrectionMark } from './correction-marks.ts';
 import { highlightTs, languageOf } from './highlight.ts';
 import { escapeHtml, formatAttributes, lineOf, parseAttributes, SiteBuildError, slugify, stripTags } from './html.ts';
 import { lineCount, listingCode, parseMarks, servedPath } from './listing.ts';
@@ -67,6 +68,8 @@ export interface ChapterResult {
   readonly exercises: ExerciseInfo[];
   readonly listings: ListingInfo[];
   readonly equations: Equation[];
+  /** The Erratum boxes and misprint markers, in order (correction-marks.ts). */
+  readonly corrections: CorrectionMark[];
   /** Figures left out because their demo module does not exist yet (production build). */
   readonly omitted: { id: string; demo: string }[];
   /** Every id in the page content, with the text an empty link to it is given. */
@@ -102,6 +105,7 @@ const tokenRe = new RegExp(
     `<figure\\b${attrs}>([\\s\\S]*?)<\\/figure\\s*>`,
     `<h1\\b`,
     `<aside\\b${attrs}>`,
+    correctionMarkerPattern,
   ].join('|'),
   'g',
 );
@@ -129,6 +133,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   const figures: FigureInfo[] = [];
   const exercises: ExerciseInfo[] = [];
   const listings: ListingInfo[] = [];
+  const corrections: CorrectionMark[] = [];
   const omitted: { id: string; demo: string }[] = [];
   const codeBlocks: string[] = [];
   const labels = new Map<string, string>();
@@ -181,7 +186,10 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     } else if (text.startsWith('<figure')) {
       out += figure(at, m[9] ?? '', m[10] ?? '');
     } else if (m[11] !== undefined) {
-      out += exercise(at, m[11]);
+      const a = parseAttributes(m[11]);
+      out += (a.get('class') ?? '').split(/\s+/).includes('erratum') ? correction(at, 'erratum', a) : exercise(at, m[11]);
+    } else if (m[12] !== undefined) {
+      out += correction(at, 'list', parseAttributes(m[12]));
     } else {
       fail(at, '<h1> is reserved for the chapter title (pages.ts); sections start with <h2>');
     }
@@ -203,6 +211,16 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
     a.set('id', id);
     a.set('data-term', name);
     return `<dfn${formatAttributes(a)}>${inner}</dfn>`;
+  }
+
+  /** An Erratum box or a misprint marker: recorded for the corrections page, shown without its data. */
+  function correction(at: number, kind: CorrectionMark['kind'], a: Map<string, string>): string {
+    const read = readCorrectionMark(kind, a, stack[stack.length - 1]?.nr);
+    if ('error' in read) return fail(at, read.error);
+    if (labels.has(read.mark.id)) fail(at, `id "${read.mark.id}" used twice`);
+    corrections.push(read.mark);
+    labels.set(read.mark.id, kind === 'erratum' ? 'Erratum' : 'Korrektur');
+    return read.tag;
   }
 
   /** An exercise's aside gets its number as a heading line linking to it ("Aufgabe 2.1"). */
@@ -305,7 +323,7 @@ export function processChapter(source: string, opts: ChapterOptions): ChapterRes
   }
   const tocHtml = (entries: TocEntry[]): TocEntry[] =>
     entries.map((e) => ({ ...e, titleHtml: renderMath(e.titleHtml, file).html, children: tocHtml(e.children) }));
-  return { html, toc: tocHtml(toc), terms, figures, exercises, listings, equations: math.equations, omitted, labels };
+  return { html, toc: tocHtml(toc), terms, figures, exercises, listings, equations: math.equations, corrections, omitted, labels };
 }
 
 /** renderMath of the whole text; its error names a line of the joined text, rethrown naming that line's part. */

@@ -5,6 +5,7 @@ import { resolve } from 'node:path';
 import { chapterById, chapters, extraPages, siteTitle, type ChapterInfo } from '../pages.ts';
 import type { ExerciseInfo, TocEntry } from './chapter.ts';
 import { bookMain } from './book.ts';
+import { correctionsMain } from './corrections.ts';
 import { escapeHtml, parseAttributes, SiteBuildError } from './html.ts';
 import { renderMath } from './math.ts';
 import { pdfOffer } from './pdf-link.ts';
@@ -47,6 +48,14 @@ export function renderPage(shell: Shell, page: string, site: Site): string {
       main: glossaryMain(site, href),
     });
   }
+  if (extra.id === 'korrekturen') {
+    return document({
+      title: `Korrekturen zum Skript – ${siteTitle}`, description: 'Jede Stelle, an der das Buch bewusst von den Vorlesungsnotizen abweicht: was im Skript steht, was richtig ist und warum.',
+      bodyClass: 'page-corrections', pageId: 'korrekturen', shell, href,
+      crumbs: [{ text: 'Start', href: href('index.html') }, { text: 'Korrekturen zum Skript' }],
+      main: correctionsMain(site),
+    });
+  }
   if (extra.id === 'demos') {
     // The gallery (src/gallery.ts) fills #gallery at run time: one demo by name, or the list of all.
     return document({
@@ -70,8 +79,9 @@ export function renderPage(shell: Shell, page: string, site: Site): string {
       title: `${siteTitle} – Druckausgabe`, description: 'Das ganze Buch in einem Dokument, zum Drucken und als PDF.',
       bodyClass: 'page-book', pageId: 'buch', shell, href,
       main: bookMain(site, {
-        intro: startIntro,
+        intro: `${startIntro}\n${foreword(href)}`,
         glossary: glossaryMain(site, href),
+        corrections: correctionsMain(site),
         literature: fragmentMain('src/chapters/literatur.html', 'literatur.html', site),
       }),
     });
@@ -181,7 +191,7 @@ ${p.main}
 ${p.after ?? ''}
 </div>
 <footer class="site-footer">
-<p>Interaktive Ausgabe nach den Vorlesungsnotizen „Mathematische Grundlagen der 3D Graphik“ von E.&nbsp;Gutknecht. Text und Programme dieser Ausgabe sind neu geschrieben; Formeln, Zahlen und Begriffe folgen den Notizen.</p>
+<p>Interaktive Ausgabe nach den Vorlesungsnotizen „Mathematische Grundlagen der 3D Graphik“ von E.&nbsp;Gutknecht. Text und Programme dieser Ausgabe sind neu geschrieben; Formeln, Zahlen und Begriffe folgen den Notizen. Wo das Buch von ihnen abweicht, steht unter <a href="${p.href('korrekturen.html')}">Korrekturen zum Skript</a>.</p>
 </footer>
 <script type="module" src="${p.shell.script}"></script>
 </body>
@@ -239,7 +249,15 @@ function stripLinks(html: string): string {
 
 /** Title and lead of the start page; the print edition (book.ts) opens with them too. */
 const startIntro = `<h1>${escapeHtml(siteTitle)}</h1>
-<p class="lead">Wie wird aus ein paar Zahlen ein räumliches Bild auf dem Bildschirm? Diese Ausgabe der Vorlesung von E.&nbsp;Gutknecht erklärt die Mathematik dahinter – Koordinatensysteme, Vektoren, Matrizen, Projektionen und Quaternionen – und zeigt sie an der Arbeit, so wie OpenGL und WebGL sie verwenden.</p>`;
+<p class="lead">Wie wird aus ein paar Zahlen ein räumliches Bild auf dem Bildschirm? Dieses Buch erklärt die Mathematik dahinter – Koordinatensysteme, Vektoren, Matrizen, Projektionen und Quaternionen – und zeigt sie an der Arbeit, so wie OpenGL und WebGL sie verwenden.</p>`;
+
+/** Where the book comes from and how it writes: on the start page, and at the front of the print edition. */
+function foreword(href: (t: string) => string): string {
+  return `<section class="foreword" aria-labelledby="h-vorwort">
+<h2 id="h-vorwort">Zu diesem Buch</h2>
+<p>Das Buch folgt den Vorlesungsnotizen „Mathematische Grundlagen der 3D Graphik“ von E.&nbsp;Gutknecht: ihren Kapiteln und Abschnitten, ihren Begriffen, Formeln, Zahlen und Gleichungsnummern. Sein Text ist neu geschrieben, und seine Programme sind TypeScript mit WebGL2 statt Java mit JOGL. Wo die Notizen einen Fehler enthalten, sagt es an der Stelle ein Kasten „Erratum“; alle Abweichungen zusammen stehen unter <a href="${href('korrekturen.html')}">Korrekturen zum Skript</a>.</p>
+</section>`;
+}
 
 function startMain(site: Site, href: (t: string) => string): string {
   const items = chapters.map((info) => {
@@ -258,6 +276,7 @@ function startMain(site: Site, href: (t: string) => string): string {
 <p class="continue-reading" hidden></p>
 <p>Vorausgesetzt wird Schulmathematik; alles Weitere wird im Text entwickelt. Zum Lesen genügt ein aktueller Browser mit WebGL2.</p>
 ${pdfOffer(href)}
+${foreword(href)}
 <h2>Kapitel</h2>
 <ol class="chapter-list">
 ${items.join('\n')}
