@@ -8,7 +8,7 @@ in vec4 fPosition, fNormal, fColor;
 
 uniform vec4 lightPosition;   // light source in the Kamera-System
 uniform int shadingLevel;     // 0: no lighting, 1: lighting
-uniform float ambient;        // ambient light
+uniform float ambient;        // ambient light I_ambient
 uniform float diffuse;        // diffuse reflection constant a
 uniform float specular;       // specular reflection constant b
 uniform float specExp;        // specular exponent p (shininess)

@@ -5,7 +5,7 @@ uniform mat4 M, V, P;
 
 uniform vec4 lightPosition;   // light source in the Kamera-System
 uniform int shadingLevel;     // 0: no lighting, 1: lighting
-uniform float ambient, diffuse, specular, specExp;
+uniform float ambient, diffuse, specular, specExp;   // I_ambient, a, b, p (2.4.3)
 
 layout(location = 0) in vec4 vPosition;
 layout(location = 1) in vec4 vColor;

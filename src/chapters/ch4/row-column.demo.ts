@@ -79,7 +79,7 @@ export function mount(figure: HTMLElement): Dispose {
     });
     const r = hot % 4, c = Math.floor(hot / 4);
     where.textContent = `Element [${hot}] ist a${r + 1}${c + 1}: Zeile ${r + 1}, Spalte ${c + 1} von A – `
-      + `also Zeile ${c + 1}, Spalte ${r + 1} von Aᵀ. Zeilenweise gelesen zeigt das Array Aᵀ.`;
+      + `also Zeile ${c + 1}, Spalte ${r + 1} von Aᵀ. Zeilenweise gelesen zeigt der Array Aᵀ.`;
     for (const [view, i, j] of [[views.A, r, c], [views.At, c, r]] as const) {
       view.element.querySelectorAll('td').forEach((td, n) => td.classList.toggle('ch-hot', n === i * 4 + j));
     }

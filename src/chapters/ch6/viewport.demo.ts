@@ -46,8 +46,8 @@ export function mount(figure: HTMLElement): Dispose {
       for (let y = 50; y < WIN_H; y += 50) { vArray.putVertex(0, y, 0); vArray.putVertex(WIN_W, y, 0); }
       vArray.copyBuffer(gl);
       vArray.drawArrays(gl, gl.LINES);
-      labels.put(gl, transform, '(0, 0)', new Vec3(2, 4, 0), { color: new Vec3(0.6, 0.6, 0.65) });
-      labels.put(gl, transform, `(${x0.value}, ${y0.value})`, new Vec3(x0.value + 2, y0.value + 2, 0), { color: new Vec3(1, 0.85, 0.2) });
+      labels.put(gl, transform, '(0; 0)', new Vec3(2, 4, 0), { color: new Vec3(0.6, 0.6, 0.65) });
+      labels.put(gl, transform, `(${x0.value}; ${y0.value})`, new Vec3(x0.value + 2, y0.value + 2, 0), { color: new Vec3(1, 0.85, 0.2) });
 
       // The viewport: the NDC square [-1, 1]² fills it.
       gl.viewport(Math.round(x0.value * s), Math.round(y0.value * s), Math.round(w.value * s), Math.round(h.value * s));

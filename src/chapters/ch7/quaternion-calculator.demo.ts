@@ -17,8 +17,8 @@ export function mount(figure: HTMLElement): Dispose {
   const bS = [2, 3, 1, 2].map((v, i) => part('b', i, v));
   const { azimuth, elevation } = orbitSliders(demo, { azimuth: 35, elevation: 20 });
   const set = (sliders: typeof aS, values: number[]) => values.forEach((v, i) => (sliders[i]!.value = v));
-  demo.button({ label: 'Beispiel 7.2: a = (3, 1, 4, 5), b = (2, 3, 1, 2)', onClick: () => { set(aS, [3, 1, 4, 5]); set(bS, [2, 3, 1, 2]); } });
-  demo.button({ label: 'Beispiel 7.3: a = (3, 5, 2, 1)', onClick: () => set(aS, [3, 5, 2, 1]) });
+  demo.button({ label: 'Beispiel 7.2: a = (3; 1; 4; 5), b = (2; 3; 1; 2)', onClick: () => { set(aS, [3, 1, 4, 5]); set(bS, [2, 3, 1, 2]); } });
+  demo.button({ label: 'Beispiel 7.3: a = (3; 5; 2; 1)', onClick: () => set(aS, [3, 5, 2, 1]) });
 
   const a = () => new Quaternion(...(aS.map((s) => s.value) as [number, number, number, number]));
   const b = () => new Quaternion(...(bS.map((s) => s.value) as [number, number, number, number]));

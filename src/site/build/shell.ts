@@ -256,6 +256,7 @@ function foreword(href: (t: string) => string): string {
   return `<section class="foreword" aria-labelledby="h-vorwort">
 <h2 id="h-vorwort">Zu diesem Buch</h2>
 <p>Das Buch folgt den Vorlesungsnotizen „Mathematische Grundlagen der 3D Graphik“ von E.&nbsp;Gutknecht: ihren Kapiteln und Abschnitten, ihren Begriffen, Formeln, Zahlen und Gleichungsnummern. Sein Text ist neu geschrieben, und seine Programme sind TypeScript mit WebGL2 statt Java mit JOGL. Wo die Notizen einen Fehler enthalten, sagt es an der Stelle ein Kasten „Erratum“; alle Abweichungen zusammen stehen unter <a href="${href('korrekturen.html')}">Korrekturen zum Skript</a>.</p>
+<p>Zahlen schreibt das Buch, wie im Deutschen üblich, mit Dezimalkomma: 3,5. Stehen Zahlen in einer Klammer nebeneinander, etwa die Koordinaten eines Punktes, trennt sie deshalb ein Semikolon: (3,5; 0,5; 2) und (2; −1; 5); zwischen Buchstaben bleibt das Komma, (x₁, x₂, x₃). So schreiben auch die Abbildungen, die Aufgaben und ihre Lösungen. In die Eingabefelder darf man ebenso <kbd>3.5</kbd> tippen, und der Programmcode schreibt <code>3.5</code>, wie es die Programmiersprachen verlangen.</p>
 </section>`;
 }
 
