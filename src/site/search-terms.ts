@@ -32,6 +32,11 @@ export function searchTerm(word: string): string | null {
 export const formulaStart = '\ue000';
 export const formulaEnd = '\ue001';
 const formulaPattern = /\ue000[^\ue001]*\ue001/g;
+/** Inside a formula's text, a script that Unicode cannot write (x_left) stands between these: the dialog sets it as <sup> or <sub>. */
+export const supStart = '\ue002';
+export const supEnd = '\ue003';
+export const subStart = '\ue004';
+export const subEnd = '\ue005';
 
 /** Letters and digits make a word; "2.1" is kept whole, so section numbers can be searched. */
 const wordPattern = /\d+(?:\.\d+)+|[\p{L}\p{N}]+/gu;

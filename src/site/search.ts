@@ -3,7 +3,7 @@
 // page. What the reader types is only ever text: results are built from elements and text nodes.
 import MiniSearch, { type SearchResult } from 'minisearch';
 import './search.css';
-import { searchTerm, searchWords, snippet } from './search-terms';
+import { searchTerm, searchWords, snippet, subEnd, subStart, supEnd, supStart } from './search-terms';
 
 interface Entry {
   readonly url: string;
@@ -147,11 +147,26 @@ function resultItem(doc: Document, entry: Entry, terms: Set<string>, root: URL):
   const text = element(doc, 'p', { className: 'search-snippet' });
   for (const part of snippet(entry.text, terms)) {
     if (part.kind === 'hit') text.append(element(doc, 'mark', { textContent: part.text }));
-    else if (part.kind === 'formula') text.append(element(doc, 'span', { className: 'search-formula', textContent: part.text }));
+    else if (part.kind === 'formula') text.append(formula(doc, part.text));
     else text.append(part.text);
   }
   item.append(link, text);
   return item;
+}
+
+const scriptPattern = new RegExp(`${supStart}([^${supEnd}]*)${supEnd}|${subStart}([^${subEnd}]*)${subEnd}`, 'g');
+
+/** A formula's text as the index has it: Unicode, and the scripts Unicode cannot write as <sup>/<sub> (text, never markup). */
+function formula(doc: Document, text: string): HTMLSpanElement {
+  const span = element(doc, 'span', { className: 'search-formula' });
+  let last = 0;
+  for (const m of text.matchAll(scriptPattern)) {
+    span.append(text.slice(last, m.index));
+    span.append(m[1] !== undefined ? element(doc, 'sup', { textContent: m[1] }) : element(doc, 'sub', { textContent: m[2] ?? '' }));
+    last = m.index + m[0].length;
+  }
+  span.append(text.slice(last));
+  return span;
 }
 
 /** Closed, and the 'close' event sent, also where <dialog> is only an element (before Safari 15.4). */

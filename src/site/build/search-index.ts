@@ -1,9 +1,11 @@
 // The search index, taken at build time from the built pages themselves: one entry per section
 // of a chapter, per figure and exercise, per glossary term and per reference. The entry's text
 // leaves out display formulas, the code of the figures and the listings; an inline formula stays
-// readable in the snippet but is not indexed (search-terms.ts drops it between its markers).
+// readable in the snippet, as clean text (math-text.ts), but is not indexed (search-terms.ts drops
+// it between its markers).
 import { Window } from 'happy-dom';
-import { formulaEnd, formulaStart } from '../search-terms.ts';
+import { formulaEnd, formulaStart, subEnd, subStart, supEnd, supStart } from '../search-terms.ts';
+import { mathText } from './math-text.ts';
 
 export interface SearchEntry {
   /** Link relative to the site root, e.g. 'kapitel/2.html#s-2-3'. */
@@ -25,27 +27,6 @@ export interface BuiltPage {
 
 /** Parts of a page that are not reading text. */
 const skipped = 'details.code, pre, script, style, noscript, .demo-body, .fig-nr, .listing-nr, .aufgabe-nr, .secnr, .aufgabe-head, svg';
-
-const superscripts: Record<string, string> = { 0: '⁰', 1: '¹', 2: '²', 3: '³', 4: '⁴', 5: '⁵', 6: '⁶', 7: '⁷', 8: '⁸', 9: '⁹', n: 'ⁿ', T: 'ᵀ', '−': '⁻', '-': '⁻', '+': '⁺', i: 'ⁱ' };
-const subscripts: Record<string, string> = { 0: '₀', 1: '₁', 2: '₂', 3: '₃', 4: '₄', 5: '₅', 6: '₆', 7: '₇', 8: '₈', 9: '₉', i: 'ᵢ', j: 'ⱼ', k: 'ₖ', n: 'ₙ', '−': '₋', '+': '₊' };
-
-/** A formula as plain text: x⃗ for a vector arrow, x₁ and Rⁿ where the characters exist. */
-function mathText(node: Element): string {
-  const tag = node.localName;
-  const kids = [...node.children];
-  const script = (table: Record<string, string>, fallback: string): string => {
-    const base = kids[0] ? mathText(kids[0]) : '';
-    const raw = kids[1] ? mathText(kids[1]) : '';
-    const mapped = [...raw].map((c) => table[c]);
-    return base + (mapped.every((c) => c !== undefined) ? mapped.join('') : `${fallback}${raw}`);
-  };
-  if (tag === 'mover' && kids[1]?.textContent === '→') return `${kids[0] ? mathText(kids[0]) : ''}\u20d7`;
-  if (tag === 'msup') return script(superscripts, '^');
-  if (tag === 'msub') return script(subscripts, '_');
-  if (tag === 'mfrac') return kids.map(mathText).join('/');
-  if (kids.length === 0) return node.textContent ?? '';
-  return kids.map(mathText).join('');
-}
 
 /** The reading text inside `root` without the parts in `skip` (nor `heading`); whitespace collapsed. */
 function readingText(root: Element, skip: string, heading?: Element | null): string {
@@ -74,7 +55,7 @@ function readingText(root: Element, skip: string, heading?: Element | null): str
 
 /** The heading's text without its number link. */
 function headingText(heading: Element | null): string {
-  return heading ? readingText(heading, `${skipped}, .secnr`).replace(new RegExp(`[${formulaStart}${formulaEnd}]`, 'g'), '') : '';
+  return heading ? readingText(heading, `${skipped}, .secnr`).replace(new RegExp(`[${formulaStart}${formulaEnd}${supStart}${supEnd}${subStart}${subEnd}]`, 'g'), '') : '';
 }
 
 function chapterEntries(doc: Document, file: string, chapterNumber: string): SearchEntry[] {

@@ -1,10 +1,19 @@
 // The book's search: German words to terms, the snippet around a hit, and the index taken from
 // built pages (sections, figures, exercises, glossary, references; formulas and code left out).
+import { readFileSync } from 'node:fs';
+import { resolve } from 'node:path';
 import MiniSearch from 'minisearch';
 import { describe, expect, it } from 'vitest';
 import { renderMath } from '../../../src/site/build/math.ts';
+import { Window } from 'happy-dom';
+import temml from 'temml';
+import { loadDemoAspects } from '../../../src/site/build/headers.ts';
+import { mathMacros } from '../../../src/site/build/math.ts';
+import { mathText } from '../../../src/site/build/math-text.ts';
 import { searchEntries } from '../../../src/site/build/search-index.ts';
-import { formulaEnd, formulaStart, searchTerm, searchWords, snippet } from '../../../src/site/search-terms.ts';
+import { readShell, renderPage } from '../../../src/site/build/shell.ts';
+import { loadSite } from '../../../src/site/build/site.ts';
+import { formulaEnd, formulaStart, searchTerm, searchWords, snippet, subEnd, subStart, supEnd, supStart } from '../../../src/site/search-terms.ts';
 
 describe('searchTerm', () => {
   it('gives singular and plural the same term, also where the plural is Latin', () => {
@@ -107,7 +116,7 @@ $$c_1 = a_2 b_3 - a_3 b_2 \\tag{2.12}$$
 
   it('keeps a section\'s own text: inline formulas as readable text between markers, no display formula, no code, no nested parts', () => {
     const text = byUrl.get('kapitel/2.html#s-2-3')!.text;
-    expect(text).toBe(`Das Vektorprodukt ${formulaStart}a⃗×b⃗${formulaEnd} von ${formulaStart}a∈ℝ³${formulaEnd} steht senkrecht. (2.12)`);
+    expect(text).toBe(`Das Vektorprodukt ${formulaStart}a⃗×b⃗${formulaEnd} von ${formulaStart}a ∈ ℝ³${formulaEnd} steht senkrecht. (2.12)`);
     for (const e of entries) expect(e.text, e.url).not.toMatch(/geheim|Platzhalter|c₁|Antikommutativ.*Antikommutativ/);
   });
 
@@ -117,5 +126,47 @@ $$c_1 = a_2 b_3 - a_3 b_2 \\tag{2.12}$$
     expect(index.search('Matrizen').map((r) => entries[r.id as number]!.url)).toEqual(['glossar.html#g-matrix']);
     // a letter of a formula is not a word of the text
     expect(index.search('b', { prefix: false })).toEqual([]);
+  });
+});
+
+const root = resolve(__dirname, '../../..');
+const site = loadSite({ root, missingDemo: 'error', warn: () => {}, demoAspects: await loadDemoAspects(root) });
+
+describe('a formula in a snippet', () => {
+  const window = new Window();
+  /** The snippet text of a formula as the build gives it, from its TeX through Temml's MathML. */
+  const text = (tex: string): string => {
+    const doc = new window.DOMParser().parseFromString(temml.renderToString(tex, { macros: { ...mathMacros } }), 'text/html') as unknown as Document;
+    return mathText(doc.querySelector('math')!);
+  };
+  const sub = (s: string): string => `${subStart}${s}${subEnd}`;
+  const sup = (s: string): string => `${supStart}${s}${supEnd}`;
+
+  it('is shown as the page shows it, not as TeX: the examples of the issue', () => {
+    expect(text('\\R^m')).toBe('ℝᵐ');
+    expect(text("\\vv{x}' = (1 - \\cos\\varphi) \\, (\\vv{x} \\cdot \\vv{a}) \\, \\vv{a}")).toBe('x⃗′ = (1−cos φ) (x⃗⋅a⃗) a⃗');
+    expect(text("\\Delta x = x_{P'} - x_{P''}")).toBe(`Δx = x${sub('P′')}−x${sub('P″')}`);
+    expect(text('s = e^{-(d z)^2}')).toBe('s = e⁻⁽ᵈᶻ⁾²');
+  });
+
+  it('writes scripts in Unicode where it has them, and a script it cannot write between the markers of <sub> and <sup>', () => {
+    expect(text('x_1 + a_{ij} + A^{-1} + A^{T} + 90^\\circ')).toBe('x₁+aᵢⱼ+A⁻¹+Aᵀ+90°');
+    expect(text('x_\\text{left} \\le x\' \\le x_\\text{right}')).toBe(`x${sub('left')} ≤ x′ ≤ x${sub('right')}`);
+    expect(text('\\R^{m \\times n}')).toBe(`ℝ${sup('m×n')}`);
+    expect(text('\\sqrt{14} \\cdot \\sqrt{1 - q_0^2}')).toBe('√14⋅√(1−q₀²)');
+    expect(text('\\frac{\\vv{a} + \\vv{b}}{2} = \\tfrac{5}{3}')).toBe('(a⃗+b⃗)/2 = 5/3');
+    expect(text('\\frac{\\sqrt{3}}{2} + \\frac{1}{|\\vv{x}|}')).toBe('√3/2+1/|x⃗|');
+    expect(text('\\overline{q} \\ne q')).toBe('q̄ ≠ q');
+    expect(text('R = \\begin{pmatrix} 1 & 0 \\\\ 0 & 1 \\end{pmatrix}')).toBe('R = (1 0; 0 1)');
+    expect(text('\\operatorname{Spur}(A) = 1 + 2\\cos\\varphi')).toBe('Spur(A) = 1+2 cos φ');
+  });
+
+  it('never shows TeX or an invisible operator in the search index of the book', () => {
+    const files = [...site.chapters.map((c) => c.info.file), 'glossar.html', 'literatur.html'];
+    const built = files.map((file) => ({ file, html: renderPage(readShell(readFileSync(resolve(root, file), 'utf8'), file), file, site) }));
+    const formulas = searchEntries(built).flatMap((e) => [...e.text.matchAll(new RegExp(`${formulaStart}([^${formulaEnd}]*)${formulaEnd}`, 'g'))].map((m) => `${e.url}: ${m[1]}`));
+    expect(formulas.length).toBeGreaterThan(500);
+    expect(formulas.filter((f) => /[\^_\u2061-\u2064]/.test(f))).toEqual([]);
+    expect(formulas.filter((f) => /√$|√ /.test(f))).toEqual([]);
   });
 });
