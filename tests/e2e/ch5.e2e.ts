@@ -152,5 +152,5 @@ test('the chapter page: formulas typeset, every figure mounted, no console error
   for (const n of [1, 2, 3, 4]) await expect(page.locator(`#eq-5-${n} .eq-tag`)).toHaveText(`(5.${n})`);
   await expectEveryFigureMounted(page, DEMOS.length);
   for (const name of DEMOS) await expect(page.locator(`figure[data-demo="ch5/${name}"]`)).toHaveCount(1);
-  await expect(page.locator('aside.erratum', { hasText: '14.34' })).toHaveCount(1);
+  await expect(page.locator('aside.erratum', { hasText: '14,34' })).toHaveCount(1);
 });

@@ -112,7 +112,7 @@ test('chapter 8 page: formulas typeset, both figures mounted, no errors or forei
     await figures.nth(i).scrollIntoViewIfNeeded();
     await expect(figures.nth(i)).toHaveAttribute('data-frames', /^[1-9]\d*$/);
   }
-  await expect(page.locator('aside.erratum')).toContainText('NEAREST_MIPMAP_LINEAR');
+  await expect(page.locator('aside.erratum#erratum-texturfilter')).toContainText('NEAREST_MIPMAP_LINEAR');
 });
 
 test('references page: the notes\' four books and the sources of the additions', async ({ page }) => {

@@ -14,7 +14,9 @@ import { initialState } from './demo-controls';
 const ROOT = resolve(__dirname, '../../..');
 const text = readFileSync(resolve(ROOT, 'src/chapters/ch3/text.html'), 'utf8');
 const source = (demo: string) => readFileSync(resolve(ROOT, `src/chapters/ch3/${demo}.demo.ts`), 'utf8').replace(/\s+/g, '');
-const tex = (rows: readonly (readonly number[])[]) => `\\begin{pmatrix} ${rows.map((r) => r.join(' & ')).join(' \\\\ ')} \\end{pmatrix}`;
+/** A number as the text writes it: with the decimal comma (the book's notation, its foreword). */
+const de = (x: number) => String(x).replace('.', ',');
+const tex = (rows: readonly (readonly number[])[]) => `\\begin{pmatrix} ${rows.map((r) => r.map(de).join(' & ')).join(' \\\\ ')} \\end{pmatrix}`;
 
 describe('chapter 3 exercises in the text', () => {
   it('the asides print the numbers the exercises compute with', () => {
@@ -24,7 +26,7 @@ describe('chapter 3 exercises in the text', () => {
     const adj = [0, 1, 2].map((i) => [0, 1, 2].map((j) => Math.round(A.inverse().get(i, j) * det)));
     expect(adj.flat().every((x, k) => Math.abs(x - A.inverse().get(Math.floor(k / 3), k % 3) * det) < 1e-9)).toBe(true);
     expect(text).toContain(`A^{-1} = \\frac{1}{${Math.round(det)}} ${tex(adj)}`);
-    expect(text).toContain(`b = (${given.b.join(', ')})^{T}`);
+    expect(text).toContain(`b = (${given.b.map(de).join('; ')})^{T}`);
   });
 });
 

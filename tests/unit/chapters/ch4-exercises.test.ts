@@ -14,8 +14,10 @@ import { initialState } from './demo-controls';
 const ROOT = resolve(__dirname, '../../..');
 const text = readFileSync(resolve(ROOT, 'src/chapters/ch4/text.html'), 'utf8');
 const source = (demo: string) => readFileSync(resolve(ROOT, `src/chapters/ch4/${demo}.demo.ts`), 'utf8').replace(/\s+/g, '');
-const tex = (rows: readonly (readonly number[])[]) => `\\begin{pmatrix} ${rows.map((r) => r.join(' & ')).join(' \\\\ ')} \\end{pmatrix}`;
-const column = (v: readonly number[]) => `(${v.join(', ')})^{T}`;
+/** A number as the text writes it: with the decimal comma (the book's notation, its foreword). */
+const de = (x: number) => String(x).replace('.', ',');
+const tex = (rows: readonly (readonly number[])[]) => `\\begin{pmatrix} ${rows.map((r) => r.map(de).join(' & ')).join(' \\\\ ')} \\end{pmatrix}`;
+const column = (v: readonly number[]) => `(${v.map(de).join('; ')})^{T}`;
 const count = (s: string) => text.split(s).length - 1;
 
 describe('chapter 4 exercises in the text', () => {
@@ -28,7 +30,7 @@ describe('chapter 4 exercises in the text', () => {
     expect(text).toContain(`$R_1(${given.eulerTargetDeg}^\\circ)$`);
     expect(count(tex(given.A0))).toBe(2);   // the matrix of 4.2 and the aside of 4.8
     expect(text).toContain(`v = ${column(given.v)}`);
-    expect(text).toContain(`$P(${given.x.join(', ')})$`);
+    expect(text).toContain(`$P(${given.x.map(de).join('; ')})$`);
   });
 });
 

@@ -13,15 +13,17 @@ import { answers } from '../../exercises/ch5.answers';
 const ROOT = resolve(__dirname, '../../..');
 const text = readFileSync(resolve(ROOT, 'src/chapters/ch5/text.html'), 'utf8');
 const source = (demo: string) => readFileSync(resolve(ROOT, `src/chapters/ch5/${demo}.demo.ts`), 'utf8');
-const point = (v: { x: number; y: number; z: number }) => `(${v.x}, ${v.y}, ${v.z})`;
+/** A number as the text writes it: with the decimal comma (the book's notation, its foreword). */
+const de = (x: number) => String(x).replace('.', ',');
+const point = (v: { x: number; y: number; z: number }) => `(${de(v.x)}; ${de(v.y)}; ${de(v.z)})`;
 
 describe('chapter 5 exercises in the text', () => {
   it('the asides print the numbers the exercises compute with', () => {
     expect(text).toContain(`$A = ${point(given.ortA)}$`);
     expect(text).toContain(`$M = T${point(given.ortA)} \\cdot R_2(${given.ortPsi}^\\circ)$`);
     expect(text).toContain(`$\\mathbf x = ${point(given.ortP)}$`);
-    expect(text).toContain(`$\\alpha = ${given.genf.alpha.toFixed(2)}^\\circ$ östlicher Länge und $\\beta = ${given.genf.beta.toFixed(2)}^\\circ$`);
-    expect(text).toContain(`$\\alpha_A = ${given.alphaA}^\\circ$`);
+    expect(text).toContain(`$\\alpha = ${given.genf.alpha.toFixed(2).replace('.', ',')}^\\circ$ östlicher Länge und $\\beta = ${given.genf.beta.toFixed(2).replace('.', ',')}^\\circ$`);
+    expect(text).toContain(`$\\alpha_A = ${de(given.alphaA)}^\\circ$`);
     expect(text).toContain(`$r = ${given.rAstra}\\,\\text{km}$`);
     expect(text).toContain(`$A = ${point(given.lookAt.A)}$ und blickt zum Punkt $B = ${point(given.lookAt.B)}$`);
     expect(text).toContain('eine Drehung um die $z$-Achse um $90^\\circ$, dann eine Translation um $2$ in $x$-Richtung, dann eine Drehung um die $y$-Achse um $90^\\circ$');

@@ -12,20 +12,22 @@ import { answers } from '../../exercises/ch6.answers';
 const ROOT = resolve(__dirname, '../../..');
 const text = readFileSync(resolve(ROOT, 'src/chapters/ch6/text.html'), 'utf8');
 const source = (demo: string) => readFileSync(resolve(ROOT, `src/chapters/ch6/${demo}.demo.ts`), 'utf8');
+/** A number as the text writes it: with the decimal comma (the book's notation, its foreword). */
+const de = (x: number | undefined) => String(x).replace('.', ',');
 
 describe('chapter 6 exercises in the text', () => {
   it('the asides print the numbers the exercises compute with', () => {
     const { pm, frustum: fr, ndcX, plate, tiefe, viewport: vp, corner, stereo: st } = given;
-    expect(text).toContain(`$\\ell = ${pm.l}$, $r = ${pm.r}$, $b = ${pm.b}$, $t = ${pm.t}$, $n = ${pm.n}$ und $f = ${pm.f}$`);
-    expect(text).toContain(`$\\ell = ${fr.l}$, $r = ${fr.r}$, $b = ${fr.b}$, $t = ${fr.t}$, $n = ${fr.n}$ und $f = ${fr.f}$`);
-    expect(text).toContain(`$\\mathbf x = (${ndcX.x}, ${ndcX.y}, ${ndcX.z})$`);
-    expect(text).toContain(`($\\ell = ${fr.l}$, $r = ${fr.r}$, $b = ${fr.b}$, $t = ${fr.t}$, near $= ${fr.n}$, far $= ${fr.f}$)`);
+    expect(text).toContain(`$\\ell = ${de(pm.l)}$, $r = ${de(pm.r)}$, $b = ${de(pm.b)}$, $t = ${de(pm.t)}$, $n = ${de(pm.n)}$ und $f = ${de(pm.f)}$`);
+    expect(text).toContain(`$\\ell = ${de(fr.l)}$, $r = ${de(fr.r)}$, $b = ${de(fr.b)}$, $t = ${de(fr.t)}$, $n = ${de(fr.n)}$ und $f = ${de(fr.f)}$`);
+    expect(text).toContain(`$\\mathbf x = (${de(ndcX.x)}; ${de(ndcX.y)}; ${de(ndcX.z)})$`);
+    expect(text).toContain(`($\\ell = ${de(fr.l)}$, $r = ${de(fr.r)}$, $b = ${de(fr.b)}$, $t = ${de(fr.t)}$, near $= ${de(fr.n)}$, far $= ${de(fr.f)}$)`);
     const [x0, x1, y0, y1, z0, z1] = [plate.min.x, plate.max.x, plate.min.y, plate.max.y, plate.min.z, plate.max.z].map((c) => +c.toFixed(6));   // as the text writes them
-    expect(text).toContain(`$${x0} \\le x \\le ${x1}$, $${y0} \\le y \\le ${y1}$ und $${z0} \\le z \\le ${z1}$`);
-    expect(text).toContain(`near $n = ${tiefe.n}$ und far $f = ${tiefe.f}$`);
+    expect(text).toContain(`$${de(x0)} \\le x \\le ${de(x1)}$, $${de(y0)} \\le y \\le ${de(y1)}$ und $${de(z0)} \\le z \\le ${de(z1)}$`);
+    expect(text).toContain(`near $n = ${de(tiefe.n)}$ und far $f = ${de(tiefe.f)}$`);
     expect(text).toContain(`<code>gl.viewport(${vp.x0}, ${vp.y0}, ${vp.width}, ${vp.height})</code>`);
-    expect(text).toContain(`$(x_n, y_n) = (${corner.x}, ${corner.y})$`);
-    expect(text).toContain(`$e = ${st.e}$ nebeneinander, die Leinwand ist $w = ${st.w}$ breit und $d = ${st.d}$ entfernt, die near-Ebene liegt bei $n = ${st.n}$`);
+    expect(text).toContain(`$(x_n, y_n) = (${de(corner.x)}; ${de(corner.y)})$`);
+    expect(text).toContain(`$e = ${de(st.e)}$ nebeneinander, die Leinwand ist $w = ${de(st.w)}$ breit und $d = ${de(st.d)}$ entfernt, die near-Ebene liegt bei $n = ${de(st.n)}$`);
   });
 });
 

@@ -161,7 +161,8 @@ describe('a formula in a snippet', () => {
     expect(text('\\operatorname{Spur}(A) = 1 + 2\\cos\\varphi')).toBe('Spur(A) = 1+2 cos φ');
   });
 
-  it('never shows TeX or an invisible operator in the search index of the book', () => {
+  // the index of every page of the book: a few seconds of DOM parsing on a loaded machine
+  it('never shows TeX or an invisible operator in the search index of the book', { timeout: 60_000 }, () => {
     const files = [...site.chapters.map((c) => c.info.file), 'glossar.html', 'literatur.html'];
     const built = files.map((file) => ({ file, html: renderPage(readShell(readFileSync(resolve(root, file), 'utf8'), file), file, site) }));
     const formulas = searchEntries(built).flatMap((e) => [...e.text.matchAll(new RegExp(`${formulaStart}([^${formulaEnd}]*)${formulaEnd}`, 'g'))].map((m) => `${e.url}: ${m[1]}`));
