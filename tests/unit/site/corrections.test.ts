@@ -49,7 +49,7 @@ describe('the page Korrekturen zum Skript', () => {
   it('gives each entry its section, what the notes have, what is right and why', () => {
     const entry = /<li id="k-erratum-glviewport"[\s\S]*?<\/li>/.exec(main)![0];
     expect(entry).toContain('<a href="kapitel/1.html#erratum-glviewport">Abschnitt 1.8 JOGL-Programme</a>');
-    expect(entry).toContain('<dt>Im Skript</dt><dd>Die Parameter von <code>glViewport</code> sind left, top, width, height');
+    expect(entry).toContain('<dt>Im Skript</dt><dd>Parameter von <code>glViewport</code>: left, top, width, height');
     expect(entry).toContain('<dt>Richtig</dt><dd><code>glViewport(x, y, width, height)</code> mit der linken unteren Ecke');
     // the reason is the box's own text, its links rewritten for a page at the root
     expect(entry).toContain('<code>glViewport(x, y, width, height)</code>');
