@@ -6,7 +6,7 @@ uniform mat4 normalMatrix;   // (M^-1)^T of M's upper-left 3x3 (Transform), as i
 
 uniform vec4 lightPosition;   // light source in the Kamera-System
 uniform int shadingLevel;     // 0: no lighting, 1: lighting
-uniform float ambient, diffuse, specular, specExp;
+uniform float ambient, diffuse, specular, specExp;   // I_ambient, a, b, p (2.4.3)
 
 layout(location = 0) in vec4 vPosition;
 layout(location = 1) in vec4 vColor;

@@ -143,7 +143,8 @@ describe('the signatures in the text are those of the code', () => {
     const doc = new DOMParser().parseFromString(part, 'text/html');
     const members = new Set([...declared.values()].filter((d) => d.kind !== 'property').map((d) => (d.kind === 'constructor' ? d.key.split('.')[0]! : d.key.split('.').pop()!)));
     const unmarked = [...doc.querySelectorAll('code:not([data-signature]):not([data-call])')]
-      .filter((c) => !c.closest('pre'))
+      // a listing, and in an Erratum box the notes' own Java, which the box quotes to correct it
+      .filter((c) => !c.closest('pre') && !(c.closest('aside.erratum') && /\bGL3\b|objsys|programId/.test(c.textContent ?? '')))
       .map((c) => c.textContent ?? '')
       .filter((t) => { const w = parseWritten(t); return typeof w !== 'string' && w.args !== undefined && members.has(w.name); });
     expect(unmarked).toEqual([]);
